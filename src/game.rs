@@ -1,0 +1,13 @@
+//! The symbolic game: BDD encoding of a [`crate::logic::Game`], the controllable predecessor,
+//! the GR(1) fixpoint, the initial-position rule and the vacuity check (SEMANTICS.md).
+
+/// A failure of the symbolic engine.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum GameError {
+    #[error(
+        "the BDD for {what} grew past the node budget of {budget} nodes; the task is too large for this budget (raise it with --node-budget)"
+    )]
+    NodeBudget { what: String, budget: usize },
+    #[error("the game has {0} BDD variables; at most 65535 are supported")]
+    TooManyVariables(usize),
+}

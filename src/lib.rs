@@ -1,0 +1,26 @@
+//! specmend: GR(1) synthesis for robot tasks over discrete abstractions, and explanations of
+//! why a task cannot be guaranteed.
+//!
+//! Data flows one way: spec file ([`spec`]) → [`logic::Game`] ([`compile`], [`slugs`]) →
+//! BDD game ([`game`]) → verdict ([`check`]).
+
+pub mod check;
+pub mod cli;
+pub mod compile;
+pub mod game;
+pub mod logic;
+pub mod slugs;
+pub mod spec;
+
+/// Everything that can go wrong in the library, for the CLI to print.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    #[error(transparent)]
+    Spec(#[from] spec::SpecError),
+    #[error(transparent)]
+    Slugs(#[from] slugs::SlugsError),
+    #[error("{path}: {source}")]
+    Io { path: String, source: std::io::Error },
+    #[error(transparent)]
+    Game(#[from] game::GameError),
+}

@@ -1,0 +1,37 @@
+//! Import of slugs' `.structuredslugs` and `.slugsin` files (SLUGS_FORMAT.md) into a
+//! [`crate::logic::Game`] with slugs' own initial-state rule.
+
+use crate::logic::Game;
+use std::path::Path;
+
+/// A slugs file that cannot be read, located in the file.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{rendered}")]
+pub struct SlugsError {
+    pub path: String,
+    /// 1-based.
+    pub line: usize,
+    /// 1-based, in characters.
+    pub column: usize,
+    pub message: String,
+    /// `path:line:column: error: message`, the source line and a caret.
+    pub rendered: String,
+}
+
+/// Which slugs dialect a file is in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Dialect {
+    /// `.structuredslugs`: infix formulas, integer variables (compiled as slugs' compiler.py does).
+    Structured,
+    /// `.slugsin`: prefix formulas with memory buffers.
+    Slugsin,
+}
+
+/// Parses a slugs file into a game (`motion: None`, `InitRule::Slugs`).
+///
+/// # Errors
+/// The first problem found, located in the file.
+pub fn parse(source: &str, path: &Path, dialect: Dialect) -> Result<Game, SlugsError> {
+    let _ = (source, path, dialect);
+    todo!("slugs import: owned by the slugs work item")
+}
