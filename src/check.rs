@@ -1,6 +1,12 @@
 //! `specmend check`: decide realizability and vacuity of a spec file.
 
+use crate::compile::{self, Layout};
+use crate::game::{GameError, SymbolicGame};
+use crate::logic::Game;
+use crate::slugs;
+use crate::spec::{self, Task};
 use std::path::Path;
+use std::time::Instant;
 
 /// What `check` finds out about one file.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
@@ -24,14 +30,74 @@ pub struct CheckReport {
     pub time_ms: f64,
 }
 
-/// Checks the text of a spec file; the format is chosen by `path`'s extension
+/// Default node budget of one BDD (about 12 bytes a node: 20 M nodes is 240 MB per BDD).
+pub const DEFAULT_NODE_BUDGET: usize = 20_000_000;
+
+/// A spec file turned into a game, whatever its format.
+pub struct Loaded {
+    pub game: Game,
+    pub warnings: Vec<String>,
+    /// Present for TOML tasks.
+    pub task: Option<(Task, Layout)>,
+}
+
+/// Reads a spec file's text into a game; the format is chosen by `path`'s extension
 /// (`.toml` tasks, `.structuredslugs`, `.slugsin`, slugs' `.txt` examples).
+///
+/// # Errors
+/// A located parse error, or a task the engine cannot take yet.
+pub fn load(source: &str, path: &Path) -> Result<Loaded, crate::Error> {
+    if let Some(dialect) = slugs_dialect(path) {
+        let game = slugs::parse(source, path, dialect)?;
+        return Ok(Loaded { game, warnings: Vec::new(), task: None });
+    }
+    let (task, warnings) = spec::parse(source, path)?;
+    let (game, layout) = compile::compile(&task)
+        .map_err(|source| crate::Error::Compile { path: path.display().to_string(), source })?;
+    Ok(Loaded {
+        game,
+        warnings: warnings.into_iter().map(|w| w.message).collect(),
+        task: Some((task, layout)),
+    })
+}
+
+/// Decides realizability and vacuity of a loaded game.
+///
+/// # Errors
+/// The node budget.
+pub fn check_game(game: &Game, node_budget: usize) -> Result<CheckReport, GameError> {
+    let started = Instant::now();
+    let symbolic = SymbolicGame::new(game, node_budget)?;
+    let solution = symbolic.solve()?;
+    let verdict = symbolic.initial_verdict(&solution.win)?;
+    let vacuous = if verdict.realizable {
+        let force = symbolic.env_can_force()?;
+        symbolic.is_vacuous(&solution.win, &force)?
+    } else {
+        false
+    };
+    Ok(CheckReport {
+        realizable: verdict.realizable,
+        vacuous,
+        initial_positions: verdict.initial_positions,
+        winning_initial: verdict.winning_initial,
+        positions: symbolic.count_current(&symbolic.valid),
+        winning_region_nodes: solution.win.size(),
+        relation_nodes: symbolic.relation_nodes,
+        warnings: Vec::new(),
+        time_ms: started.elapsed().as_secs_f64() * 1000.0,
+    })
+}
+
+/// Checks the text of a spec file (see [`load`] for the formats).
 ///
 /// # Errors
 /// A located parse error, or a failure of the engine (node budget).
 pub fn check_source(source: &str, path: &Path) -> Result<CheckReport, crate::Error> {
-    let _ = (source, path);
-    todo!("engine")
+    let loaded = load(source, path)?;
+    let mut report = check_game(&loaded.game, DEFAULT_NODE_BUDGET)?;
+    report.warnings = loaded.warnings;
+    Ok(report)
 }
 
 /// Reads and checks a file.
@@ -39,9 +105,23 @@ pub fn check_source(source: &str, path: &Path) -> Result<CheckReport, crate::Err
 /// # Errors
 /// As [`check_source`], plus I/O errors.
 pub fn check_file(path: &Path) -> Result<CheckReport, crate::Error> {
-    let source = std::fs::read_to_string(path).map_err(|source| crate::Error::Io {
-        path: path.display().to_string(),
-        source,
-    })?;
-    check_source(&source, path)
+    check_source(&read(path)?, path)
+}
+
+/// Reads a file as text, naming it in the error.
+///
+/// # Errors
+/// I/O errors, and files that are not UTF-8.
+pub fn read(path: &Path) -> Result<String, crate::Error> {
+    std::fs::read_to_string(path)
+        .map_err(|source| crate::Error::Io { path: path.display().to_string(), source })
+}
+
+/// The slugs dialect of a file, by extension.
+fn slugs_dialect(path: &Path) -> Option<slugs::Dialect> {
+    match path.extension().and_then(|e| e.to_str()) {
+        Some("structuredslugs" | "structureslugs") => Some(slugs::Dialect::Structured),
+        Some("slugsin" | "txt") => Some(slugs::Dialect::Slugsin),
+        _ => None,
+    }
 }

@@ -1,6 +1,49 @@
-//! The command line: `specmend check FILE [--json]`.
+//! The command line: raw arguments (clap) → a subcommand of the library → an exit code.
+//! Exit codes: 0 realizable, 1 unrealizable, 2 error (message on stderr).
 
-/// Runs the CLI and returns the process exit code.
+mod check;
+
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+
+/// The embedded default task: the paper's Example 1.
+pub const DEFAULT_SPEC: &str = include_str!("../specs/paper_example1.toml");
+/// The name the embedded default is reported under.
+pub const DEFAULT_SPEC_NAME: &str = "specs/paper_example1.toml (embedded)";
+
+#[derive(Parser, Debug)]
+#[command(name = "specmend", version, about = "Why a robot task cannot be guaranteed, and how to fix it.")]
+struct Args {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Decide whether a task (or slugs file) is realizable, and whether vacuously.
+    Check(check::CheckArgs),
+}
+
+/// Runs the CLI on the process arguments and returns the exit code.
 pub fn run() -> i32 {
-    0
+    let args = match Args::try_parse() {
+        Ok(args) => args,
+        Err(e) => {
+            let code = if e.use_stderr() { 2 } else { 0 };
+            let _ = e.print();
+            return code;
+        }
+    };
+    match args.command {
+        Some(Command::Check(a)) => check::run(&a),
+        None => check::run_default(),
+    }
+}
+
+/// A file argument, or the embedded default when absent.
+pub(crate) fn source_of(file: Option<&PathBuf>) -> Result<(String, PathBuf, String), crate::Error> {
+    match file {
+        Some(path) => Ok((crate::check::read(path)?, path.clone(), path.display().to_string())),
+        None => Ok((DEFAULT_SPEC.to_string(), PathBuf::from("paper_example1.toml"), DEFAULT_SPEC_NAME.to_string())),
+    }
 }

@@ -11,3 +11,13 @@ pub enum GameError {
     #[error("the game has {0} BDD variables; at most 65535 are supported")]
     TooManyVariables(usize),
 }
+
+mod cpre;
+pub mod encoding;
+pub mod formula;
+pub mod ops;
+pub mod solve;
+pub mod symbolic;
+
+pub use solve::{InitialVerdict, Solution};
+pub use symbolic::SymbolicGame;

@@ -4,6 +4,7 @@
 //! Data flows one way: spec file ([`spec`]) → [`logic::Game`] ([`compile`], [`slugs`]) →
 //! BDD game ([`game`]) → verdict ([`check`]).
 
+pub mod abstraction;
 pub mod check;
 pub mod cli;
 pub mod compile;
@@ -11,6 +12,7 @@ pub mod game;
 pub mod logic;
 pub mod slugs;
 pub mod spec;
+pub mod strategy;
 
 /// Everything that can go wrong in the library, for the CLI to print.
 #[derive(Debug, thiserror::Error)]
@@ -23,4 +25,6 @@ pub enum Error {
     Io { path: String, source: std::io::Error },
     #[error(transparent)]
     Game(#[from] game::GameError),
+    #[error("{path}: {source}")]
+    Compile { path: String, source: compile::CompileError },
 }

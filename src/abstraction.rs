@@ -1,0 +1,3 @@
+//! Discrete abstractions of the robot: the move table `δa` and where each cell lies.
+
+pub mod grid;

@@ -1,0 +1,65 @@
+//! The grid abstraction (SPEC_FORMAT.md `model = "grid"`): commands move one cell, `slip`
+//! lets a move overshoot, `[robot.moves]` restricts commands per cell, and a command is
+//! available only if every successor is a free cell inside the map.
+
+use crate::logic::MoveTable;
+use crate::spec::{Command, GridRobot, Workspace};
+
+/// The successors of `command` from `cell`, or `None` when the command is not available there
+/// (some successor leaves the map or hits an obstacle, or the cell does not allow it).
+pub fn successors(ws: &Workspace, robot: &GridRobot, cell: u32, command: Command) -> Option<Vec<u32>> {
+    if !robot.commands.contains(&command) {
+        return None;
+    }
+    if let Some(allowed) = robot.moves.get(&cell) {
+        if !allowed.contains(&command) {
+            return None;
+        }
+    }
+    let cols = ws.cols as i64;
+    let rows = ws.rows as i64;
+    let (row, col) = (i64::from(cell) / cols, i64::from(cell) % cols);
+    let (dr, dc) = command.delta();
+    let steps = if command == Command::Stay { 1 } else { 1 + i64::from(robot.slip) };
+    let mut out = Vec::with_capacity(steps as usize);
+    for step in 1..=steps {
+        let (r, c) = if command == Command::Stay { (row, col) } else { (row + dr * step, col + dc * step) };
+        if r < 0 || c < 0 || r >= rows || c >= cols {
+            return None;
+        }
+        let index = u32::try_from(r * cols + c).ok()?;
+        if ws.obstacles.binary_search(&index).is_ok() {
+            return None;
+        }
+        out.push(index);
+    }
+    out.sort_unstable();
+    out.dedup();
+    Some(out)
+}
+
+/// Free cells, sorted.
+pub fn free_cells(ws: &Workspace) -> Vec<u32> {
+    let n = u32::try_from(ws.rows * ws.cols).unwrap_or(u32::MAX);
+    (0..n).filter(|c| ws.obstacles.binary_search(c).is_err()).collect()
+}
+
+/// The whole move table; commands are numbered by their position in `robot.commands`.
+pub fn move_table(ws: &Workspace, robot: &GridRobot) -> MoveTable {
+    let mut entries = Vec::new();
+    for cell in free_cells(ws) {
+        for (index, &command) in robot.commands.iter().enumerate() {
+            if let Some(succ) = successors(ws, robot, cell, command) {
+                entries.push((cell, u32::try_from(index).unwrap_or(u32::MAX), succ));
+            }
+        }
+    }
+    MoveTable { entries }
+}
+
+/// Centre of a cell in metres, `(x, y)` with `x` to the east and `y` to the south.
+pub fn cell_centre(ws: &Workspace, cell: u32) -> (f64, f64) {
+    let cols = ws.cols as u32;
+    let (row, col) = (cell / cols, cell % cols);
+    ((f64::from(col) + 0.5) * ws.cell_size, (f64::from(row) + 0.5) * ws.cell_size)
+}

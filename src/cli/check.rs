@@ -1,0 +1,76 @@
+//! `specmend check FILE [--json]`.
+
+use crate::check::{self, CheckReport, DEFAULT_NODE_BUDGET};
+use std::path::PathBuf;
+
+#[derive(clap::Args, Debug)]
+pub struct CheckArgs {
+    /// A task (`.toml`) or a slugs file (`.structuredslugs`, `.slugsin`); the embedded paper
+    /// example when omitted.
+    pub file: Option<PathBuf>,
+    /// Print the report as JSON on stdout.
+    #[arg(long)]
+    pub json: bool,
+    /// Largest BDD (in nodes) any step may build before giving up with an error.
+    #[arg(long, default_value_t = DEFAULT_NODE_BUDGET)]
+    pub node_budget: usize,
+}
+
+/// `specmend` with no arguments: check the embedded paper example.
+pub fn run_default() -> i32 {
+    run(&CheckArgs { file: None, json: false, node_budget: DEFAULT_NODE_BUDGET })
+}
+
+pub fn run(args: &CheckArgs) -> i32 {
+    match report(args) {
+        Ok((name, report)) => {
+            for w in &report.warnings {
+                eprintln!("{w}");
+            }
+            if args.json {
+                let mut value = serde_json::to_value(&report).unwrap_or_default();
+                if let Some(map) = value.as_object_mut() {
+                    map.insert("file".into(), name.into());
+                }
+                println!("{}", serde_json::to_string_pretty(&value).unwrap_or_default());
+            } else {
+                print!("{}", render(&name, &report));
+            }
+            i32::from(!report.realizable)
+        }
+        Err(e) => {
+            eprintln!("{e}");
+            2
+        }
+    }
+}
+
+fn report(args: &CheckArgs) -> Result<(String, CheckReport), crate::Error> {
+    let (source, path, name) = super::source_of(args.file.as_ref())?;
+    let loaded = check::load(&source, &path)?;
+    let mut report = check::check_game(&loaded.game, args.node_budget)?;
+    report.warnings = loaded.warnings;
+    Ok((name, report))
+}
+
+/// The human-readable report.
+pub fn render(name: &str, r: &CheckReport) -> String {
+    let verdict = match (r.realizable, r.vacuous) {
+        (true, false) => "realizable",
+        (true, true) => "realizable, but VACUOUSLY: the robot can make the environment break its assumptions",
+        (false, _) => "unrealizable",
+    };
+    format!(
+        "{name}: {verdict}\n  initial positions: {} ({} winning)\n  positions: {}\n  BDD nodes: winning region {}, largest relation {}\n  time: {:.1} ms\n",
+        count(r.initial_positions),
+        count(r.winning_initial),
+        count(r.positions),
+        r.winning_region_nodes,
+        r.relation_nodes,
+        r.time_ms
+    )
+}
+
+fn count(x: f64) -> String {
+    if x < 1e15 { format!("{x:.0}") } else { format!("{x:.3e}") }
+}

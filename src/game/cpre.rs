@@ -1,0 +1,48 @@
+//! The two one-step predecessors of the three-move game (SEMANTICS.md "One step").
+
+use crate::game::GameError;
+use crate::game::symbolic::SymbolicGame;
+use biodivine_lib_bdd::Bdd;
+
+impl SymbolicGame {
+    /// The system's controllable predecessor (the paper's `Pre`, eq. (3), with availability):
+    ///
+    /// `CPre(T) = ∀x'. ρe → ∃u'. avail(y,u') ∧ ∀y' ∈ δa(y,u'). ρs ∧ T`
+    ///
+    /// With the constant factor `avail ∧ ∀y'. δa → ρs` precomputed, this is three fused
+    /// relational products: `∀y'` (abstraction), `∃u'` (system), `∀x'` (environment).
+    /// Without an abstraction (slugs files) it is slugs' `cox`: `∀x'. ρe → ∃u'. ρs ∧ T`.
+    ///
+    /// # Errors
+    /// The node budget.
+    pub fn cpre(&self, target: &Bdd) -> Result<Bdd, GameError> {
+        let ops = &self.ops;
+        let system = match &self.motion {
+            Some(m) => {
+                let abstraction = ops.imp_for_all(&m.delta, target, &self.y_next)?;
+                ops.and_exists(&m.avail_safe, &abstraction, &self.u_next)?
+            }
+            None => ops.and_exists(&self.rho_s, target, &self.u_next)?,
+        };
+        ops.imp_for_all(&self.rho_e, &system, &self.x_next)
+    }
+
+    /// The environment's predecessor (SEMANTICS.md "The environment's side"):
+    ///
+    /// `Pre^c(T) = ∃x'. ρe ∧ ∀u'. avail(y,u') → ∃y' ∈ δa(y,u'). ¬ρs ∨ T`
+    ///
+    /// # Errors
+    /// The node budget.
+    pub fn pre_env(&self, target: &Bdd) -> Result<Bdd, GameError> {
+        let ops = &self.ops;
+        let system = match &self.motion {
+            Some(m) => {
+                let reach = ops.and_exists(&m.delta, target, &self.y_next)?;
+                let bad = ops.or(&m.can_break, &reach)?;
+                ops.imp_for_all(&m.avail, &bad, &self.u_next)?
+            }
+            None => ops.imp_for_all(&self.rho_s, target, &self.u_next)?,
+        };
+        ops.and_exists(&self.rho_e, &system, &self.x_next)
+    }
+}

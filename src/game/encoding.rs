@@ -1,0 +1,238 @@
+//! The BDD variable order and the binary encoding of every game variable.
+//!
+//! Order (deliberate, see README "Variable order"): the game's variables in the order the front
+//! end lists them (TOML tasks: inputs, then the command `u`, then the cell `y`; slugs files:
+//! declaration order, as slugs), each variable's bits least significant first, and every bit's
+//! current copy immediately followed by its next copy. Interleaving keeps `v ↔ v'` relations
+//! (frame conditions, `y' = y + 1` moves) linear in size, and makes renaming a current-state
+//! BDD to the next state an order-preserving relabelling ([`Encoding::prime`]).
+
+use crate::game::GameError;
+use crate::logic::{Owner, Variable};
+use biodivine_lib_bdd::{Bdd, BddNode, BddPointer, BddVariable, BddVariableSet, BddVariableSetBuilder};
+use std::collections::HashMap;
+
+/// The bits of one game variable.
+#[derive(Clone, Debug)]
+pub struct VarBits {
+    pub owner: Owner,
+    pub domain: u32,
+    /// Current-state bits, least significant first.
+    pub current: Vec<BddVariable>,
+    /// Next-state bits, least significant first.
+    pub next: Vec<BddVariable>,
+}
+
+/// The BDD variable set of a game and the bits of each of its variables.
+pub struct Encoding {
+    pub set: BddVariableSet,
+    pub vars: Vec<VarBits>,
+    /// `prime_map[i]` is the next copy of BDD variable `i` when `i` is a current bit.
+    next_of: Vec<Option<BddVariable>>,
+    current_bits: Vec<BddVariable>,
+}
+
+/// Number of bits needed for values `0..domain`.
+pub fn bits_for(domain: u32) -> usize {
+    if domain <= 1 { 0 } else { (32 - (domain - 1).leading_zeros()) as usize }
+}
+
+impl Encoding {
+    /// Allocates the bits of `variables` in the documented order.
+    ///
+    /// # Errors
+    /// More than 65535 BDD variables.
+    pub fn new(variables: &[Variable]) -> Result<Self, GameError> {
+        let total: usize = variables.iter().map(|v| 2 * bits_for(v.domain)).sum();
+        if total > usize::from(u16::MAX) {
+            return Err(GameError::TooManyVariables(total));
+        }
+        let mut builder = BddVariableSetBuilder::new();
+        let mut vars = Vec::with_capacity(variables.len());
+        let mut taken = std::collections::HashSet::new();
+        for (index, v) in variables.iter().enumerate() {
+            let n = bits_for(v.domain);
+            let mut current = Vec::with_capacity(n);
+            let mut next = Vec::with_capacity(n);
+            for bit in 0..n {
+                // Names only need to be unique; slugs bit names may contain anything.
+                let mut base = if n == 1 && v.domain == 2 {
+                    v.name.clone()
+                } else {
+                    format!("{}#{bit}", v.name)
+                };
+                if !taken.insert(base.clone()) {
+                    base = format!("{base}~{index}");
+                    taken.insert(base.clone());
+                }
+                current.push(builder.make_variable(&base));
+                next.push(builder.make_variable(&format!("{base}'")));
+            }
+            vars.push(VarBits { owner: v.owner, domain: v.domain, current, next });
+        }
+        let set = builder.build();
+        let mut next_of = vec![None; usize::from(set.num_vars())];
+        let mut current_bits = Vec::new();
+        for v in &vars {
+            for (c, n) in v.current.iter().zip(&v.next) {
+                next_of[c.to_index()] = Some(*n);
+                current_bits.push(*c);
+            }
+        }
+        Ok(Self { set, vars, next_of, current_bits })
+    }
+
+    pub fn num_vars(&self) -> u16 {
+        self.set.num_vars()
+    }
+
+    /// All current-state bits.
+    pub fn current_bits(&self) -> &[BddVariable] {
+        &self.current_bits
+    }
+
+    /// Next-state bits of the variables owned by `owner`.
+    pub fn next_bits_of(&self, owner: Owner) -> Vec<BddVariable> {
+        self.vars.iter().filter(|v| v.owner == owner).flat_map(|v| v.next.iter().copied()).collect()
+    }
+
+    /// Current-state bits of the variables owned by `owner`.
+    pub fn current_bits_of(&self, owner: Owner) -> Vec<BddVariable> {
+        self.vars
+            .iter()
+            .filter(|v| v.owner == owner)
+            .flat_map(|v| v.current.iter().copied())
+            .collect()
+    }
+
+    /// Renames a BDD over current-state bits only to the same function of the next-state bits.
+    /// The renaming is order-preserving (each next bit sits right after its current bit), so it
+    /// relabels nodes in place in `O(size)`.
+    ///
+    /// # Panics
+    /// If `bdd` mentions a next-state bit (an engine bug, never user input).
+    pub fn prime(&self, bdd: &Bdd) -> Bdd {
+        let mut nodes = bdd.clone().to_nodes();
+        for node in nodes.iter_mut().skip(2) {
+            node.var = self.next_of[node.var.to_index()]
+                .expect("prime() is only applied to current-state sets (engine invariant)");
+        }
+        Bdd::from_nodes(&nodes).expect("an order-preserving relabelling keeps a valid BDD")
+    }
+
+    /// The set `{ value ∈ values }` of one variable's bits (`bits`, least significant first),
+    /// built directly as nodes in `O(|values| · |bits|)`, with no BDD operations.
+    pub fn value_set(&self, bits: &[BddVariable], values: &[u32]) -> Bdd {
+        let rows: Vec<Vec<bool>> = values
+            .iter()
+            .map(|&value| (0..bits.len()).map(|b| (value >> b) & 1 == 1).collect())
+            .collect();
+        self.rows_to_bdd(bits, rows)
+    }
+
+    /// The set of full assignments `rows` to `vars` (any order of `vars`; each row gives the
+    /// values in the order of `vars`), built directly as reduced nodes; variables not in `vars`
+    /// are unconstrained. Cost `O(|rows| · |vars|)` plus sorting.
+    pub fn rows_to_bdd(&self, vars: &[BddVariable], rows: Vec<Vec<bool>>) -> Bdd {
+        let num_vars = self.num_vars();
+        if rows.is_empty() {
+            return self.set.mk_false();
+        }
+        // Permute columns into BDD order.
+        let mut order: Vec<usize> = (0..vars.len()).collect();
+        order.sort_by_key(|&i| vars[i]);
+        let sorted_vars: Vec<BddVariable> = order.iter().map(|&i| vars[i]).collect();
+        let mut rows: Vec<Vec<bool>> =
+            rows.into_iter().map(|r| order.iter().map(|&i| r[i]).collect()).collect();
+        rows.sort_unstable();
+        rows.dedup();
+        let mut builder = NodeBuilder::new(num_vars);
+        let root = builder.build(&sorted_vars, &rows, 0);
+        builder.finish(root)
+    }
+}
+
+/// Builds a reduced BDD bottom-up from sorted rows, with a unique table.
+struct NodeBuilder {
+    nodes: Vec<BddNode>,
+    unique: HashMap<(u16, u32, u32), u32>,
+}
+
+impl NodeBuilder {
+    fn new(num_vars: u16) -> Self {
+        Self {
+            nodes: vec![BddNode::mk_zero(num_vars), BddNode::mk_one(num_vars)],
+            unique: HashMap::new(),
+        }
+    }
+
+    /// Node for the rows (all of which agree on columns before `depth`), over columns `depth..`.
+    /// Recursion depth is the number of columns (at most a few dozen bits).
+    fn build(&mut self, vars: &[BddVariable], rows: &[Vec<bool>], depth: usize) -> u32 {
+        if rows.is_empty() {
+            return 0;
+        }
+        if depth == vars.len() {
+            return 1;
+        }
+        let split = rows.partition_point(|r| !r[depth]);
+        let low = self.build(vars, &rows[..split], depth + 1);
+        let high = self.build(vars, &rows[split..], depth + 1);
+        if low == high {
+            return low;
+        }
+        let var = vars[depth];
+        let key = (u16::try_from(var.to_index()).unwrap_or(u16::MAX), low, high);
+        if let Some(&p) = self.unique.get(&key) {
+            return p;
+        }
+        let index = u32::try_from(self.nodes.len()).unwrap_or(u32::MAX);
+        self.nodes.push(BddNode::mk_node(
+            var,
+            BddPointer::from_index(low as usize),
+            BddPointer::from_index(high as usize),
+        ));
+        self.unique.insert(key, index);
+        index
+    }
+
+    /// The reachable nodes of `root`, re-emitted in post-order so the root comes last, as
+    /// biodivine-lib-bdd requires.
+    fn finish(self, root: u32) -> Bdd {
+        let zero = self.nodes[0];
+        if root == 0 {
+            return Bdd::from_nodes(&[zero]).expect("a lone zero terminal is a valid BDD");
+        }
+        let mut out = vec![zero, self.nodes[1]];
+        let mut new_index: HashMap<u32, u32> = HashMap::from([(0, 0), (1, 1)]);
+        let mut stack = vec![root];
+        while let Some(&top) = stack.last() {
+            if new_index.contains_key(&top) {
+                stack.pop();
+                continue;
+            }
+            let node = self.nodes[top as usize];
+            let (low, high) = (node.low_link.to_index() as u32, node.high_link.to_index() as u32);
+            match (new_index.get(&low), new_index.get(&high)) {
+                (Some(&l), Some(&h)) => {
+                    stack.pop();
+                    new_index.insert(top, out.len() as u32);
+                    out.push(BddNode::mk_node(
+                        node.var,
+                        BddPointer::from_index(l as usize),
+                        BddPointer::from_index(h as usize),
+                    ));
+                }
+                (l, h) => {
+                    if h.is_none() {
+                        stack.push(high);
+                    }
+                    if l.is_none() {
+                        stack.push(low);
+                    }
+                }
+            }
+        }
+        Bdd::from_nodes(&out).expect("nodes re-emitted in post-order form a valid BDD")
+    }
+}

@@ -1,0 +1,116 @@
+//! BDD operations under a node budget: every result larger than the budget becomes
+//! [`GameError::NodeBudget`] instead of a process that eats all memory.
+
+use crate::game::GameError;
+use biodivine_lib_bdd::{Bdd, BddVariable, op_function};
+
+/// The node budget and the label of the computation it guards (for the error message).
+#[derive(Clone, Debug)]
+pub struct Ops {
+    pub budget: usize,
+    pub what: &'static str,
+}
+
+type OpFn = fn(Option<bool>, Option<bool>) -> Option<bool>;
+
+fn imp(l: Option<bool>, r: Option<bool>) -> Option<bool> {
+    op_function::imp(l, r)
+}
+
+impl Ops {
+    pub fn new(budget: usize) -> Self {
+        Self { budget, what: "the game" }
+    }
+
+    fn over(&self) -> GameError {
+        GameError::NodeBudget { what: self.what.to_string(), budget: self.budget }
+    }
+
+    fn check(&self, bdd: Bdd) -> Result<Bdd, GameError> {
+        if bdd.size() > self.budget { Err(self.over()) } else { Ok(bdd) }
+    }
+
+    fn apply(&self, a: &Bdd, b: &Bdd, op: OpFn) -> Result<Bdd, GameError> {
+        Bdd::binary_op_with_limit(self.budget, a, b, op).ok_or_else(|| self.over())
+    }
+
+    pub fn and(&self, a: &Bdd, b: &Bdd) -> Result<Bdd, GameError> {
+        self.apply(a, b, op_function::and)
+    }
+    pub fn or(&self, a: &Bdd, b: &Bdd) -> Result<Bdd, GameError> {
+        self.apply(a, b, op_function::or)
+    }
+    pub fn and_not(&self, a: &Bdd, b: &Bdd) -> Result<Bdd, GameError> {
+        self.apply(a, b, op_function::and_not)
+    }
+    pub fn xor(&self, a: &Bdd, b: &Bdd) -> Result<Bdd, GameError> {
+        self.apply(a, b, op_function::xor)
+    }
+    pub fn iff(&self, a: &Bdd, b: &Bdd) -> Result<Bdd, GameError> {
+        self.apply(a, b, op_function::iff)
+    }
+    pub fn imp(&self, a: &Bdd, b: &Bdd) -> Result<Bdd, GameError> {
+        self.apply(a, b, imp)
+    }
+
+    /// `∃ vars. a ∧ b` in one pass (relational product).
+    pub fn and_exists(&self, a: &Bdd, b: &Bdd, vars: &[BddVariable]) -> Result<Bdd, GameError> {
+        if vars.is_empty() {
+            return self.and(a, b);
+        }
+        self.check(Bdd::binary_op_with_exists(a, b, op_function::and, vars))
+    }
+
+    /// `∀ vars. a → b` in one pass.
+    pub fn imp_for_all(&self, a: &Bdd, b: &Bdd, vars: &[BddVariable]) -> Result<Bdd, GameError> {
+        if vars.is_empty() {
+            return self.imp(a, b);
+        }
+        self.check(Bdd::binary_op_with_for_all(a, b, imp, vars))
+    }
+
+    /// `∃ vars. a`.
+    pub fn exists(&self, a: &Bdd, vars: &[BddVariable]) -> Result<Bdd, GameError> {
+        self.check(a.exists(vars))
+    }
+
+    /// `∀ vars. a`.
+    pub fn for_all(&self, a: &Bdd, vars: &[BddVariable]) -> Result<Bdd, GameError> {
+        self.check(a.for_all(vars))
+    }
+
+    /// Conjunction of many BDDs as a balanced tree (operand sizes stay small for longer than
+    /// a left fold).
+    pub fn and_all(&self, mut items: Vec<Bdd>, one: Bdd) -> Result<Bdd, GameError> {
+        self.balanced(&mut items, one, Self::and)
+    }
+
+    /// Disjunction of many BDDs as a balanced tree.
+    pub fn or_all(&self, mut items: Vec<Bdd>, zero: Bdd) -> Result<Bdd, GameError> {
+        self.balanced(&mut items, zero, Self::or)
+    }
+
+    fn balanced(
+        &self,
+        items: &mut Vec<Bdd>,
+        unit: Bdd,
+        op: fn(&Self, &Bdd, &Bdd) -> Result<Bdd, GameError>,
+    ) -> Result<Bdd, GameError> {
+        if items.is_empty() {
+            return Ok(unit);
+        }
+        while items.len() > 1 {
+            let mut next = Vec::with_capacity(items.len().div_ceil(2));
+            let mut iter = items.drain(..);
+            while let Some(a) = iter.next() {
+                match iter.next() {
+                    Some(b) => next.push(op(self, &a, &b)?),
+                    None => next.push(a),
+                }
+            }
+            drop(iter);
+            *items = next;
+        }
+        Ok(items.pop().unwrap_or(unit))
+    }
+}

@@ -1,0 +1,171 @@
+//! The GR(1) fixpoint, the environment's forcing fixpoint (vacuity) and the initial-position
+//! rules (SEMANTICS.md "Winning", "Vacuity", "Initial positions").
+
+use crate::game::GameError;
+use crate::game::symbolic::SymbolicGame;
+use crate::logic::InitRule;
+use biodivine_lib_bdd::Bdd;
+
+/// The winning region and what the strategy extraction needs from the last pass.
+pub struct Solution {
+    /// `Win`, over current-state bits.
+    pub win: Bdd,
+    /// For each system goal `i`: the increasing `Y` iterates of the last `Z` pass
+    /// (`rings[i][r]`), and for each ring the `X` sets per environment goal `j`
+    /// (`xs[i][r][j]`). Ring 0 is the first non-empty iterate.
+    pub rings: Vec<Vec<Bdd>>,
+    pub xs: Vec<Vec<Vec<Bdd>>>,
+    /// Number of `CPre` applications.
+    pub cpre_calls: usize,
+}
+
+impl SymbolicGame {
+    /// `Win = νZ. ∧i μY. ∨j νX. CPre((Js_i ∧ Z') ∨ Y' ∨ (¬Je_j ∧ X'))`, the paper's eq. (5)
+    /// with transition-based goals inside one `CPre` as slugs does.
+    ///
+    /// # Errors
+    /// The node budget.
+    pub fn solve(&self) -> Result<Solution, GameError> {
+        let ops = &self.ops;
+        let not_je: Vec<Bdd> = self.env_live.iter().map(Bdd::not).collect();
+        let mut cpre_calls = 0;
+        let mut z = self.enc.set.mk_true();
+        loop {
+            let z_next = self.enc.prime(&z);
+            let mut new_z = self.valid.clone();
+            let mut all_rings = Vec::with_capacity(self.sys_live.len());
+            let mut all_xs = Vec::with_capacity(self.sys_live.len());
+            for js in &self.sys_live {
+                let goal = ops.and(js, &z_next)?;
+                let mut y = self.enc.set.mk_false();
+                let mut rings = Vec::new();
+                let mut xs_of_rings = Vec::new();
+                loop {
+                    let base = ops.or(&goal, &self.enc.prime(&y))?;
+                    let mut union = self.enc.set.mk_false();
+                    let mut xs = Vec::with_capacity(not_je.len());
+                    for nje in &not_je {
+                        let mut x = z.clone();
+                        loop {
+                            let stay = ops.and(nje, &self.enc.prime(&x))?;
+                            let target = ops.or(&base, &stay)?;
+                            let new_x = ops.and(&self.cpre(&target)?, &z)?;
+                            cpre_calls += 1;
+                            if new_x == x {
+                                break;
+                            }
+                            x = new_x;
+                        }
+                        union = ops.or(&union, &x)?;
+                        xs.push(x);
+                    }
+                    let new_y = ops.or(&y, &union)?;
+                    if new_y == y {
+                        break;
+                    }
+                    y = new_y;
+                    rings.push(y.clone());
+                    xs_of_rings.push(xs);
+                }
+                new_z = ops.and(&new_z, &y)?;
+                all_rings.push(rings);
+                all_xs.push(xs_of_rings);
+            }
+            if new_z == z {
+                return Ok(Solution { win: z, rings: all_rings, xs: all_xs, cpre_calls });
+            }
+            z = new_z;
+        }
+    }
+
+    /// Where the environment can force all its liveness assumptions while keeping its safety:
+    /// `νZ. ∧j μY. Pre^c((Je_j ∧ Z') ∨ Y')` (SEMANTICS.md "Vacuity").
+    ///
+    /// # Errors
+    /// The node budget.
+    pub fn env_can_force(&self) -> Result<Bdd, GameError> {
+        let ops = &self.ops;
+        let mut z = self.enc.set.mk_true();
+        loop {
+            let z_next = self.enc.prime(&z);
+            let mut new_z = self.valid.clone();
+            for je in &self.env_live {
+                let goal = ops.and(je, &z_next)?;
+                let mut y = self.enc.set.mk_false();
+                loop {
+                    let target = ops.or(&goal, &self.enc.prime(&y))?;
+                    let new_y = ops.and(&ops.or(&y, &self.pre_env(&target)?)?, &z)?;
+                    if new_y == y {
+                        break;
+                    }
+                    y = new_y;
+                }
+                new_z = ops.and(&new_z, &y)?;
+            }
+            if new_z == z {
+                return Ok(z);
+            }
+            z = new_z;
+        }
+    }
+
+    /// The initial positions that decide realizability, and how many of them win.
+    ///
+    /// Robotics rule: every position in `init` must win, and there must be one.
+    /// slugs' rule: every input valuation allowed by env init has a winning output valuation
+    /// allowed by sys init.
+    ///
+    /// # Errors
+    /// The node budget.
+    pub fn initial_verdict(&self, win: &Bdd) -> Result<InitialVerdict, GameError> {
+        let ops = &self.ops;
+        match self.init_rule {
+            InitRule::Robotics => {
+                let winning = ops.and(&self.init, win)?;
+                let total = self.count_current(&self.init);
+                let won = self.count_current(&winning);
+                let realizable = !self.init.is_false() && ops.and_not(&self.init, win)?.is_false();
+                Ok(InitialVerdict { realizable, initial_positions: total, winning_initial: won })
+            }
+            InitRule::Slugs => {
+                let non_inputs: Vec<_> = self
+                    .enc
+                    .current_bits()
+                    .iter()
+                    .copied()
+                    .filter(|b| !self.x_current.contains(b))
+                    .collect();
+                let inputs_ok = ops.exists(&ops.and(&self.env_init, &self.valid)?, &non_inputs)?;
+                let good = ops.and_exists(&self.init, win, &non_inputs)?;
+                let n = self.x_current.len();
+                let total = self.count_over(&inputs_ok, n);
+                let won = self.count_over(&ops.and(&inputs_ok, &good)?, n);
+                let realizable = ops.and_not(&inputs_ok, &good)?.is_false();
+                Ok(InitialVerdict { realizable, initial_positions: total, winning_initial: won })
+            }
+        }
+    }
+
+    /// Whether a realizable game is vacuous: from some initial position the controller may
+    /// start in (every initial position for the robotics rule; for slugs' rule, any winning
+    /// output choice), the environment cannot force its assumptions.
+    ///
+    /// # Errors
+    /// The node budget.
+    pub fn is_vacuous(&self, win: &Bdd, force: &Bdd) -> Result<bool, GameError> {
+        let ops = &self.ops;
+        let starts = match self.init_rule {
+            InitRule::Robotics => self.init.clone(),
+            InitRule::Slugs => ops.and(&self.init, win)?,
+        };
+        Ok(!ops.and_not(&starts, force)?.is_false())
+    }
+}
+
+/// Outcome of the initial-position rule.
+#[derive(Clone, Copy, Debug)]
+pub struct InitialVerdict {
+    pub realizable: bool,
+    pub initial_positions: f64,
+    pub winning_initial: f64,
+}

@@ -1,0 +1,171 @@
+//! A [`Game`] as BDDs: the safety relations, liveness goals, initial positions and the
+//! abstraction `δa`, with the parts of the predecessors that never change precomputed.
+
+use crate::game::GameError;
+use crate::game::encoding::Encoding;
+use crate::game::formula::FormulaCompiler;
+use crate::game::ops::Ops;
+use crate::logic::{Game, InitRule, Owner};
+use biodivine_lib_bdd::{Bdd, BddVariable};
+
+/// The abstraction's part of the game, for tasks with a robot.
+pub struct MotionBdds {
+    /// `δa(y, u', y')`.
+    pub delta: Bdd,
+    /// `avail(y, u')`: the command has at least one successor.
+    pub avail: Bdd,
+    /// `avail(y,u') ∧ ∀y'. δa → ρs`: commands that are safe whatever the abstraction does
+    /// (the constant factor of `CPre`).
+    pub avail_safe: Bdd,
+    /// `∃y'. δa ∧ ¬ρs`: the abstraction can break system safety (the constant factor of
+    /// `Pre^c`).
+    pub can_break: Bdd,
+}
+
+/// The whole game in BDDs.
+pub struct SymbolicGame {
+    pub enc: Encoding,
+    pub ops: Ops,
+    pub rho_e: Bdd,
+    pub rho_s: Bdd,
+    pub env_live: Vec<Bdd>,
+    pub sys_live: Vec<Bdd>,
+    pub env_init: Bdd,
+    pub sys_init: Bdd,
+    /// Current-state valuations that are positions (values inside their domains, robot in a
+    /// free cell).
+    pub valid: Bdd,
+    /// The initial positions before the rule is applied: `θe ∧ θs ∧ valid` (and no command
+    /// active, for robot tasks).
+    pub init: Bdd,
+    pub init_rule: InitRule,
+    pub motion: Option<MotionBdds>,
+    pub x_next: Vec<BddVariable>,
+    pub u_next: Vec<BddVariable>,
+    pub y_next: Vec<BddVariable>,
+    /// Current-state bits of the environment inputs (slugs' initial rule quantifies them).
+    pub x_current: Vec<BddVariable>,
+    /// Largest BDD among the relations (for reports).
+    pub relation_nodes: usize,
+}
+
+impl SymbolicGame {
+    /// Encodes `game` under a node budget.
+    ///
+    /// # Errors
+    /// The node budget, or too many variables.
+    pub fn new(game: &Game, budget: usize) -> Result<Self, GameError> {
+        let enc = Encoding::new(&game.variables)?;
+        let ops = Ops::new(budget);
+        let mut fc = FormulaCompiler::new(&enc, Ops { what: "the safety formulas", ..ops.clone() });
+        let rho_e = fc.conjunction(&game.env_safety)?;
+        let rho_s = fc.conjunction(&game.sys_safety)?;
+        let env_init = fc.conjunction(&game.env_init)?;
+        let sys_init = fc.conjunction(&game.sys_init)?;
+        let mut env_live = Vec::new();
+        for f in &game.env_liveness {
+            env_live.push(fc.compile(f)?);
+        }
+        let mut sys_live = Vec::new();
+        for f in &game.sys_liveness {
+            sys_live.push(fc.compile(f)?);
+        }
+        drop(fc);
+        let one = enc.set.mk_true();
+        if env_live.is_empty() {
+            env_live.push(one.clone());
+        }
+        if sys_live.is_empty() {
+            sys_live.push(one.clone());
+        }
+
+        let mut valid_parts = Vec::new();
+        for (index, v) in enc.vars.iter().enumerate() {
+            let is_cell = game.motion.as_ref().is_some_and(|m| m.cell == index);
+            if is_cell {
+                let free = &game.motion.as_ref().map(|m| m.free_cells.clone()).unwrap_or_default();
+                valid_parts.push(enc.value_set(&v.current, free));
+            } else if v.domain != 1u32 << v.current.len() {
+                let values: Vec<u32> = (0..v.domain).collect();
+                valid_parts.push(enc.value_set(&v.current, &values));
+            }
+        }
+        let valid = ops.and_all(valid_parts, one.clone())?;
+
+        let x_next = enc.next_bits_of(Owner::Env);
+        let u_next = enc.next_bits_of(Owner::Sys);
+        let y_next = enc.next_bits_of(Owner::Abstraction);
+        let x_current = enc.current_bits_of(Owner::Env);
+
+        let mut init = ops.and(&ops.and(&env_init, &sys_init)?, &valid)?;
+        let mut relation_nodes = rho_e.size().max(rho_s.size());
+        let motion = match &game.motion {
+            None => None,
+            Some(m) => {
+                let u = &enc.vars[m.command];
+                let y = &enc.vars[m.cell];
+                init = ops.and(&init, &enc.value_set(&u.current, &[m.no_command]))?;
+                let mut delta_vars: Vec<BddVariable> = y.current.clone();
+                delta_vars.extend(&u.next);
+                delta_vars.extend(&y.next);
+                let mut delta_rows = Vec::new();
+                let mut avail_rows = Vec::new();
+                for (cell, command, successors) in &m.moves.entries {
+                    let mut prefix: Vec<bool> = bits(*cell, y.current.len());
+                    prefix.extend(bits(*command, u.next.len()));
+                    avail_rows.push(prefix.clone());
+                    for s in successors {
+                        let mut row = prefix.clone();
+                        row.extend(bits(*s, y.next.len()));
+                        delta_rows.push(row);
+                    }
+                }
+                let avail_vars: Vec<BddVariable> = delta_vars[..y.current.len() + u.next.len()].to_vec();
+                let delta = enc.rows_to_bdd(&delta_vars, delta_rows);
+                let avail = enc.rows_to_bdd(&avail_vars, avail_rows);
+                let ops_m = Ops { what: "the abstraction", ..ops.clone() };
+                let safe_all = ops_m.imp_for_all(&delta, &rho_s, &y_next)?;
+                let avail_safe = ops_m.and(&avail, &safe_all)?;
+                let can_break = ops_m.and_exists(&delta, &rho_s.not(), &y_next)?;
+                relation_nodes = relation_nodes.max(delta.size()).max(avail_safe.size());
+                Some(MotionBdds { delta, avail, avail_safe, can_break })
+            }
+        };
+        Ok(Self {
+            enc,
+            ops,
+            rho_e,
+            rho_s,
+            env_live,
+            sys_live,
+            env_init,
+            sys_init,
+            valid,
+            init,
+            init_rule: game.init_rule,
+            motion,
+            x_next,
+            u_next,
+            y_next,
+            x_current,
+            relation_nodes,
+        })
+    }
+
+    /// Number of current-state valuations in `set` (next-state bits ignored).
+    pub fn count_current(&self, set: &Bdd) -> f64 {
+        let next_bits = self.enc.num_vars() as usize - self.enc.current_bits().len();
+        set.cardinality() / 2f64.powi(i32::try_from(next_bits).unwrap_or(i32::MAX))
+    }
+
+    /// Number of valuations of `over` in `set`, which must depend on no other bits.
+    pub fn count_over(&self, set: &Bdd, over: usize) -> f64 {
+        let others = self.enc.num_vars() as usize - over;
+        set.cardinality() / 2f64.powi(i32::try_from(others).unwrap_or(i32::MAX))
+    }
+}
+
+/// The `width` low bits of `value`, least significant first.
+fn bits(value: u32, width: usize) -> Vec<bool> {
+    (0..width).map(|b| (value >> b) & 1 == 1).collect()
+}

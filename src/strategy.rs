@@ -1,0 +1,5 @@
+//! Strategies read off the solved game: the robot's controller (and, with a later issue, the
+//! environment's counterstrategy).
+
+pub mod controller;
+pub mod valuations;

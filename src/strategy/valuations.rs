@@ -1,0 +1,71 @@
+//! Enumerating the values of a few game variables inside a BDD, and evaluating at a point.
+
+use crate::game::encoding::Encoding;
+use biodivine_lib_bdd::{Bdd, BddValuation, BddVariable};
+
+/// All assignments to `bits` (each `Vec<bool>` in the order of `bits`) that can be extended
+/// to a member of `set`. `set` should depend on nothing but `bits` and already-fixed bits;
+/// other free bits are ignored. Stops after `limit` assignments.
+pub fn assignments(set: &Bdd, bits: &[BddVariable], limit: usize) -> Vec<Vec<bool>> {
+    let mut out = std::collections::BTreeSet::new();
+    for clause in set.sat_clauses() {
+        let fixed: Vec<Option<bool>> = bits.iter().map(|b| clause.get_value(*b)).collect();
+        let free: Vec<usize> = (0..bits.len()).filter(|&i| fixed[i].is_none()).collect();
+        let combos = 1u64 << free.len().min(63);
+        for k in 0..combos {
+            let mut row: Vec<bool> = fixed.iter().map(|v| v.unwrap_or(false)).collect();
+            for (n, &i) in free.iter().enumerate() {
+                row[i] = (k >> n) & 1 == 1;
+            }
+            out.insert(row);
+            if out.len() >= limit {
+                return out.into_iter().collect();
+            }
+        }
+    }
+    out.into_iter().collect()
+}
+
+/// Decodes bits (least significant first) into a value.
+pub fn decode(row: &[bool]) -> u32 {
+    row.iter().enumerate().fold(0, |acc, (i, &b)| acc | (u32::from(b) << i))
+}
+
+/// A full valuation with the given current-state values per game variable and next-state
+/// values `next` (or all false).
+pub fn point(enc: &Encoding, current: &[u32], next: Option<&[u32]>) -> BddValuation {
+    let mut v = BddValuation::all_false(enc.num_vars());
+    for (index, bits) in enc.vars.iter().enumerate() {
+        for (b, var) in bits.current.iter().enumerate() {
+            v.set_value(*var, (current[index] >> b) & 1 == 1);
+        }
+        if let Some(next) = next {
+            for (b, var) in bits.next.iter().enumerate() {
+                v.set_value(*var, (next[index] >> b) & 1 == 1);
+            }
+        }
+    }
+    v
+}
+
+/// Fixes the current-state bits of every variable to `current`.
+pub fn restrict_current(enc: &Encoding, set: &Bdd, current: &[u32]) -> Bdd {
+    let mut fix = Vec::new();
+    for (index, bits) in enc.vars.iter().enumerate() {
+        for (b, var) in bits.current.iter().enumerate() {
+            fix.push((*var, (current[index] >> b) & 1 == 1));
+        }
+    }
+    set.restrict(&fix)
+}
+
+/// Fixes the next-state bits of the variables in `which` to `values` (indexed by variable).
+pub fn restrict_next(enc: &Encoding, set: &Bdd, which: &[usize], values: &[u32]) -> Bdd {
+    let mut fix = Vec::new();
+    for &index in which {
+        for (b, var) in enc.vars[index].next.iter().enumerate() {
+            fix.push((*var, (values[index] >> b) & 1 == 1));
+        }
+    }
+    set.restrict(&fix)
+}
