@@ -47,13 +47,19 @@ pub struct Loaded {
 /// # Errors
 /// A located parse error, or a task the engine cannot take yet.
 pub fn load(source: &str, path: &Path) -> Result<Loaded, crate::Error> {
-    if let Some(dialect) = slugs_dialect(path) {
+    if let Some(dialect) = slugs::Dialect::from_path(path) {
         let game = slugs::parse(source, path, dialect)?;
-        return Ok(Loaded { game, warnings: Vec::new(), task: None });
+        return Ok(Loaded {
+            game,
+            warnings: Vec::new(),
+            task: None,
+        });
     }
     let (task, warnings) = spec::parse(source, path)?;
-    let (game, layout) = compile::compile(&task)
-        .map_err(|source| crate::Error::Compile { path: path.display().to_string(), source })?;
+    let (game, layout) = compile::compile(&task).map_err(|source| crate::Error::Compile {
+        path: path.display().to_string(),
+        source,
+    })?;
     Ok(Loaded {
         game,
         warnings: warnings.into_iter().map(|w| w.message).collect(),
@@ -89,6 +95,25 @@ pub fn check_game(game: &Game, node_budget: usize) -> Result<CheckReport, GameEr
     })
 }
 
+/// The explicit controller of a realizable loaded game, as JSON.
+///
+/// # Errors
+/// The node or state budget, or an unrealizable game.
+pub fn controller_json(
+    loaded: &Loaded,
+    node_budget: usize,
+    state_budget: usize,
+) -> Result<serde_json::Value, crate::Error> {
+    let symbolic = SymbolicGame::new(&loaded.game, node_budget)?;
+    let solution = symbolic.solve()?;
+    let controller = crate::strategy::controller::extract(&symbolic, &solution, state_budget)?;
+    Ok(crate::strategy::json::to_json(
+        &loaded.game,
+        loaded.task.as_ref(),
+        &controller,
+    ))
+}
+
 /// Checks the text of a spec file (see [`load`] for the formats).
 ///
 /// # Errors
@@ -113,15 +138,8 @@ pub fn check_file(path: &Path) -> Result<CheckReport, crate::Error> {
 /// # Errors
 /// I/O errors, and files that are not UTF-8.
 pub fn read(path: &Path) -> Result<String, crate::Error> {
-    std::fs::read_to_string(path)
-        .map_err(|source| crate::Error::Io { path: path.display().to_string(), source })
-}
-
-/// The slugs dialect of a file, by extension.
-fn slugs_dialect(path: &Path) -> Option<slugs::Dialect> {
-    match path.extension().and_then(|e| e.to_str()) {
-        Some("structuredslugs" | "structureslugs") => Some(slugs::Dialect::Structured),
-        Some("slugsin" | "txt") => Some(slugs::Dialect::Slugsin),
-        _ => None,
-    }
+    std::fs::read_to_string(path).map_err(|source| crate::Error::Io {
+        path: path.display().to_string(),
+        source,
+    })
 }

@@ -22,9 +22,17 @@ pub enum Error {
     #[error(transparent)]
     Slugs(#[from] slugs::SlugsError),
     #[error("{path}: {source}")]
-    Io { path: String, source: std::io::Error },
+    Io {
+        path: String,
+        source: std::io::Error,
+    },
     #[error(transparent)]
     Game(#[from] game::GameError),
+    #[error(transparent)]
+    Controller(#[from] strategy::controller::ControllerError),
     #[error("{path}: {source}")]
-    Compile { path: String, source: compile::CompileError },
+    Compile {
+        path: String,
+        source: compile::CompileError,
+    },
 }

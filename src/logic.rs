@@ -32,7 +32,11 @@ pub struct Variable {
 
 impl Variable {
     pub fn boolean(name: impl Into<String>, owner: Owner) -> Self {
-        Self { name: name.into(), owner, domain: 2 }
+        Self {
+            name: name.into(),
+            owner,
+            domain: 2,
+        }
     }
 }
 
@@ -45,7 +49,11 @@ pub enum Formula {
     Const(bool),
     /// `var ∈ values` (current copy, or next copy when `primed`). `values` is sorted and
     /// deduplicated; a Boolean `b` is `In { values: [1] }`.
-    In { var: VarId, primed: bool, values: Rc<[u32]> },
+    In {
+        var: VarId,
+        primed: bool,
+        values: Rc<[u32]>,
+    },
     Not(F),
     And(F, F),
     Or(F, F),
@@ -59,14 +67,23 @@ impl Formula {
     }
     /// The Boolean variable `var` (value 1), optionally primed.
     pub fn bit(var: VarId, primed: bool) -> F {
-        Rc::new(Formula::In { var, primed, values: Rc::from(vec![1u32]) })
+        Rc::new(Formula::In {
+            var,
+            primed,
+            values: Rc::from(vec![1u32]),
+        })
     }
     /// `var ∈ values`; sorts and deduplicates `values`.
     pub fn is_in(var: VarId, primed: bool, mut values: Vec<u32>) -> F {
         values.sort_unstable();
         values.dedup();
-        Rc::new(Formula::In { var, primed, values: Rc::from(values) })
+        Rc::new(Formula::In {
+            var,
+            primed,
+            values: Rc::from(values),
+        })
     }
+    #[allow(clippy::should_implement_trait)] // a constructor of shared nodes, not `std::ops::Not`
     pub fn not(f: F) -> F {
         Rc::new(Formula::Not(f))
     }

@@ -1,6 +1,17 @@
 //! Import of slugs' `.structuredslugs` and `.slugsin` files (SLUGS_FORMAT.md) into a
 //! [`crate::logic::Game`] with slugs' own initial-state rule.
 
+mod arith;
+mod infix;
+mod integers;
+mod lexer;
+mod lines;
+mod prefix;
+mod report;
+mod scope;
+mod slugsin;
+mod structured;
+
 use crate::logic::Game;
 use std::path::Path;
 
@@ -27,11 +38,27 @@ pub enum Dialect {
     Slugsin,
 }
 
+impl Dialect {
+    /// The dialect of a file by its extension: `.structuredslugs` (and the corpus's
+    /// `.structureslugs`) are structured; `.slugsin` and slugs' `.txt` examples are slugsin.
+    #[must_use]
+    pub fn from_path(path: &Path) -> Option<Dialect> {
+        match path.extension()?.to_str()? {
+            "structuredslugs" | "structureslugs" => Some(Dialect::Structured),
+            "slugsin" | "txt" => Some(Dialect::Slugsin),
+            _ => None,
+        }
+    }
+}
+
 /// Parses a slugs file into a game (`motion: None`, `InitRule::Slugs`).
 ///
 /// # Errors
 /// The first problem found, located in the file.
 pub fn parse(source: &str, path: &Path, dialect: Dialect) -> Result<Game, SlugsError> {
-    let _ = (source, path, dialect);
-    todo!("slugs import: owned by the slugs work item")
+    let path = path.display().to_string();
+    match dialect {
+        Dialect::Structured => structured::parse(source, &path),
+        Dialect::Slugsin => slugsin::parse(source, &path),
+    }
 }

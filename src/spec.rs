@@ -1,10 +1,21 @@
 //! Spec files (SPEC_FORMAT.md): TOML in, a resolved [`Task`] out, with caret errors.
 
 pub mod ast;
+mod formula;
+mod load;
+mod names;
+mod report;
+mod robot;
+mod sections;
+mod value;
+mod workspace;
 
 pub use ast::*;
 
 use std::path::Path;
+
+pub use formula::MAX_DEPTH as MAX_FORMULA_DEPTH;
+pub use workspace::MAX_CELLS;
 
 /// A spec file that cannot be read: where, and what was expected.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -24,9 +35,24 @@ pub struct SpecError {
 
 /// Reads a task from the text of a spec file; `path` is only used in messages.
 ///
+/// Checks, in order: TOML syntax, the keys and types of every table, the map and regions,
+/// the robot, the names (a name that means two things is an error where it is declared),
+/// then each formula: syntax, names, and what its section may mention (SEMANTICS.md).
+/// Limits: maps of at most [`MAX_CELLS`] cells, formula trees at most [`MAX_FORMULA_DEPTH`]
+/// deep. Never panics; cost is linear in the file's size (times the map size for regions).
+///
 /// # Errors
 /// The first problem found, located in the file.
 pub fn parse(source: &str, path: &Path) -> Result<(Task, Vec<Warning>), SpecError> {
-    let _ = (source, path);
-    todo!("spec parser: owned by the parser work item")
+    let shown = path.display().to_string();
+    match load::task(source) {
+        Ok((task, warnings)) => Ok((
+            task,
+            warnings
+                .iter()
+                .map(|w| report::warning(source, &shown, w))
+                .collect(),
+        )),
+        Err(d) => Err(report::error(source, &shown, &d)),
+    }
 }

@@ -2,4 +2,5 @@
 //! environment's counterstrategy).
 
 pub mod controller;
+pub mod json;
 pub mod valuations;

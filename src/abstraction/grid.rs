@@ -7,23 +7,38 @@ use crate::spec::{Command, GridRobot, Workspace};
 
 /// The successors of `command` from `cell`, or `None` when the command is not available there
 /// (some successor leaves the map or hits an obstacle, or the cell does not allow it).
-pub fn successors(ws: &Workspace, robot: &GridRobot, cell: u32, command: Command) -> Option<Vec<u32>> {
+pub fn successors(
+    ws: &Workspace,
+    robot: &GridRobot,
+    cell: u32,
+    command: Command,
+) -> Option<Vec<u32>> {
     if !robot.commands.contains(&command) {
         return None;
     }
-    if let Some(allowed) = robot.moves.get(&cell) {
-        if !allowed.contains(&command) {
-            return None;
-        }
+    if robot
+        .moves
+        .get(&cell)
+        .is_some_and(|allowed| !allowed.contains(&command))
+    {
+        return None;
     }
     let cols = ws.cols as i64;
     let rows = ws.rows as i64;
     let (row, col) = (i64::from(cell) / cols, i64::from(cell) % cols);
     let (dr, dc) = command.delta();
-    let steps = if command == Command::Stay { 1 } else { 1 + i64::from(robot.slip) };
+    let steps = if command == Command::Stay {
+        1
+    } else {
+        1 + i64::from(robot.slip)
+    };
     let mut out = Vec::with_capacity(steps as usize);
     for step in 1..=steps {
-        let (r, c) = if command == Command::Stay { (row, col) } else { (row + dr * step, col + dc * step) };
+        let (r, c) = if command == Command::Stay {
+            (row, col)
+        } else {
+            (row + dr * step, col + dc * step)
+        };
         if r < 0 || c < 0 || r >= rows || c >= cols {
             return None;
         }
@@ -41,7 +56,9 @@ pub fn successors(ws: &Workspace, robot: &GridRobot, cell: u32, command: Command
 /// Free cells, sorted.
 pub fn free_cells(ws: &Workspace) -> Vec<u32> {
     let n = u32::try_from(ws.rows * ws.cols).unwrap_or(u32::MAX);
-    (0..n).filter(|c| ws.obstacles.binary_search(c).is_err()).collect()
+    (0..n)
+        .filter(|c| ws.obstacles.binary_search(c).is_err())
+        .collect()
 }
 
 /// The whole move table; commands are numbered by their position in `robot.commands`.
@@ -61,5 +78,8 @@ pub fn move_table(ws: &Workspace, robot: &GridRobot) -> MoveTable {
 pub fn cell_centre(ws: &Workspace, cell: u32) -> (f64, f64) {
     let cols = ws.cols as u32;
     let (row, col) = (cell / cols, cell % cols);
-    ((f64::from(col) + 0.5) * ws.cell_size, (f64::from(row) + 0.5) * ws.cell_size)
+    (
+        (f64::from(col) + 0.5) * ws.cell_size,
+        (f64::from(row) + 0.5) * ws.cell_size,
+    )
 }

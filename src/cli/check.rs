@@ -14,11 +14,23 @@ pub struct CheckArgs {
     /// Largest BDD (in nodes) any step may build before giving up with an error.
     #[arg(long, default_value_t = DEFAULT_NODE_BUDGET)]
     pub node_budget: usize,
+    /// When realizable, write the explicit controller (states, labels, successors) as JSON.
+    #[arg(long, value_name = "OUT")]
+    pub controller: Option<PathBuf>,
+    /// Largest explicit controller (in states) `--controller` may build.
+    #[arg(long, default_value_t = 1_000_000)]
+    pub state_budget: usize,
 }
 
 /// `specmend` with no arguments: check the embedded paper example.
 pub fn run_default() -> i32 {
-    run(&CheckArgs { file: None, json: false, node_budget: DEFAULT_NODE_BUDGET })
+    run(&CheckArgs {
+        file: None,
+        json: false,
+        node_budget: DEFAULT_NODE_BUDGET,
+        controller: None,
+        state_budget: 1_000_000,
+    })
 }
 
 pub fn run(args: &CheckArgs) -> i32 {
@@ -32,7 +44,10 @@ pub fn run(args: &CheckArgs) -> i32 {
                 if let Some(map) = value.as_object_mut() {
                     map.insert("file".into(), name.into());
                 }
-                println!("{}", serde_json::to_string_pretty(&value).unwrap_or_default());
+                println!(
+                    "{}",
+                    serde_json::to_string_pretty(&value).unwrap_or_default()
+                );
             } else {
                 print!("{}", render(&name, &report));
             }
@@ -49,7 +64,22 @@ fn report(args: &CheckArgs) -> Result<(String, CheckReport), crate::Error> {
     let (source, path, name) = super::source_of(args.file.as_ref())?;
     let loaded = check::load(&source, &path)?;
     let mut report = check::check_game(&loaded.game, args.node_budget)?;
-    report.warnings = loaded.warnings;
+    report.warnings = loaded.warnings.clone();
+    if let Some(out) = &args.controller {
+        if report.realizable {
+            let doc = check::controller_json(&loaded, args.node_budget, args.state_budget)?;
+            let text = serde_json::to_string_pretty(&doc).unwrap_or_default();
+            std::fs::write(out, text + "\n").map_err(|source| crate::Error::Io {
+                path: out.display().to_string(),
+                source,
+            })?;
+        } else {
+            eprintln!(
+                "no controller written to {}: the specification is unrealizable",
+                out.display()
+            );
+        }
+    }
     Ok((name, report))
 }
 
@@ -57,7 +87,9 @@ fn report(args: &CheckArgs) -> Result<(String, CheckReport), crate::Error> {
 pub fn render(name: &str, r: &CheckReport) -> String {
     let verdict = match (r.realizable, r.vacuous) {
         (true, false) => "realizable",
-        (true, true) => "realizable, but VACUOUSLY: the robot can make the environment break its assumptions",
+        (true, true) => {
+            "realizable, but VACUOUSLY: the robot can make the environment break its assumptions"
+        }
         (false, _) => "unrealizable",
     };
     format!(
@@ -72,5 +104,9 @@ pub fn render(name: &str, r: &CheckReport) -> String {
 }
 
 fn count(x: f64) -> String {
-    if x < 1e15 { format!("{x:.0}") } else { format!("{x:.3e}") }
+    if x < 1e15 {
+        format!("{x:.0}")
+    } else {
+        format!("{x:.3e}")
+    }
 }

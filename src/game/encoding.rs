@@ -9,7 +9,9 @@
 
 use crate::game::GameError;
 use crate::logic::{Owner, Variable};
-use biodivine_lib_bdd::{Bdd, BddNode, BddPointer, BddVariable, BddVariableSet, BddVariableSetBuilder};
+use biodivine_lib_bdd::{
+    Bdd, BddNode, BddPointer, BddVariable, BddVariableSet, BddVariableSetBuilder,
+};
 use std::collections::HashMap;
 
 /// The bits of one game variable.
@@ -34,7 +36,11 @@ pub struct Encoding {
 
 /// Number of bits needed for values `0..domain`.
 pub fn bits_for(domain: u32) -> usize {
-    if domain <= 1 { 0 } else { (32 - (domain - 1).leading_zeros()) as usize }
+    if domain <= 1 {
+        0
+    } else {
+        (32 - (domain - 1).leading_zeros()) as usize
+    }
 }
 
 impl Encoding {
@@ -68,7 +74,12 @@ impl Encoding {
                 current.push(builder.make_variable(&base));
                 next.push(builder.make_variable(&format!("{base}'")));
             }
-            vars.push(VarBits { owner: v.owner, domain: v.domain, current, next });
+            vars.push(VarBits {
+                owner: v.owner,
+                domain: v.domain,
+                current,
+                next,
+            });
         }
         let set = builder.build();
         let mut next_of = vec![None; usize::from(set.num_vars())];
@@ -79,7 +90,12 @@ impl Encoding {
                 current_bits.push(*c);
             }
         }
-        Ok(Self { set, vars, next_of, current_bits })
+        Ok(Self {
+            set,
+            vars,
+            next_of,
+            current_bits,
+        })
     }
 
     pub fn num_vars(&self) -> u16 {
@@ -93,7 +109,11 @@ impl Encoding {
 
     /// Next-state bits of the variables owned by `owner`.
     pub fn next_bits_of(&self, owner: Owner) -> Vec<BddVariable> {
-        self.vars.iter().filter(|v| v.owner == owner).flat_map(|v| v.next.iter().copied()).collect()
+        self.vars
+            .iter()
+            .filter(|v| v.owner == owner)
+            .flat_map(|v| v.next.iter().copied())
+            .collect()
     }
 
     /// Current-state bits of the variables owned by `owner`.
@@ -142,8 +162,10 @@ impl Encoding {
         let mut order: Vec<usize> = (0..vars.len()).collect();
         order.sort_by_key(|&i| vars[i]);
         let sorted_vars: Vec<BddVariable> = order.iter().map(|&i| vars[i]).collect();
-        let mut rows: Vec<Vec<bool>> =
-            rows.into_iter().map(|r| order.iter().map(|&i| r[i]).collect()).collect();
+        let mut rows: Vec<Vec<bool>> = rows
+            .into_iter()
+            .map(|r| order.iter().map(|&i| r[i]).collect())
+            .collect();
         rows.sort_unstable();
         rows.dedup();
         let mut builder = NodeBuilder::new(num_vars);
@@ -212,7 +234,10 @@ impl NodeBuilder {
                 continue;
             }
             let node = self.nodes[top as usize];
-            let (low, high) = (node.low_link.to_index() as u32, node.high_link.to_index() as u32);
+            let (low, high) = (
+                node.low_link.to_index() as u32,
+                node.high_link.to_index() as u32,
+            );
             match (new_index.get(&low), new_index.get(&high)) {
                 (Some(&l), Some(&h)) => {
                     stack.pop();

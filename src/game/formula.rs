@@ -20,7 +20,12 @@ pub struct FormulaCompiler<'a> {
 
 impl<'a> FormulaCompiler<'a> {
     pub fn new(enc: &'a Encoding, ops: Ops) -> Self {
-        Self { enc, ops, memo: HashMap::new(), keep: Vec::new() }
+        Self {
+            enc,
+            ops,
+            memo: HashMap::new(),
+            keep: Vec::new(),
+        }
     }
 
     /// The BDD of one formula.
@@ -37,11 +42,16 @@ impl<'a> FormulaCompiler<'a> {
             let children: Vec<&F> = match &*node {
                 Formula::Const(_) | Formula::In { .. } => vec![],
                 Formula::Not(a) => vec![a],
-                Formula::And(a, b) | Formula::Or(a, b) | Formula::Xor(a, b) | Formula::Iff(a, b) => {
+                Formula::And(a, b)
+                | Formula::Or(a, b)
+                | Formula::Xor(a, b)
+                | Formula::Iff(a, b) => {
                     vec![a, b]
                 }
             };
-            let ready = children.iter().all(|c| self.memo.contains_key(&F::as_ptr(c)));
+            let ready = children
+                .iter()
+                .all(|c| self.memo.contains_key(&F::as_ptr(c)));
             if !ready {
                 if expanded {
                     // Children were pushed but are still missing: impossible, they are
@@ -71,11 +81,19 @@ impl<'a> FormulaCompiler<'a> {
         Ok(match &**node {
             Formula::Const(true) => self.enc.set.mk_true(),
             Formula::Const(false) => self.enc.set.mk_false(),
-            Formula::In { var, primed, values } => {
+            Formula::In {
+                var,
+                primed,
+                values,
+            } => {
                 let bits = &self.enc.vars[*var];
                 // Values outside the domain are never taken; dropping them keeps the bit
                 // encoding from aliasing them onto valid values.
-                let valid: Vec<u32> = values.iter().copied().filter(|&v| v < bits.domain).collect();
+                let valid: Vec<u32> = values
+                    .iter()
+                    .copied()
+                    .filter(|&v| v < bits.domain)
+                    .collect();
                 let bits = if *primed { &bits.next } else { &bits.current };
                 self.enc.value_set(bits, &valid)
             }

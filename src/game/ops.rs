@@ -19,15 +19,25 @@ fn imp(l: Option<bool>, r: Option<bool>) -> Option<bool> {
 
 impl Ops {
     pub fn new(budget: usize) -> Self {
-        Self { budget, what: "the game" }
+        Self {
+            budget,
+            what: "the game",
+        }
     }
 
     fn over(&self) -> GameError {
-        GameError::NodeBudget { what: self.what.to_string(), budget: self.budget }
+        GameError::NodeBudget {
+            what: self.what.to_string(),
+            budget: self.budget,
+        }
     }
 
     fn check(&self, bdd: Bdd) -> Result<Bdd, GameError> {
-        if bdd.size() > self.budget { Err(self.over()) } else { Ok(bdd) }
+        if bdd.size() > self.budget {
+            Err(self.over())
+        } else {
+            Ok(bdd)
+        }
     }
 
     fn apply(&self, a: &Bdd, b: &Bdd, op: OpFn) -> Result<Bdd, GameError> {

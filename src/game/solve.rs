@@ -29,6 +29,14 @@ impl SymbolicGame {
         let ops = &self.ops;
         let not_je: Vec<Bdd> = self.env_live.iter().map(Bdd::not).collect();
         let mut cpre_calls = 0;
+        if trace() {
+            eprintln!(
+                "rho_e {} nodes, rho_s {} nodes, {} BDD variables",
+                self.rho_e.size(),
+                self.rho_s.size(),
+                self.enc.num_vars()
+            );
+        }
         let mut z = self.enc.set.mk_true();
         loop {
             let z_next = self.enc.prime(&z);
@@ -51,6 +59,13 @@ impl SymbolicGame {
                             let target = ops.or(&base, &stay)?;
                             let new_x = ops.and(&self.cpre(&target)?, &z)?;
                             cpre_calls += 1;
+                            if trace() {
+                                eprintln!(
+                                    "cpre #{cpre_calls}: target {} nodes, X {} nodes",
+                                    target.size(),
+                                    new_x.size()
+                                );
+                            }
                             if new_x == x {
                                 break;
                             }
@@ -72,7 +87,12 @@ impl SymbolicGame {
                 all_xs.push(xs_of_rings);
             }
             if new_z == z {
-                return Ok(Solution { win: z, rings: all_rings, xs: all_xs, cpre_calls });
+                return Ok(Solution {
+                    win: z,
+                    rings: all_rings,
+                    xs: all_xs,
+                    cpre_calls,
+                });
             }
             z = new_z;
         }
@@ -125,7 +145,11 @@ impl SymbolicGame {
                 let total = self.count_current(&self.init);
                 let won = self.count_current(&winning);
                 let realizable = !self.init.is_false() && ops.and_not(&self.init, win)?.is_false();
-                Ok(InitialVerdict { realizable, initial_positions: total, winning_initial: won })
+                Ok(InitialVerdict {
+                    realizable,
+                    initial_positions: total,
+                    winning_initial: won,
+                })
             }
             InitRule::Slugs => {
                 let non_inputs: Vec<_> = self
@@ -141,7 +165,11 @@ impl SymbolicGame {
                 let total = self.count_over(&inputs_ok, n);
                 let won = self.count_over(&ops.and(&inputs_ok, &good)?, n);
                 let realizable = ops.and_not(&inputs_ok, &good)?.is_false();
-                Ok(InitialVerdict { realizable, initial_positions: total, winning_initial: won })
+                Ok(InitialVerdict {
+                    realizable,
+                    initial_positions: total,
+                    winning_initial: won,
+                })
             }
         }
     }
@@ -168,4 +196,10 @@ pub struct InitialVerdict {
     pub realizable: bool,
     pub initial_positions: f64,
     pub winning_initial: f64,
+}
+
+/// `SPECMEND_TRACE=1` prints the fixpoint's progress on stderr (for profiling).
+fn trace() -> bool {
+    static TRACE: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *TRACE.get_or_init(|| std::env::var_os("SPECMEND_TRACE").is_some())
 }

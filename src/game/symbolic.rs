@@ -57,7 +57,13 @@ impl SymbolicGame {
     pub fn new(game: &Game, budget: usize) -> Result<Self, GameError> {
         let enc = Encoding::new(&game.variables)?;
         let ops = Ops::new(budget);
-        let mut fc = FormulaCompiler::new(&enc, Ops { what: "the safety formulas", ..ops.clone() });
+        let mut fc = FormulaCompiler::new(
+            &enc,
+            Ops {
+                what: "the safety formulas",
+                ..ops.clone()
+            },
+        );
         let rho_e = fc.conjunction(&game.env_safety)?;
         let rho_s = fc.conjunction(&game.sys_safety)?;
         let env_init = fc.conjunction(&game.env_init)?;
@@ -83,7 +89,11 @@ impl SymbolicGame {
         for (index, v) in enc.vars.iter().enumerate() {
             let is_cell = game.motion.as_ref().is_some_and(|m| m.cell == index);
             if is_cell {
-                let free = &game.motion.as_ref().map(|m| m.free_cells.clone()).unwrap_or_default();
+                let free = &game
+                    .motion
+                    .as_ref()
+                    .map(|m| m.free_cells.clone())
+                    .unwrap_or_default();
                 valid_parts.push(enc.value_set(&v.current, free));
             } else if v.domain != 1u32 << v.current.len() {
                 let values: Vec<u32> = (0..v.domain).collect();
@@ -120,15 +130,24 @@ impl SymbolicGame {
                         delta_rows.push(row);
                     }
                 }
-                let avail_vars: Vec<BddVariable> = delta_vars[..y.current.len() + u.next.len()].to_vec();
+                let avail_vars: Vec<BddVariable> =
+                    delta_vars[..y.current.len() + u.next.len()].to_vec();
                 let delta = enc.rows_to_bdd(&delta_vars, delta_rows);
                 let avail = enc.rows_to_bdd(&avail_vars, avail_rows);
-                let ops_m = Ops { what: "the abstraction", ..ops.clone() };
+                let ops_m = Ops {
+                    what: "the abstraction",
+                    ..ops.clone()
+                };
                 let safe_all = ops_m.imp_for_all(&delta, &rho_s, &y_next)?;
                 let avail_safe = ops_m.and(&avail, &safe_all)?;
                 let can_break = ops_m.and_exists(&delta, &rho_s.not(), &y_next)?;
                 relation_nodes = relation_nodes.max(delta.size()).max(avail_safe.size());
-                Some(MotionBdds { delta, avail, avail_safe, can_break })
+                Some(MotionBdds {
+                    delta,
+                    avail,
+                    avail_safe,
+                    can_break,
+                })
             }
         };
         Ok(Self {

@@ -22,7 +22,13 @@ pub enum Command {
 }
 
 impl Command {
-    pub const ALL: [Command; 5] = [Command::N, Command::S, Command::E, Command::W, Command::Stay];
+    pub const ALL: [Command; 5] = [
+        Command::N,
+        Command::S,
+        Command::E,
+        Command::W,
+        Command::Stay,
+    ];
 
     /// The name used in spec files and formulas.
     pub fn name(self) -> &'static str {
@@ -65,7 +71,11 @@ pub enum Symbol {
 #[derive(Clone, Debug, PartialEq)]
 pub enum Expr {
     Const(bool, Span),
-    Name { symbol: Symbol, primed: bool, span: Span },
+    Name {
+        symbol: Symbol,
+        primed: bool,
+        span: Span,
+    },
     Not(Box<Expr>),
     And(Box<Expr>, Box<Expr>),
     Or(Box<Expr>, Box<Expr>),
@@ -125,7 +135,9 @@ pub enum Robot {
     Grid(GridRobot),
     /// Continuous models arrive with a later issue; the raw table is kept so the parser can
     /// say so precisely.
-    Continuous { model: String },
+    Continuous {
+        model: String,
+    },
 }
 
 /// One player's formulas.

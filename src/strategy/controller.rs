@@ -2,8 +2,8 @@
 //! (the paper's Section 5: rank `i` is the system goal pursued; the rings `Y_i^r` and the sets
 //! `X_{i,r,j}` say which move makes progress).
 
-use crate::game::{GameError, Solution, SymbolicGame};
 use crate::game::ops::Ops;
+use crate::game::{GameError, Solution, SymbolicGame};
 use crate::logic::{InitRule, Owner};
 use crate::strategy::valuations::{self, assignments, decode};
 use biodivine_lib_bdd::Bdd;
@@ -32,7 +32,9 @@ pub struct Controller {
 pub enum ControllerError {
     #[error(transparent)]
     Game(#[from] GameError),
-    #[error("the controller has more than {0} states; raise --state-budget or use the symbolic strategy")]
+    #[error(
+        "the controller has more than {0} states; raise --state-budget or use the symbolic strategy"
+    )]
     StateBudget(usize),
     #[error("the specification is unrealizable: there is no controller")]
     Unrealizable,
@@ -48,15 +50,32 @@ pub enum ControllerError {
 ///
 /// # Errors
 /// Unrealizable, the state budget, or the node budget.
-pub fn extract(g: &SymbolicGame, sol: &Solution, state_budget: usize) -> Result<Controller, ControllerError> {
+pub fn extract(
+    g: &SymbolicGame,
+    sol: &Solution,
+    state_budget: usize,
+) -> Result<Controller, ControllerError> {
     let enc = &g.enc;
-    let ops = Ops { what: "the controller", ..g.ops.clone() };
+    let ops = Ops {
+        what: "the controller",
+        ..g.ops.clone()
+    };
     let n_goals = g.sys_live.len();
     let z_next = enc.prime(&sol.win);
-    let primed_rings: Vec<Vec<Bdd>> = sol.rings.iter().map(|rs| rs.iter().map(|r| enc.prime(r)).collect()).collect();
-    let env_vars: Vec<usize> = (0..enc.vars.len()).filter(|&i| enc.vars[i].owner == Owner::Env).collect();
-    let sys_vars: Vec<usize> = (0..enc.vars.len()).filter(|&i| enc.vars[i].owner == Owner::Sys).collect();
-    let abs_vars: Vec<usize> = (0..enc.vars.len()).filter(|&i| enc.vars[i].owner == Owner::Abstraction).collect();
+    let primed_rings: Vec<Vec<Bdd>> = sol
+        .rings
+        .iter()
+        .map(|rs| rs.iter().map(|r| enc.prime(r)).collect())
+        .collect();
+    let env_vars: Vec<usize> = (0..enc.vars.len())
+        .filter(|&i| enc.vars[i].owner == Owner::Env)
+        .collect();
+    let sys_vars: Vec<usize> = (0..enc.vars.len())
+        .filter(|&i| enc.vars[i].owner == Owner::Sys)
+        .collect();
+    let abs_vars: Vec<usize> = (0..enc.vars.len())
+        .filter(|&i| enc.vars[i].owner == Owner::Abstraction)
+        .collect();
     let x_bits = g.x_next.clone();
     let u_bits = g.u_next.clone();
     let y_bits = g.y_next.clone();
@@ -71,16 +90,31 @@ pub fn extract(g: &SymbolicGame, sol: &Solution, state_budget: usize) -> Result<
     for values in initial {
         let id = states.len();
         index.insert((values.clone(), 0), id);
-        states.push(ControllerState { id, rank: 0, values: values.clone(), initial: true, successors: vec![] });
+        states.push(ControllerState {
+            id,
+            rank: 0,
+            values: values.clone(),
+            initial: true,
+            successors: vec![],
+        });
         queue.push_back(id);
     }
     while let Some(id) = queue.pop_front() {
         let (values, rank) = (states[id].values.clone(), states[id].rank);
         let here = valuations::point(enc, &values, None);
         let ring = sol.rings[rank].iter().position(|r| r.eval_in(&here));
-        let Some(ring) = ring else { return Err(ControllerError::Unrealizable) };
-        let j = sol.xs[rank][ring].iter().position(|x| x.eval_in(&here)).unwrap_or(0);
-        let lower = if ring == 0 { enc.set.mk_false() } else { primed_rings[rank][ring - 1].clone() };
+        let Some(ring) = ring else {
+            return Err(ControllerError::Unrealizable);
+        };
+        let j = sol.xs[rank][ring]
+            .iter()
+            .position(|x| x.eval_in(&here))
+            .unwrap_or(0);
+        let lower = if ring == 0 {
+            enc.set.mk_false()
+        } else {
+            primed_rings[rank][ring - 1].clone()
+        };
         let stay = ops.and_not(&enc.prime(&sol.xs[rank][ring][j]), &g.env_live[j])?;
         let goal = ops.and(&g.sys_live[rank], &z_next)?;
         let target = ops.or(&ops.or(&goal, &lower)?, &stay)?;
@@ -93,7 +127,8 @@ pub fn extract(g: &SymbolicGame, sol: &Solution, state_budget: usize) -> Result<
             let fix_x: Vec<_> = x_bits.iter().copied().zip(x_row.iter().copied()).collect();
             let options = match &g.motion {
                 Some(m) => {
-                    let safe = valuations::restrict_current(enc, &m.avail_safe, &values).restrict(&fix_x);
+                    let safe =
+                        valuations::restrict_current(enc, &m.avail_safe, &values).restrict(&fix_x);
                     let delta_here = valuations::restrict_current(enc, &m.delta, &values);
                     let t = target_here.restrict(&fix_x);
                     ops.and(&safe, &ops.imp_for_all(&delta_here, &t, &y_bits)?)?
@@ -103,7 +138,10 @@ pub fn extract(g: &SymbolicGame, sol: &Solution, state_budget: usize) -> Result<
                     ops.and(&rs, &target_here.restrict(&fix_x))?
                 }
             };
-            let Some(u_row) = assignments(&options.exists(&y_bits), &u_bits, 1).into_iter().next() else {
+            let Some(u_row) = assignments(&options.exists(&y_bits), &u_bits, 1)
+                .into_iter()
+                .next()
+            else {
                 return Err(ControllerError::Unrealizable);
             };
             split_into(&mut next, &sys_vars, enc, &u_row);
@@ -130,7 +168,13 @@ pub fn extract(g: &SymbolicGame, sol: &Solution, state_budget: usize) -> Result<
                             return Err(ControllerError::StateBudget(state_budget));
                         }
                         index.insert(key, s);
-                        states.push(ControllerState { id: s, rank: new_rank, values: succ, initial: false, successors: vec![] });
+                        states.push(ControllerState {
+                            id: s,
+                            rank: new_rank,
+                            values: succ,
+                            initial: false,
+                            successors: vec![],
+                        });
                         queue.push_back(s);
                         s
                     }
@@ -147,7 +191,12 @@ pub fn extract(g: &SymbolicGame, sol: &Solution, state_budget: usize) -> Result<
 }
 
 /// Writes the values of the variables `which` (bits concatenated in variable order) into `values`.
-fn split_into(values: &mut [u32], which: &[usize], enc: &crate::game::encoding::Encoding, row: &[bool]) {
+fn split_into(
+    values: &mut [u32],
+    which: &[usize],
+    enc: &crate::game::encoding::Encoding,
+    row: &[bool],
+) {
     let mut offset = 0;
     for &v in which {
         let n = enc.vars[v].next.len();

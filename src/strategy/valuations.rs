@@ -28,7 +28,9 @@ pub fn assignments(set: &Bdd, bits: &[BddVariable], limit: usize) -> Vec<Vec<boo
 
 /// Decodes bits (least significant first) into a value.
 pub fn decode(row: &[bool]) -> u32 {
-    row.iter().enumerate().fold(0, |acc, (i, &b)| acc | (u32::from(b) << i))
+    row.iter()
+        .enumerate()
+        .fold(0, |acc, (i, &b)| acc | (u32::from(b) << i))
 }
 
 /// A full valuation with the given current-state values per game variable and next-state

@@ -1,0 +1,77 @@
+//! The real binary: verdicts, exit codes, JSON, errors on stderr.
+
+use std::process::Command;
+
+fn specmend(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_specmend"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("run specmend")
+}
+
+#[test]
+fn paper_example_is_unrealizable_with_exit_1() {
+    let out = specmend(&["check", "specs/paper_example1.toml"]);
+    assert_eq!(out.status.code(), Some(1));
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.contains("unrealizable"), "{stdout}");
+}
+
+#[test]
+fn no_arguments_checks_the_embedded_example() {
+    let out = specmend(&[]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("embedded"));
+}
+
+#[test]
+fn json_report_has_the_documented_fields() {
+    let out = specmend(&["check", "--json", "specs/patrol_grid.toml"]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for key in [
+        "realizable",
+        "vacuous",
+        "initial_positions",
+        "winning_initial",
+        "time_ms",
+    ] {
+        assert!(v.get(key).is_some(), "missing {key}");
+    }
+    assert_eq!(v["realizable"], serde_json::Value::Bool(true));
+    assert!(v["winning_initial"].as_f64().unwrap() >= 1.0);
+}
+
+#[test]
+fn a_bad_file_is_exit_2_with_a_located_message() {
+    let dir = std::env::temp_dir().join(format!("specmend-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("bad.toml");
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/specs/paper_example1.toml"
+    ))
+    .unwrap()
+    .replace("liveness = [\"r2\"]", "liveness = [\"r3\"]");
+    std::fs::write(&file, &text).unwrap();
+    let out = specmend(&["check", file.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    let line = text.lines().position(|l| l.contains("\"r3\"")).unwrap() + 1;
+    assert!(stderr.contains(&format!("bad.toml:{line}:")), "{stderr}");
+    assert!(stderr.contains('^') && stderr.contains("r3"), "{stderr}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_missing_file_is_exit_2() {
+    let out = specmend(&["check", "no/such/file.toml"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("no/such/file.toml"));
+}
