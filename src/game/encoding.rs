@@ -1,9 +1,9 @@
 //! The BDD variable order and the binary encoding of every game variable.
 //!
-//! Order (deliberate, see README "Variable order"): the game's variables in the order the front
-//! end lists them (TOML tasks: inputs, then the command `u`, then the cell `y`; slugs files:
-//! declaration order, as slugs), each variable's bits least significant first, and every bit's
-//! current copy immediately followed by its next copy. Interleaving keeps `v ↔ v'` relations
+//! Order (deliberate, see README "Variable order"): the game's variables in the order given
+//! by [`crate::game::order`] (TOML tasks: inputs, then the command `u`, then the cell `y`;
+//! slugs files: the FORCE heuristic over their formulas), each variable's bits least
+//! significant first, and every bit's current copy immediately followed by its next copy. Interleaving keeps `v ↔ v'` relations
 //! (frame conditions, `y' = y + 1` moves) linear in size, and makes renaming a current-state
 //! BDD to the next state an order-preserving relabelling ([`Encoding::prime`]).
 
@@ -48,15 +48,16 @@ impl Encoding {
     ///
     /// # Errors
     /// More than 65535 BDD variables.
-    pub fn new(variables: &[Variable]) -> Result<Self, GameError> {
+    pub fn new(variables: &[Variable], order: &[usize]) -> Result<Self, GameError> {
         let total: usize = variables.iter().map(|v| 2 * bits_for(v.domain)).sum();
         if total > usize::from(u16::MAX) {
             return Err(GameError::TooManyVariables(total));
         }
         let mut builder = BddVariableSetBuilder::new();
-        let mut vars = Vec::with_capacity(variables.len());
+        let mut slots: Vec<Option<VarBits>> = vec![None; variables.len()];
         let mut taken = std::collections::HashSet::new();
-        for (index, v) in variables.iter().enumerate() {
+        for &index in order {
+            let v = &variables[index];
             let n = bits_for(v.domain);
             let mut current = Vec::with_capacity(n);
             let mut next = Vec::with_capacity(n);
@@ -74,13 +75,26 @@ impl Encoding {
                 current.push(builder.make_variable(&base));
                 next.push(builder.make_variable(&format!("{base}'")));
             }
-            vars.push(VarBits {
+            slots[index] = Some(VarBits {
                 owner: v.owner,
                 domain: v.domain,
                 current,
                 next,
             });
         }
+        let vars: Vec<VarBits> = slots
+            .into_iter()
+            .zip(variables)
+            .map(|(slot, v)| {
+                // `order` lists every variable; a missing one would get no bits.
+                slot.unwrap_or(VarBits {
+                    owner: v.owner,
+                    domain: 1,
+                    current: vec![],
+                    next: vec![],
+                })
+            })
+            .collect();
         let set = builder.build();
         let mut next_of = vec![None; usize::from(set.num_vars())];
         let mut current_bits = Vec::new();

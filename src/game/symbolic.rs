@@ -55,7 +55,7 @@ impl SymbolicGame {
     /// # Errors
     /// The node budget, or too many variables.
     pub fn new(game: &Game, budget: usize) -> Result<Self, GameError> {
-        let enc = Encoding::new(&game.variables)?;
+        let enc = Encoding::new(&game.variables, &crate::game::order::variable_order(game))?;
         let ops = Ops::new(budget);
         let mut fc = FormulaCompiler::new(
             &enc,
