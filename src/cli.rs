@@ -12,7 +12,11 @@ pub const DEFAULT_SPEC: &str = include_str!("../specs/paper_example1.toml");
 pub const DEFAULT_SPEC_NAME: &str = "specs/paper_example1.toml (embedded)";
 
 #[derive(Parser, Debug)]
-#[command(name = "specmend", version, about = "Why a robot task cannot be guaranteed, and how to fix it.")]
+#[command(
+    name = "specmend",
+    version,
+    about = "Why a robot task cannot be guaranteed, and how to fix it."
+)]
 struct Args {
     #[command(subcommand)]
     command: Option<Command>,
@@ -43,7 +47,15 @@ pub fn run() -> i32 {
 /// A file argument, or the embedded default when absent.
 pub(crate) fn source_of(file: Option<&PathBuf>) -> Result<(String, PathBuf, String), crate::Error> {
     match file {
-        Some(path) => Ok((crate::check::read(path)?, path.clone(), path.display().to_string())),
-        None => Ok((DEFAULT_SPEC.to_string(), PathBuf::from("paper_example1.toml"), DEFAULT_SPEC_NAME.to_string())),
+        Some(path) => Ok((
+            crate::check::read(path)?,
+            path.clone(),
+            path.display().to_string(),
+        )),
+        None => Ok((
+            DEFAULT_SPEC.to_string(),
+            PathBuf::from("paper_example1.toml"),
+            DEFAULT_SPEC_NAME.to_string(),
+        )),
     }
 }

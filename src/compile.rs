@@ -40,18 +40,37 @@ pub fn compile(task: &Task) -> Result<(Game, Layout), CompileError> {
     if free_cells.is_empty() {
         return Err(CompileError::NoFreeCell);
     }
-    let mut variables: Vec<Variable> =
-        task.inputs.iter().map(|name| Variable::boolean(name.clone(), Owner::Env)).collect();
+    let mut variables: Vec<Variable> = task
+        .inputs
+        .iter()
+        .map(|name| Variable::boolean(name.clone(), Owner::Env))
+        .collect();
     let inputs: Vec<VarId> = (0..task.inputs.len()).collect();
     let command = variables.len();
     let no_command = u32::try_from(robot.commands.len()).unwrap_or(u32::MAX);
-    variables.push(Variable { name: "u".into(), owner: Owner::Sys, domain: no_command + 1 });
+    variables.push(Variable {
+        name: "u".into(),
+        owner: Owner::Sys,
+        domain: no_command + 1,
+    });
     let cell = variables.len();
     let cells = u32::try_from(ws.rows * ws.cols).unwrap_or(u32::MAX);
-    variables.push(Variable { name: "y".into(), owner: Owner::Abstraction, domain: cells.max(1) });
-    let layout = Layout { inputs, command, cell };
+    variables.push(Variable {
+        name: "y".into(),
+        owner: Owner::Abstraction,
+        domain: cells.max(1),
+    });
+    let layout = Layout {
+        inputs,
+        command,
+        cell,
+    };
 
-    let to = |list: &[Located]| -> Vec<F> { list.iter().map(|l| formula(task, &layout, &l.expr, false)).collect() };
+    let to = |list: &[Located]| -> Vec<F> {
+        list.iter()
+            .map(|l| formula(task, &layout, &l.expr, false))
+            .collect()
+    };
     let game = Game {
         variables,
         env_init: to(&task.env.init),
@@ -77,7 +96,9 @@ fn formula(task: &Task, layout: &Layout, expr: &Expr, primed: bool) -> F {
     let go = |e: &Expr| formula(task, layout, e, primed);
     match expr {
         Expr::Const(b, _) => Formula::constant(*b),
-        Expr::Name { symbol, primed: p, .. } => {
+        Expr::Name {
+            symbol, primed: p, ..
+        } => {
             let primed = primed || *p;
             match *symbol {
                 Symbol::Input(i) => Formula::bit(layout.inputs[i], primed),
@@ -90,7 +111,11 @@ fn formula(task: &Task, layout: &Layout, expr: &Expr, primed: bool) -> F {
                         Robot::Continuous { .. } => None,
                     };
                     match index {
-                        Some(i) => Formula::is_in(layout.command, primed, vec![u32::try_from(i).unwrap_or(u32::MAX)]),
+                        Some(i) => Formula::is_in(
+                            layout.command,
+                            primed,
+                            vec![u32::try_from(i).unwrap_or(u32::MAX)],
+                        ),
                         // The parser only resolves commands the robot has.
                         None => Formula::constant(false),
                     }

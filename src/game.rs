@@ -16,6 +16,8 @@ mod cpre;
 pub mod encoding;
 pub mod formula;
 pub mod ops;
+pub mod order;
+pub mod partition;
 pub mod solve;
 pub mod symbolic;
 

@@ -22,9 +22,9 @@ impl SymbolicGame {
                 let abstraction = ops.imp_for_all(&m.delta, target, &self.y_next)?;
                 ops.and_exists(&m.avail_safe, &abstraction, &self.u_next)?
             }
-            None => ops.and_exists(&self.rho_s, target, &self.u_next)?,
+            None => self.rho_s_parts.and_exists(target, ops)?,
         };
-        ops.imp_for_all(&self.rho_e, &system, &self.x_next)
+        self.rho_e_parts.imp_for_all(&system, ops)
     }
 
     /// The environment's predecessor (SEMANTICS.md "The environment's side"):
@@ -41,8 +41,8 @@ impl SymbolicGame {
                 let bad = ops.or(&m.can_break, &reach)?;
                 ops.imp_for_all(&m.avail, &bad, &self.u_next)?
             }
-            None => ops.imp_for_all(&self.rho_s, target, &self.u_next)?,
+            None => self.rho_s_parts.imp_for_all(target, ops)?,
         };
-        ops.and_exists(&self.rho_e, &system, &self.x_next)
+        self.rho_e_parts.and_exists(&system, ops)
     }
 }

@@ -32,8 +32,8 @@ impl SymbolicGame {
         if trace() {
             eprintln!(
                 "rho_e {} nodes, rho_s {} nodes, {} BDD variables",
-                self.rho_e.size(),
-                self.rho_s.size(),
+                self.rho_e_parts.nodes(),
+                self.rho_s_parts.nodes(),
                 self.enc.num_vars()
             );
         }

@@ -5,6 +5,7 @@ use crate::game::GameError;
 use crate::game::encoding::Encoding;
 use crate::game::formula::FormulaCompiler;
 use crate::game::ops::Ops;
+use crate::game::partition::Partitioned;
 use crate::logic::{Game, InitRule, Owner};
 use biodivine_lib_bdd::{Bdd, BddVariable};
 
@@ -26,8 +27,10 @@ pub struct MotionBdds {
 pub struct SymbolicGame {
     pub enc: Encoding,
     pub ops: Ops,
-    pub rho_e: Bdd,
-    pub rho_s: Bdd,
+    /// `ρe` as parts scheduled for quantifying `x'`.
+    pub rho_e_parts: Partitioned,
+    /// `ρs` as parts scheduled for quantifying `u'` (used when there is no abstraction).
+    pub rho_s_parts: Partitioned,
     pub env_live: Vec<Bdd>,
     pub sys_live: Vec<Bdd>,
     pub env_init: Bdd,
@@ -64,8 +67,14 @@ impl SymbolicGame {
                 ..ops.clone()
             },
         );
-        let rho_e = fc.conjunction(&game.env_safety)?;
-        let rho_s = fc.conjunction(&game.sys_safety)?;
+        let mut rho_e_list = Vec::with_capacity(game.env_safety.len());
+        for f in &game.env_safety {
+            rho_e_list.push(fc.compile(f)?);
+        }
+        let mut rho_s_list = Vec::with_capacity(game.sys_safety.len());
+        for f in &game.sys_safety {
+            rho_s_list.push(fc.compile(f)?);
+        }
         let env_init = fc.conjunction(&game.env_init)?;
         let sys_init = fc.conjunction(&game.sys_init)?;
         let mut env_live = Vec::new();
@@ -106,9 +115,11 @@ impl SymbolicGame {
         let u_next = enc.next_bits_of(Owner::Sys);
         let y_next = enc.next_bits_of(Owner::Abstraction);
         let x_current = enc.current_bits_of(Owner::Env);
+        let rho_e_parts = Partitioned::new(rho_e_list, &x_next, &ops)?;
+        let rho_s_parts = Partitioned::new(rho_s_list, &u_next, &ops)?;
 
         let mut init = ops.and(&ops.and(&env_init, &sys_init)?, &valid)?;
-        let mut relation_nodes = rho_e.size().max(rho_s.size());
+        let mut relation_nodes = rho_e_parts.nodes().max(rho_s_parts.nodes());
         let motion = match &game.motion {
             None => None,
             Some(m) => {
@@ -138,6 +149,9 @@ impl SymbolicGame {
                     what: "the abstraction",
                     ..ops.clone()
                 };
+                // The monolithic `ρs` is needed only here, for the abstraction's constant
+                // factors (robot tasks are small next to slugs' generated files).
+                let rho_s = rho_s_parts.conjunction(&ops_m, one.clone())?;
                 let safe_all = ops_m.imp_for_all(&delta, &rho_s, &y_next)?;
                 let avail_safe = ops_m.and(&avail, &safe_all)?;
                 let can_break = ops_m.and_exists(&delta, &rho_s.not(), &y_next)?;
@@ -153,8 +167,8 @@ impl SymbolicGame {
         Ok(Self {
             enc,
             ops,
-            rho_e,
-            rho_s,
+            rho_e_parts,
+            rho_s_parts,
             env_live,
             sys_live,
             env_init,
@@ -169,6 +183,24 @@ impl SymbolicGame {
             x_current,
             relation_nodes,
         })
+    }
+
+    /// `ρe` as one BDD (built on demand: it can be far larger than its parts).
+    ///
+    /// # Errors
+    /// The node budget.
+    pub fn rho_e(&self) -> Result<Bdd, GameError> {
+        self.rho_e_parts
+            .conjunction(&self.ops, self.enc.set.mk_true())
+    }
+
+    /// `ρs` as one BDD (built on demand).
+    ///
+    /// # Errors
+    /// The node budget.
+    pub fn rho_s(&self) -> Result<Bdd, GameError> {
+        self.rho_s_parts
+            .conjunction(&self.ops, self.enc.set.mk_true())
     }
 
     /// Number of current-state valuations in `set` (next-state bits ignored).

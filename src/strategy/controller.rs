@@ -80,6 +80,8 @@ pub fn extract(
     let u_bits = g.u_next.clone();
     let y_bits = g.y_next.clone();
 
+    let rho_e = g.rho_e()?;
+    let rho_s = g.rho_s()?;
     let initial = initial_states(g, sol)?;
     if initial.is_empty() && !g.init.is_false() {
         return Err(ControllerError::Unrealizable);
@@ -119,7 +121,7 @@ pub fn extract(
         let goal = ops.and(&g.sys_live[rank], &z_next)?;
         let target = ops.or(&ops.or(&goal, &lower)?, &stay)?;
         let target_here = valuations::restrict_current(enc, &target, &values);
-        let rho_e_here = valuations::restrict_current(enc, &g.rho_e, &values);
+        let rho_e_here = valuations::restrict_current(enc, &rho_e, &values);
         let mut successors = Vec::new();
         for x_row in assignments(&rho_e_here, &x_bits, usize::MAX) {
             let mut next = values.clone();
@@ -134,7 +136,7 @@ pub fn extract(
                     ops.and(&safe, &ops.imp_for_all(&delta_here, &t, &y_bits)?)?
                 }
                 None => {
-                    let rs = valuations::restrict_current(enc, &g.rho_s, &values).restrict(&fix_x);
+                    let rs = valuations::restrict_current(enc, &rho_s, &values).restrict(&fix_x);
                     ops.and(&rs, &target_here.restrict(&fix_x))?
                 }
             };

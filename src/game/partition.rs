@@ -1,0 +1,108 @@
+//! Partitioned safety relations with early quantification, for games whose safety is a long
+//! conjunction (slugs files: one conjunct per line).
+//!
+//! `∃V. T ∧ R_1 ∧ … ∧ R_m` is computed as a chain of relational products that quantifies each
+//! variable of `V` right after the last part that mentions it (the classic image computation
+//! of Burch, Clarke and Long), so the monolithic `∧ R_k` is never built: for slugs' factory
+//! files it has millions of nodes while every intermediate of the chain stays small. The
+//! universal form `∀V. (∧R_k) → T` is `¬∃V. (∧R_k) ∧ ¬T`.
+
+use crate::game::GameError;
+use crate::game::ops::Ops;
+use biodivine_lib_bdd::{Bdd, BddVariable};
+use std::collections::HashSet;
+
+/// Largest BDD a cluster of parts may grow to before a new cluster starts.
+const CLUSTER_NODES: usize = 50_000;
+
+/// A conjunction kept as clustered parts, with the schedule for quantifying one variable set.
+#[derive(Clone)]
+pub struct Partitioned {
+    parts: Vec<Bdd>,
+    /// Variables quantified before any part (they occur in no part).
+    first: Vec<BddVariable>,
+    /// `after[k]`: variables quantified with part `k` (no later part mentions them).
+    after: Vec<Vec<BddVariable>>,
+}
+
+impl Partitioned {
+    /// Clusters `parts` (in order) and schedules the quantification of `vars`.
+    ///
+    /// # Errors
+    /// The node budget.
+    pub fn new(parts: Vec<Bdd>, vars: &[BddVariable], ops: &Ops) -> Result<Self, GameError> {
+        let mut clusters: Vec<Bdd> = Vec::new();
+        for part in parts {
+            if part.is_true() {
+                continue;
+            }
+            if let Some(last) = clusters.last_mut() {
+                let small = Ops {
+                    budget: CLUSTER_NODES.min(ops.budget),
+                    ..ops.clone()
+                };
+                if let Ok(merged) = small.and(last, &part) {
+                    *last = merged;
+                    continue;
+                }
+            }
+            clusters.push(part);
+        }
+        let supports: Vec<HashSet<BddVariable>> = clusters.iter().map(Bdd::support_set).collect();
+        let mut first = Vec::new();
+        let mut after = vec![Vec::new(); clusters.len()];
+        for &v in vars {
+            match (0..clusters.len())
+                .rev()
+                .find(|&k| supports[k].contains(&v))
+            {
+                Some(k) => after[k].push(v),
+                None => first.push(v),
+            }
+        }
+        Ok(Self {
+            parts: clusters,
+            first,
+            after,
+        })
+    }
+
+    /// `∃vars. start ∧ ∧_k parts_k`.
+    ///
+    /// # Errors
+    /// The node budget.
+    pub fn and_exists(&self, start: &Bdd, ops: &Ops) -> Result<Bdd, GameError> {
+        let mut acc = if self.first.is_empty() {
+            start.clone()
+        } else {
+            ops.exists(start, &self.first)?
+        };
+        for (part, vars) in self.parts.iter().zip(&self.after) {
+            if acc.is_false() {
+                return Ok(acc);
+            }
+            acc = ops.and_exists(&acc, part, vars)?;
+        }
+        Ok(acc)
+    }
+
+    /// `∀vars. (∧_k parts_k) → target`.
+    ///
+    /// # Errors
+    /// The node budget.
+    pub fn imp_for_all(&self, target: &Bdd, ops: &Ops) -> Result<Bdd, GameError> {
+        Ok(self.and_exists(&target.not(), ops)?.not())
+    }
+
+    /// The monolithic conjunction (for the few places that need it, e.g. extraction).
+    ///
+    /// # Errors
+    /// The node budget.
+    pub fn conjunction(&self, ops: &Ops, one: Bdd) -> Result<Bdd, GameError> {
+        ops.and_all(self.parts.clone(), one)
+    }
+
+    pub fn nodes(&self) -> usize {
+        self.parts.iter().map(Bdd::size).sum()
+    }
+}
