@@ -6,7 +6,10 @@ use specmend::logic::{Formula, Game, InitRule, Owner, Variable};
 /// Input `a`, output `b`, `G(b' <-> a')`, sys goal `GF b`, env goals as given.
 fn follower(env_liveness: Vec<specmend::logic::F>, env_safety: Vec<specmend::logic::F>) -> Game {
     Game {
-        variables: vec![Variable::boolean("a", Owner::Env), Variable::boolean("b", Owner::Sys)],
+        variables: vec![
+            Variable::boolean("a", Owner::Env),
+            Variable::boolean("b", Owner::Sys),
+        ],
         env_init: vec![],
         sys_init: vec![],
         env_safety,
@@ -34,7 +37,10 @@ fn follower_loses_without_assumption() {
 #[test]
 fn assumption_the_env_cannot_keep_is_vacuous() {
     // The env must keep `a` false forever yet raise it infinitely often: no environment can.
-    let g = follower(vec![Formula::bit(0, false)], vec![Formula::not(Formula::bit(0, true))]);
+    let g = follower(
+        vec![Formula::bit(0, false)],
+        vec![Formula::not(Formula::bit(0, true))],
+    );
     let r = check_game(&g, 1 << 20).unwrap();
     assert!(r.realizable);
     assert!(r.vacuous);
