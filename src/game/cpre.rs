@@ -16,15 +16,33 @@ impl SymbolicGame {
     /// # Errors
     /// The node budget.
     pub fn cpre(&self, target: &Bdd) -> Result<Bdd, GameError> {
+        let system = self.system_step(target)?;
+        self.environment_step(&system)
+    }
+
+    /// The system's and the abstraction's half of [`Self::cpre`]:
+    /// `∃u'. avail ∧ ∀y' ∈ δa. ρs ∧ T` (slugs: `∃u'. ρs ∧ T`), over `(v, x')`.
+    /// Without an abstraction it distributes over `∨` of targets, which the fixpoint uses.
+    ///
+    /// # Errors
+    /// The node budget.
+    pub fn system_step(&self, target: &Bdd) -> Result<Bdd, GameError> {
         let ops = &self.ops;
-        let system = match &self.motion {
+        match &self.motion {
             Some(m) => {
                 let abstraction = ops.imp_for_all(&m.delta, target, &self.y_next)?;
-                ops.and_exists(&m.avail_safe, &abstraction, &self.u_next)?
+                ops.and_exists(&m.avail_safe, &abstraction, &self.u_next)
             }
-            None => self.rho_s_parts.and_exists(target, ops)?,
-        };
-        self.rho_e_parts.imp_for_all(&system, ops)
+            None => self.rho_s_parts.and_exists(target, ops),
+        }
+    }
+
+    /// The environment's half of [`Self::cpre`]: `∀x'. ρe → S`.
+    ///
+    /// # Errors
+    /// The node budget.
+    pub fn environment_step(&self, system: &Bdd) -> Result<Bdd, GameError> {
+        self.rho_e_parts.imp_for_all(system, &self.ops)
     }
 
     /// The environment's predecessor (SEMANTICS.md "The environment's side"):

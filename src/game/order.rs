@@ -49,8 +49,165 @@ pub fn variable_order(game: &Game) -> Vec<VarId> {
             }
         }
     }
-    let order = force(members.len(), &edges);
-    order.into_iter().flat_map(|g| members[g].clone()).collect()
+    // Blocks: pairs of integers compared or added with each other are interleaved bit by bit
+    // (`robx@0 obsx@0 robx@1 obsx@1 …`): a comparison or sum of two n-bit numbers is O(n)
+    // nodes interleaved and O(2^n) in consecutive blocks.
+    let partner = match std::env::var("SPECMEND_ORDER").as_deref() {
+        Ok("groups") => vec![None; members.len()],
+        Ok("declared") => return declared,
+        _ => pair_up(game, &group_of, &members),
+    };
+    let mut block_of = vec![usize::MAX; members.len()];
+    let mut blocks: Vec<Vec<VarId>> = Vec::new();
+    for g in 0..members.len() {
+        if block_of[g] != usize::MAX {
+            continue;
+        }
+        let bits = match partner[g] {
+            Some(h) => {
+                block_of[h] = blocks.len();
+                interleave(&members[g], &members[h])
+            }
+            None => members[g].clone(),
+        };
+        block_of[g] = blocks.len();
+        blocks.push(bits);
+    }
+    let block_edges: Vec<Vec<usize>> = edges
+        .iter()
+        .map(|e| {
+            let mut b: Vec<usize> = e.iter().map(|&g| block_of[g]).collect();
+            b.sort_unstable();
+            b.dedup();
+            b
+        })
+        .filter(|b| b.len() > 1)
+        .collect();
+    let order = force(blocks.len(), &block_edges);
+    order.into_iter().flat_map(|b| blocks[b].clone()).collect()
+}
+
+/// `a@0 b@0 a@1 b@1 …`, the longer one's extra bits last.
+fn interleave(a: &[VarId], b: &[VarId]) -> Vec<VarId> {
+    let mut out = Vec::with_capacity(a.len() + b.len());
+    for i in 0..a.len().max(b.len()) {
+        out.extend(a.get(i));
+        out.extend(b.get(i));
+    }
+    out
+}
+
+/// What a subformula mentions, up to two groups.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Reach {
+    None,
+    One(usize),
+    Two(usize, usize),
+    Many,
+}
+
+impl Reach {
+    fn join(self, other: Reach) -> Reach {
+        let mut groups = Vec::with_capacity(4);
+        for r in [self, other] {
+            match r {
+                Reach::None => {}
+                Reach::One(a) => groups.push(a),
+                Reach::Two(a, b) => groups.extend([a, b]),
+                Reach::Many => return Reach::Many,
+            }
+        }
+        groups.sort_unstable();
+        groups.dedup();
+        match groups[..] {
+            [] => Reach::None,
+            [a] => Reach::One(a),
+            [a, b] => Reach::Two(a, b),
+            _ => Reach::Many,
+        }
+    }
+}
+
+/// Pairs of multi-bit groups to interleave: the number of formula nodes whose support is
+/// exactly the two groups is their affinity; a greedy maximum-weight matching over groups
+/// of similar width picks the pairs.
+fn pair_up(game: &Game, group_of: &[usize], members: &[Vec<VarId>]) -> Vec<Option<usize>> {
+    let mut reach: HashMap<*const Formula, Reach> = HashMap::new();
+    let mut affinity: HashMap<(usize, usize), usize> = HashMap::new();
+    let lists = [
+        &game.env_init,
+        &game.sys_init,
+        &game.env_safety,
+        &game.sys_safety,
+        &game.env_liveness,
+        &game.sys_liveness,
+    ];
+    for list in lists {
+        for root in list.iter() {
+            // Post-order without recursion.
+            let mut stack: Vec<(&F, bool)> = vec![(root, false)];
+            while let Some((f, expanded)) = stack.pop() {
+                let key = F::as_ptr(f);
+                if reach.contains_key(&key) {
+                    continue;
+                }
+                let children: Vec<&F> = match &**f {
+                    Formula::Const(_) | Formula::In { .. } => vec![],
+                    Formula::Not(a) => vec![a],
+                    Formula::And(a, b)
+                    | Formula::Or(a, b)
+                    | Formula::Xor(a, b)
+                    | Formula::Iff(a, b) => vec![a, b],
+                };
+                if !expanded && children.iter().any(|c| !reach.contains_key(&F::as_ptr(c))) {
+                    stack.push((f, true));
+                    for c in children {
+                        stack.push((c, false));
+                    }
+                    continue;
+                }
+                let r = match &**f {
+                    Formula::Const(_) => Reach::None,
+                    // Primed occurrences count as a group of their own, so only comparisons
+                    // between current values (`robx < obsx`) pair two groups; relations with
+                    // next values (`y' = y + x'`) are left to FORCE.
+                    Formula::In { var, primed, .. } => {
+                        Reach::One(2 * group_of[*var] + usize::from(*primed))
+                    }
+                    _ => children
+                        .iter()
+                        .fold(Reach::None, |acc, c| acc.join(reach[&F::as_ptr(c)])),
+                };
+                // Only entangled pairs count: a node over two groups with a child that is
+                // itself over both (a bit-level comparison), not `arm1=0 & arm1op=0`.
+                let entangled = children
+                    .iter()
+                    .any(|c| matches!(reach[&F::as_ptr(c)], Reach::Two(..)));
+                if let (Reach::Two(a, b), true) = (r, entangled) {
+                    if a % 2 == 0 && b % 2 == 0 {
+                        *affinity.entry((a / 2, b / 2)).or_default() += 1;
+                    }
+                }
+                reach.insert(key, r);
+            }
+        }
+    }
+    let mut pairs: Vec<((usize, usize), usize)> = affinity
+        .into_iter()
+        .filter(|&((a, b), _)| {
+            let (na, nb) = (members[a].len(), members[b].len());
+            na > 1 && na == nb
+        })
+        .collect();
+    pairs.sort_by(|x, y| y.1.cmp(&x.1).then(x.0.cmp(&y.0)));
+    let mut partner = vec![None; members.len()];
+    for ((a, b), _) in pairs {
+        if partner[a].is_none() && partner[b].is_none() {
+            partner[a] = Some(b);
+            partner[b] = Some(a);
+        }
+    }
+    partner
 }
 
 /// The variables a formula mentions (iterative walk over the DAG).

@@ -50,14 +50,24 @@ impl SymbolicGame {
                 let mut xs_of_rings = Vec::new();
                 loop {
                     let base = ops.or(&goal, &self.enc.prime(&y))?;
+                    // Without an abstraction the system step distributes over `∨`: its part
+                    // for `(Js_i ∧ Z') ∨ Y'` is computed once per `Y` iterate, not per `X`.
+                    let base_system = match self.motion {
+                        None => Some(self.system_step(&base)?),
+                        Some(_) => None,
+                    };
                     let mut union = self.enc.set.mk_false();
                     let mut xs = Vec::with_capacity(not_je.len());
                     for nje in &not_je {
                         let mut x = z.clone();
                         loop {
                             let stay = ops.and(nje, &self.enc.prime(&x))?;
-                            let target = ops.or(&base, &stay)?;
-                            let new_x = ops.and(&self.cpre(&target)?, &z)?;
+                            let system = match &base_system {
+                                Some(b) => ops.or(b, &self.system_step(&stay)?)?,
+                                None => self.system_step(&ops.or(&base, &stay)?)?,
+                            };
+                            let target = &stay;
+                            let new_x = ops.and(&self.environment_step(&system)?, &z)?;
                             cpre_calls += 1;
                             if trace() {
                                 eprintln!(
