@@ -183,10 +183,11 @@ fn pair_up(game: &Game, group_of: &[usize], members: &[Vec<VarId>]) -> Vec<Optio
                 let entangled = children
                     .iter()
                     .any(|c| matches!(reach[&F::as_ptr(c)], Reach::Two(..)));
-                if let (Reach::Two(a, b), true) = (r, entangled) {
-                    if a % 2 == 0 && b % 2 == 0 {
-                        *affinity.entry((a / 2, b / 2)).or_default() += 1;
-                    }
+                if let (Reach::Two(a, b), true) = (r, entangled)
+                    && a % 2 == 0
+                    && b % 2 == 0
+                {
+                    *affinity.entry((a / 2, b / 2)).or_default() += 1;
                 }
                 reach.insert(key, r);
             }
