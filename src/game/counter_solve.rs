@@ -38,13 +38,7 @@ impl EnvLevel {
     ///
     /// # Errors
     /// The node budget.
-    pub fn target(
-        &self,
-        g: &SymbolicGame,
-        i: usize,
-        j: usize,
-        k: usize,
-    ) -> Result<Bdd, GameError> {
+    pub fn target(&self, g: &SymbolicGame, i: usize, j: usize, k: usize) -> Result<Bdd, GameError> {
         let ops = &g.ops;
         let escape = ops.or(&g.sys_live[i].not(), &g.enc.prime(&self.lower))?;
         let base = ops.and(&escape, &g.enc.prime(&self.blocking[i]))?;

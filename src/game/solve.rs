@@ -38,12 +38,16 @@ impl SymbolicGame {
             );
         }
         let mut z = self.enc.set.mk_true();
+        // Fixed-point recycling: the `X` sets of the previous `Z` pass bound this pass's from
+        // above (everything is monotone in `Z` and `Y`, and `Z` only shrinks), so each `νX`
+        // starts there instead of at `Z`. `previous[i]` = (X per ring, X of the final pass).
+        let mut previous: Vec<Option<(Vec<Vec<Bdd>>, Vec<Bdd>)>> = vec![None; self.sys_live.len()];
         loop {
             let z_next = self.enc.prime(&z);
             let mut new_z = self.valid.clone();
             let mut all_rings = Vec::with_capacity(self.sys_live.len());
             let mut all_xs = Vec::with_capacity(self.sys_live.len());
-            for js in &self.sys_live {
+            for (i, js) in self.sys_live.iter().enumerate() {
                 let goal = ops.and(js, &z_next)?;
                 let mut y = self.enc.set.mk_false();
                 let mut rings = Vec::new();
@@ -58,8 +62,14 @@ impl SymbolicGame {
                     };
                     let mut union = self.enc.set.mk_false();
                     let mut xs = Vec::with_capacity(not_je.len());
-                    for nje in &not_je {
-                        let mut x = z.clone();
+                    for (j, nje) in not_je.iter().enumerate() {
+                        let bound = previous[i].as_ref().map(|(per_ring, last)| {
+                            per_ring.get(rings.len()).map_or(&last[j], |ring| &ring[j])
+                        });
+                        let mut x = match bound {
+                            Some(b) => ops.and(b, &z)?,
+                            None => z.clone(),
+                        };
                         loop {
                             let stay = ops.and(nje, &self.enc.prime(&x))?;
                             let system = match &base_system {
@@ -86,6 +96,7 @@ impl SymbolicGame {
                     }
                     let new_y = ops.or(&y, &union)?;
                     if new_y == y {
+                        previous[i] = Some((xs_of_rings.clone(), xs));
                         break;
                     }
                     y = new_y;
