@@ -41,7 +41,7 @@ impl SymbolicGame {
         // Fixed-point recycling: the `X` sets of the previous `Z` pass bound this pass's from
         // above (everything is monotone in `Z` and `Y`, and `Z` only shrinks), so each `νX`
         // starts there instead of at `Z`. `previous[i]` = (X per ring, X of the final pass).
-        let mut previous: Vec<Option<(Vec<Vec<Bdd>>, Vec<Bdd>)>> = vec![None; self.sys_live.len()];
+        let mut previous: Vec<Option<RecycledXs>> = vec![None; self.sys_live.len()];
         loop {
             let z_next = self.enc.prime(&z);
             let mut new_z = self.valid.clone();
@@ -210,6 +210,10 @@ impl SymbolicGame {
         Ok(!ops.and_not(&starts, force)?.is_false())
     }
 }
+
+/// The `X` sets of one system goal from the last `Z` pass: per ring, and of the final
+/// (non-growing) `Y` iteration.
+type RecycledXs = (Vec<Vec<Bdd>>, Vec<Bdd>);
 
 /// Outcome of the initial-position rule.
 #[derive(Clone, Copy, Debug)]
