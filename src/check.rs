@@ -143,3 +143,36 @@ pub fn read(path: &Path) -> Result<String, crate::Error> {
         source,
     })
 }
+
+/// The explicit counterstrategy of an unrealizable loaded game (SEMANTICS.md "The
+/// environment's side"): the environment's fixpoint, then the extraction of
+/// [`crate::strategy::counter::extract`].
+///
+/// # Errors
+/// The node or state budget, a realizable game, or a game without initial positions.
+pub fn counterstrategy(
+    loaded: &Loaded,
+    node_budget: usize,
+    state_budget: usize,
+) -> Result<crate::strategy::counter::CounterStrategy, crate::strategy::counter::CounterError> {
+    let symbolic = SymbolicGame::new(&loaded.game, node_budget)?;
+    let env = symbolic.solve_env()?;
+    crate::strategy::counter::extract(&symbolic, &env, state_budget)
+}
+
+/// [`counterstrategy`] as JSON, labelled like the controller's.
+///
+/// # Errors
+/// As [`counterstrategy`].
+pub fn counterstrategy_json(
+    loaded: &Loaded,
+    node_budget: usize,
+    state_budget: usize,
+) -> Result<serde_json::Value, crate::strategy::counter::CounterError> {
+    let cs = counterstrategy(loaded, node_budget, state_budget)?;
+    Ok(crate::strategy::counter::to_json(
+        &loaded.game,
+        loaded.task.as_ref(),
+        &cs,
+    ))
+}

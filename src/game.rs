@@ -12,6 +12,7 @@ pub enum GameError {
     TooManyVariables(usize),
 }
 
+pub mod counter_solve;
 mod cpre;
 pub mod encoding;
 pub mod formula;

@@ -30,6 +30,8 @@ pub enum Error {
     Game(#[from] game::GameError),
     #[error(transparent)]
     Controller(#[from] strategy::controller::ControllerError),
+    #[error(transparent)]
+    Counter(#[from] strategy::counter::CounterError),
     #[error("{path}: {source}")]
     Compile {
         path: String,

@@ -2,5 +2,6 @@
 //! environment's counterstrategy).
 
 pub mod controller;
+pub mod counter;
 pub mod json;
 pub mod valuations;

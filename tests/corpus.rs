@@ -1,0 +1,84 @@
+//! slugs' own verdicts on its corpus (`../shared/corpus/slugs/verdicts.tsv`): every known
+//! verdict must agree. Files whose verdict slugs did not find (`unknown`) are solved by the
+//! benchmark (`benches/corpus_table.sh`), not here.
+//!
+//! The files specmend needs over 20 s for (release build, this 2-core machine) are in
+//! [`SLOW`] and run with `cargo test --release --test corpus -- --ignored`, so the default
+//! suite stays within CI's time; the benchmark table covers them too.
+
+use std::path::PathBuf;
+
+fn corpus() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus/slugs")
+}
+
+/// `(file, expected realizable, slugs seconds)` for every known verdict.
+fn known() -> Vec<(String, bool, f64)> {
+    let table = std::fs::read_to_string(corpus().join("verdicts.tsv")).expect("verdicts.tsv");
+    table
+        .lines()
+        .skip(1)
+        .filter_map(|line| {
+            let cols: Vec<&str> = line.split('\t').collect();
+            let expected = match cols[1] {
+                "realizable" => true,
+                "unrealizable" => false,
+                _ => return None,
+            };
+            Some((
+                cols[0].to_string(),
+                expected,
+                cols[2].parse().unwrap_or(f64::MAX),
+            ))
+        })
+        .collect()
+}
+
+/// Known-verdict files that take specmend over 20 s in a release build.
+const SLOW: &[&str] = &[
+    "examples/EvasionOnGrid/basicEvasion.structuredslugs",
+    "generated/cinderella_stepmother_n6c1_14_by_5.structuredslugs",
+    "generated/factory_assembly_5x6_2_0errors.structuredslugs",
+    "generated/moving_obstacle_24x24_7glitches.structuredslugs",
+    "generated/moving_obstacle_24x24_8glitches.structuredslugs",
+    "generated/moving_obstacle_32x32_11glitches.structuredslugs",
+    "generated/moving_obstacle_32x32_12glitches.structuredslugs",
+    "generated/moving_obstacle_48x48_19glitches.structuredslugs",
+];
+
+fn agree(filter: impl Fn(&str, f64) -> bool) {
+    let mut checked = 0;
+    let mut wrong = Vec::new();
+    for (file, expected, seconds) in known() {
+        if !filter(&file, seconds) {
+            continue;
+        }
+        let report = specmend::check::check_file(&corpus().join(&file))
+            .unwrap_or_else(|e| panic!("{file}: {e}"));
+        checked += 1;
+        if report.realizable != expected {
+            wrong.push(format!(
+                "{file}: slugs says realizable={expected}, specmend says {}",
+                report.realizable
+            ));
+        }
+    }
+    assert!(checked > 0, "no corpus file was checked");
+    assert!(wrong.is_empty(), "verdicts disagree:\n{}", wrong.join("\n"));
+}
+
+#[test]
+fn verdicts_agree_on_files_slugs_solves_within_a_second() {
+    agree(|file, s| s <= 1.0 && !SLOW.contains(&file));
+}
+
+#[test]
+fn verdicts_agree_on_the_larger_files() {
+    agree(|file, s| s > 1.0 && !SLOW.contains(&file));
+}
+
+#[test]
+#[ignore = "minutes: run with --release --ignored"]
+fn verdicts_agree_on_the_slow_files() {
+    agree(|file, _| SLOW.contains(&file));
+}
