@@ -10,6 +10,7 @@ pub mod cli;
 pub mod compile;
 pub mod game;
 pub mod logic;
+pub mod revision;
 pub mod slugs;
 pub mod spec;
 pub mod strategy;

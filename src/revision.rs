@@ -1,0 +1,68 @@
+//! Revisions of an unrealizable task (the paper's Section 6): what to add to the
+//! specification so that it becomes realizable, grouped the way a person judges them.
+//!
+//! - [`deadlock`]: Algorithm 2 (deadlock-committed states, `Q_reach`) and the
+//!   environment- and system-safety revisions (eqs. envSafety, sysSafety);
+//! - [`livelock`]: cut states `Q_cut`, `P_cut` (eq. cut_states) and the liveness revision
+//!   (eq. envLiveness);
+//! - [`apply`]: writing accepted revisions into the spec text.
+
+pub mod apply;
+
+/// Which section a revision formula is added to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RevisionKind {
+    /// `[env] safety`: an assumption on the environment (eq. envSafety).
+    EnvSafety,
+    /// `[sys] safety`: a guarantee of the robot (eq. sysSafety).
+    SysSafety,
+    /// `[env] liveness`: a fairness assumption (eq. envLiveness).
+    EnvLiveness,
+}
+
+impl RevisionKind {
+    /// `(table, key)` in the spec file.
+    pub fn section(self) -> (&'static str, &'static str) {
+        match self {
+            RevisionKind::EnvSafety => ("env", "safety"),
+            RevisionKind::SysSafety => ("sys", "safety"),
+            RevisionKind::EnvLiveness => ("env", "liveness"),
+        }
+    }
+}
+
+/// One formula to add, written in the spec language as a user would write it
+/// (e.g. `x5 & S -> !sen'`).
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct Revision {
+    pub kind: RevisionKind,
+    pub formula: String,
+    /// The comment written above it in the file (its explanation).
+    pub comment: String,
+}
+
+/// Why a group of revisions is proposed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Cause {
+    Deadlock,
+    Livelock,
+}
+
+/// What one prompt proposes: a plain-English explanation and the formulas behind it.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Proposal {
+    pub cause: Cause,
+    /// E.g. "When within 2.2 m of r2, never set sen to true."
+    pub explanation: String,
+    /// The region the deadlock forces the robot into, if any.
+    pub region: Option<String>,
+    /// The inputs (sensors) the revision restricts, with the value it forbids / requires.
+    pub inputs: Vec<(String, bool)>,
+    /// `dist_i` of SEMANTICS.md "Distances", metres.
+    pub distance_m: Option<f64>,
+    /// Cells (`x5`) of the counterstrategy states the revision mentions.
+    pub cells: Vec<String>,
+    pub revisions: Vec<Revision>,
+}
