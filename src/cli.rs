@@ -2,6 +2,7 @@
 //! Exit codes: 0 realizable, 1 unrealizable, 2 error (message on stderr).
 
 mod check;
+mod trace;
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -26,6 +27,9 @@ struct Args {
 enum Command {
     /// Decide whether a task (or slugs file) is realizable, and whether vacuously.
     Check(check::CheckArgs),
+    /// Show how the environment wins: a counterstrategy execution to a deadlock or around a
+    /// livelock, with the guarantee it breaks.
+    Trace(trace::TraceArgs),
 }
 
 /// Runs the CLI on the process arguments and returns the exit code.
@@ -40,6 +44,7 @@ pub fn run() -> i32 {
     };
     match args.command {
         Some(Command::Check(a)) => check::run(&a),
+        Some(Command::Trace(a)) => trace::run(&a),
         None => check::run_default(),
     }
 }

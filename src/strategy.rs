@@ -4,4 +4,5 @@
 pub mod controller;
 pub mod counter;
 pub mod json;
+pub mod trace;
 pub mod valuations;

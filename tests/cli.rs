@@ -75,3 +75,34 @@ fn a_missing_file_is_exit_2() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("no/such/file.toml"));
 }
+
+#[test]
+fn trace_names_the_deadlock_and_the_broken_guarantee() {
+    let out = specmend(&["trace", "specs/paper_example1.toml"]);
+    assert_eq!(out.status.code(), Some(1));
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.contains("deadlock at step"), "{stdout}");
+    assert!(
+        stdout.contains("S may lead to x9, breaking `sen' -> !r2'`"),
+        "{stdout}"
+    );
+}
+
+#[test]
+fn trace_of_a_realizable_task_says_so() {
+    let out = specmend(&["trace", "--json", "specs/patrol_grid.toml"]);
+    assert_eq!(out.status.code(), Some(0));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("realizable"));
+}
+
+#[test]
+fn trace_json_of_a_livelock_has_a_cycle() {
+    let out = specmend(&["trace", "--json", "specs/door_grid.toml"]);
+    assert_eq!(out.status.code(), Some(1));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["ending"]["kind"], "livelock");
+    let start = v["ending"]["cycle_start"].as_u64().unwrap() as usize;
+    let steps = v["steps"].as_array().unwrap();
+    // The last step is the state the cycle returns to.
+    assert_eq!(steps.last().unwrap()["state"], steps[start]["state"]);
+}

@@ -1,0 +1,125 @@
+//! `specmend trace FILE [--json]`: one counterstrategy execution, step by step.
+
+use crate::check::{self, DEFAULT_NODE_BUDGET};
+use crate::strategy::trace::{Ending, Trace};
+use std::path::PathBuf;
+
+#[derive(clap::Args, Debug)]
+pub struct TraceArgs {
+    /// A task (`.toml`) or slugs file; the embedded paper example when omitted.
+    pub file: Option<PathBuf>,
+    /// Print the trace as JSON.
+    #[arg(long)]
+    pub json: bool,
+    #[arg(long, default_value_t = DEFAULT_NODE_BUDGET)]
+    pub node_budget: usize,
+    /// Largest counterstrategy (in states) to build.
+    #[arg(long, default_value_t = 200_000)]
+    pub state_budget: usize,
+}
+
+/// Exit 0 when realizable (nothing to trace), 1 with a trace, 2 on error.
+pub fn run(args: &TraceArgs) -> i32 {
+    match trace(args) {
+        Ok((name, None)) => {
+            println!("{name}: realizable: the environment has no winning play to show");
+            0
+        }
+        Ok((name, Some(t))) => {
+            if args.json {
+                println!("{}", serde_json::to_string_pretty(&t).unwrap_or_default());
+            } else {
+                print!("{}", render(&name, &t));
+            }
+            1
+        }
+        Err(e) => {
+            eprintln!("{e}");
+            2
+        }
+    }
+}
+
+fn trace(args: &TraceArgs) -> Result<(String, Option<Trace>), crate::Error> {
+    let (source, path, name) = super::source_of(args.file.as_ref())?;
+    let loaded = check::load(&source, &path)?;
+    let report = check::check_game(&loaded.game, args.node_budget)?;
+    if report.realizable {
+        return Ok((name, None));
+    }
+    let cs = check::counterstrategy(&loaded, args.node_budget, args.state_budget)?;
+    let t = crate::strategy::trace::trace(&loaded, &cs, args.node_budget)?;
+    Ok((name, t))
+}
+
+fn flags(values: &[(String, bool)]) -> String {
+    if values.is_empty() {
+        return "-".into();
+    }
+    values
+        .iter()
+        .map(|(n, v)| if *v { n.clone() } else { format!("!{n}") })
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// The trace as a table, then how it ends.
+pub fn render(name: &str, t: &Trace) -> String {
+    let mut out = format!("{name}: unrealizable; the environment wins this execution:\n");
+    out.push_str(&format!(
+        "  {:>4}  {:<6} {:<14} {:<9} {:<16} {:<16} {}\n",
+        "step", "cell", "regions", "moved by", "inputs", "env sets next", "keeps from"
+    ));
+    for (k, s) in t.steps.iter().enumerate() {
+        let marker = match &t.ending {
+            Ending::Livelock { cycle_start, .. } if *cycle_start == k => "↻",
+            _ => " ",
+        };
+        out.push_str(&format!(
+            "{marker} {:>4}  {:<6} {:<14} {:<9} {:<16} {:<16} GF {}\n",
+            k,
+            s.cell,
+            if s.regions.is_empty() {
+                "-".into()
+            } else {
+                s.regions.join(",")
+            },
+            s.command.clone().unwrap_or_else(|| "-".into()),
+            flags(&s.inputs),
+            flags(&s.next_inputs),
+            s.blocking
+        ));
+    }
+    match &t.ending {
+        Ending::Deadlock { broken } => {
+            let last = t.steps.len().saturating_sub(1);
+            let sets = t
+                .steps
+                .last()
+                .map(|s| flags(&s.next_inputs))
+                .unwrap_or_default();
+            out.push_str(&format!(
+                "deadlock at step {last}: the environment sets {sets} and every available command breaks a guarantee:\n"
+            ));
+            if broken.is_empty() {
+                out.push_str("  no command is available here\n");
+            }
+            for b in broken {
+                out.push_str(&format!(
+                    "  {} may lead to {}, breaking `{}`\n",
+                    b.command, b.cell, b.guarantee
+                ));
+            }
+        }
+        Ending::Livelock {
+            cycle_start,
+            blocked_goal,
+        } => {
+            let last = t.steps.len().saturating_sub(1);
+            out.push_str(&format!(
+                "livelock: step {last} returns to step {cycle_start} (↻); going around forever, the robot never fulfils `GF {blocked_goal}` while the environment keeps its assumptions\n"
+            ));
+        }
+    }
+    out
+}

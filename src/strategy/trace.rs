@@ -1,0 +1,263 @@
+//! A counterstrategy execution like the paper's σ: from an initial position to a deadlock,
+//! or a lasso that goes once around a livelock cycle, labelled with the task's names.
+
+use crate::check::Loaded;
+use crate::game::SymbolicGame;
+use crate::game::formula::FormulaCompiler;
+use crate::logic::Game;
+use crate::strategy::counter::CounterStrategy;
+use crate::strategy::valuations;
+use std::collections::{HashMap, VecDeque};
+
+/// How the trace ends.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case", tag = "kind")]
+pub enum Ending {
+    /// At the last step the environment sets its input and every available command breaks a
+    /// guarantee (or none is available).
+    Deadlock {
+        /// For each available command: the command, the cell it may lead to, the guarantee
+        /// it breaks there.
+        broken: Vec<BrokenMove>,
+    },
+    /// The steps from `cycle_start` on repeat forever; the blocked goal is never reached.
+    Livelock {
+        cycle_start: usize,
+        blocked_goal: String,
+    },
+}
+
+/// A command that breaks a guarantee at a deadlock.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct BrokenMove {
+    pub command: String,
+    pub cell: String,
+    pub guarantee: String,
+}
+
+/// One position of the execution.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct Step {
+    /// Counterstrategy state id.
+    pub state: usize,
+    /// The cell (`x5`), or the system's variables for slugs files.
+    pub cell: String,
+    pub regions: Vec<String>,
+    /// The command that moved the robot here (`None` at the start).
+    pub command: Option<String>,
+    /// Inputs at this position, `name=true/false`.
+    pub inputs: Vec<(String, bool)>,
+    /// The input the environment picks next.
+    pub next_inputs: Vec<(String, bool)>,
+    /// The system guarantee the environment is preventing (its text).
+    pub blocking: String,
+}
+
+/// A counterstrategy execution.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct Trace {
+    pub steps: Vec<Step>,
+    pub ending: Ending,
+}
+
+/// The shortest execution from an initial state to a deadlock; when no deadlock is reachable,
+/// the shortest lasso (prefix, then one cycle). Deterministic: the first initial state that
+/// reaches a deadlock, successors in id order.
+///
+/// # Errors
+/// The node budget while naming broken guarantees.
+pub fn trace(
+    loaded: &Loaded,
+    cs: &CounterStrategy,
+    budget: usize,
+) -> Result<Option<Trace>, crate::Error> {
+    let path = path_to_deadlock(cs).or_else(|| lasso(cs));
+    let Some((ids, cycle_start)) = path else {
+        return Ok(None);
+    };
+    let names = Names::new(loaded);
+    let steps: Vec<Step> = ids.iter().map(|&id| names.step(cs, id)).collect();
+    let last = &cs.states[*ids.last().unwrap_or(&0)];
+    let ending = match cycle_start {
+        None => Ending::Deadlock {
+            broken: broken_moves(loaded, cs, last.id, &names, budget)?,
+        },
+        Some(start) => Ending::Livelock {
+            cycle_start: start,
+            blocked_goal: names.goal(last.blocked_goal),
+        },
+    };
+    Ok(Some(Trace { steps, ending }))
+}
+
+/// BFS from the initial states to the nearest deadlock state.
+fn path_to_deadlock(cs: &CounterStrategy) -> Option<(Vec<usize>, Option<usize>)> {
+    let mut parent: HashMap<usize, Option<usize>> = HashMap::new();
+    let mut queue = VecDeque::new();
+    for s in cs.states.iter().filter(|s| s.initial) {
+        parent.insert(s.id, None);
+        queue.push_back(s.id);
+    }
+    while let Some(id) = queue.pop_front() {
+        if cs.states[id].deadlock {
+            let mut path = vec![id];
+            let mut at = id;
+            while let Some(Some(p)) = parent.get(&at) {
+                path.push(*p);
+                at = *p;
+            }
+            path.reverse();
+            return Some((path, None));
+        }
+        for s in cs.states[id].successors() {
+            if let std::collections::hash_map::Entry::Vacant(e) = parent.entry(s) {
+                e.insert(Some(id));
+                queue.push_back(s);
+            }
+        }
+    }
+    None
+}
+
+/// Follows the first successor from the first initial state until a state repeats.
+fn lasso(cs: &CounterStrategy) -> Option<(Vec<usize>, Option<usize>)> {
+    let mut at = cs.states.iter().find(|s| s.initial)?.id;
+    let mut seen: HashMap<usize, usize> = HashMap::new();
+    let mut path = Vec::new();
+    loop {
+        if let Some(&index) = seen.get(&at) {
+            path.push(at);
+            return Some((path, Some(index)));
+        }
+        seen.insert(at, path.len());
+        path.push(at);
+        at = *cs.states[at].successors().first()?;
+    }
+}
+
+/// Task names for labels.
+struct Names<'a> {
+    loaded: &'a Loaded,
+}
+
+impl<'a> Names<'a> {
+    fn new(loaded: &'a Loaded) -> Self {
+        Self { loaded }
+    }
+
+    fn game(&self) -> &Game {
+        &self.loaded.game
+    }
+
+    fn goal(&self, index: usize) -> String {
+        match &self.loaded.task {
+            Some((task, _)) => task
+                .sys
+                .liveness
+                .get(index)
+                .map_or_else(|| "true".into(), |l| l.text.clone()),
+            None => format!("sys liveness #{}", index + 1),
+        }
+    }
+
+    fn command(&self, value: u32) -> Option<String> {
+        let (task, _) = self.loaded.task.as_ref()?;
+        match &task.robot {
+            crate::spec::Robot::Grid(g) => {
+                g.commands.get(value as usize).map(|c| c.name().to_string())
+            }
+            crate::spec::Robot::Continuous { .. } => None,
+        }
+    }
+
+    fn inputs(&self, cs: &CounterStrategy, values: &[u32]) -> Vec<(String, bool)> {
+        cs.input_vars
+            .iter()
+            .zip(values)
+            .map(|(&v, &x)| (self.game().variables[v].name.clone(), x == 1))
+            .collect()
+    }
+
+    fn step(&self, cs: &CounterStrategy, id: usize) -> Step {
+        let s = &cs.states[id];
+        let current: Vec<u32> = cs.input_vars.iter().map(|&v| s.values[v]).collect();
+        let (cell, regions, command) = match &self.loaded.task {
+            Some((task, layout)) => {
+                let cell = s.values[layout.cell];
+                let regions = task
+                    .workspace
+                    .regions
+                    .iter()
+                    .filter(|r| r.cells.contains(&cell))
+                    .map(|r| r.name.clone())
+                    .collect();
+                (
+                    format!("x{}", cell + 1),
+                    regions,
+                    self.command(s.values[layout.command]),
+                )
+            }
+            None => {
+                let outs: Vec<String> = cs
+                    .command_vars
+                    .iter()
+                    .map(|&v| format!("{}={}", self.game().variables[v].name, s.values[v]))
+                    .collect();
+                (outs.join(" "), vec![], None)
+            }
+        };
+        Step {
+            state: id,
+            cell,
+            regions,
+            command,
+            inputs: self.inputs(cs, &current),
+            next_inputs: self.inputs(cs, &s.input),
+            blocking: self.goal(s.blocked_goal),
+        }
+    }
+}
+
+/// At a deadlock state: which guarantee each available command breaks, and where.
+fn broken_moves(
+    loaded: &Loaded,
+    cs: &CounterStrategy,
+    id: usize,
+    names: &Names,
+    budget: usize,
+) -> Result<Vec<BrokenMove>, crate::Error> {
+    let Some((task, layout)) = &loaded.task else {
+        return Ok(vec![]);
+    };
+    let g = SymbolicGame::new(&loaded.game, budget)?;
+    let mut fc = FormulaCompiler::new(&g.enc, g.ops.clone());
+    let mut guarantees = Vec::new();
+    for (f, located) in loaded.game.sys_safety.iter().zip(&task.sys.safety) {
+        guarantees.push((fc.compile(f)?, located.text.clone()));
+    }
+    let s = &cs.states[id];
+    let mut out = Vec::new();
+    for m in &s.moves {
+        for o in &m.outcomes {
+            let mut next = s.values.clone();
+            for (&v, &x) in cs.input_vars.iter().zip(&s.input) {
+                next[v] = x;
+            }
+            for (&v, &x) in cs.command_vars.iter().zip(&m.command) {
+                next[v] = x;
+            }
+            for (&v, &x) in cs.config_vars.iter().zip(&o.config) {
+                next[v] = x;
+            }
+            let point = valuations::point(&g.enc, &s.values, Some(&next));
+            if let Some((_, text)) = guarantees.iter().find(|(b, _)| !b.eval_in(&point)) {
+                out.push(BrokenMove {
+                    command: names.command(next[layout.command]).unwrap_or_default(),
+                    cell: format!("x{}", next[layout.cell] + 1),
+                    guarantee: text.clone(),
+                });
+            }
+        }
+    }
+    Ok(out)
+}
