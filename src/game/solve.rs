@@ -72,21 +72,28 @@ impl SymbolicGame {
                         };
                         loop {
                             let stay = ops.and(nje, &self.enc.prime(&x))?;
+                            let t0 = std::time::Instant::now();
                             let system = match &base_system {
                                 Some(b) => ops.or(b, &self.system_step(&stay)?)?,
                                 None => self.system_step(&ops.or(&base, &stay)?)?,
                             };
-                            let target = &stay;
+                            let t1 = t0.elapsed();
                             let new_x = ops.and(&self.environment_step(&system)?, &z)?;
                             cpre_calls += 1;
                             if trace() {
                                 eprintln!(
-                                    "cpre #{cpre_calls}: target {} nodes, X {} nodes",
-                                    target.size(),
-                                    new_x.size()
+                                    "cpre #{cpre_calls}: X' {} nodes, system step {} nodes in {:?}, X {} nodes in {:?}",
+                                    stay.size(),
+                                    system.size(),
+                                    t1,
+                                    new_x.size(),
+                                    t0.elapsed() - t1
                                 );
                             }
-                            if new_x == x {
+                            // With `Je_j = true` the target does not depend on `X`: one step is
+                            // the fixpoint (slugs files without env liveness halve their calls).
+                            if new_x == x || nje.is_false() {
+                                x = new_x;
                                 break;
                             }
                             x = new_x;
