@@ -2,6 +2,7 @@
 //! Exit codes: 0 realizable, 1 unrealizable, 2 error (message on stderr).
 
 mod check;
+mod revise;
 mod trace;
 
 use clap::{Parser, Subcommand};
@@ -30,6 +31,9 @@ enum Command {
     /// Show how the environment wins: a counterstrategy execution to a deadlock or around a
     /// livelock, with the guarantee it breaks.
     Trace(trace::TraceArgs),
+    /// Propose revisions that make an unrealizable task realizable (the paper's Algorithm 1),
+    /// asking before adding each.
+    Revise(revise::ReviseArgs),
 }
 
 /// Runs the CLI on the process arguments and returns the exit code.
@@ -45,6 +49,7 @@ pub fn run() -> i32 {
     match args.command {
         Some(Command::Check(a)) => check::run(&a),
         Some(Command::Trace(a)) => trace::run(&a),
+        Some(Command::Revise(a)) => revise::run(&a),
         None => check::run_default(),
     }
 }

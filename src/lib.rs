@@ -8,6 +8,7 @@ pub mod abstraction;
 pub mod check;
 pub mod cli;
 pub mod compile;
+pub mod explain;
 pub mod game;
 pub mod logic;
 pub mod revision;

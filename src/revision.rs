@@ -8,6 +8,9 @@
 //! - [`apply`]: writing accepted revisions into the spec text.
 
 pub mod apply;
+pub mod deadlock;
+pub mod livelock;
+pub mod propose;
 
 /// Which section a revision formula is added to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize)]

@@ -97,7 +97,7 @@ fn trace_of_a_realizable_task_says_so() {
 
 #[test]
 fn trace_json_of_a_livelock_has_a_cycle() {
-    let out = specmend(&["trace", "--json", "specs/door_grid.toml"]);
+    let out = specmend(&["trace", "--json", "specs/factory_grid.toml"]);
     assert_eq!(out.status.code(), Some(1));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["ending"]["kind"], "livelock");
@@ -105,4 +105,92 @@ fn trace_json_of_a_livelock_has_a_cycle() {
     let steps = v["steps"].as_array().unwrap();
     // The last step is the state the cycle returns to.
     assert_eq!(steps.last().unwrap()["state"], steps[start]["state"]);
+}
+
+fn temp_copy(name: &str, spec: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("specmend-cli-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("task.toml");
+    std::fs::copy(
+        format!("{}/specs/{spec}", env!("CARGO_MANIFEST_DIR")),
+        &file,
+    )
+    .unwrap();
+    file
+}
+
+#[test]
+fn revise_yes_prints_the_papers_prompts_and_writes_a_realizable_spec() {
+    let file = temp_copy("revise", "paper_example1.toml");
+    let out_file = file.with_file_name("revised.toml");
+    let out = specmend(&[
+        "revise",
+        "--yes",
+        file.to_str().unwrap(),
+        "-o",
+        out_file.to_str().unwrap(),
+    ]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{stdout}");
+    assert!(
+        stdout
+            .contains("Deadlock revisions found.\nWhen within 2.2 m of r2, never set sen to true."),
+        "{stdout}"
+    );
+    assert!(stdout.contains("Livelock revisions found."), "{stdout}");
+    assert!(
+        stdout.contains("The specification is now realizable."),
+        "{stdout}"
+    );
+    // The input is untouched; the output is an ordinary spec that `check` finds realizable.
+    let original = std::fs::read_to_string(format!(
+        "{}/specs/paper_example1.toml",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap();
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), original);
+    let check = specmend(&["check", out_file.to_str().unwrap()]);
+    assert_eq!(
+        check.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&check.stdout)
+    );
+}
+
+#[test]
+fn revise_in_place_keeps_the_users_comments() {
+    let file = temp_copy("inplace", "paper_example1.toml");
+    let out = specmend(&["revise", "--yes", "--in-place", file.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0));
+    let revised = std::fs::read_to_string(&file).unwrap();
+    assert!(revised.contains("# Paper Example 1: 4x4 grid"), "{revised}");
+    assert!(revised.contains("x5 & S -> !sen'"), "{revised}");
+    assert_eq!(
+        specmend(&["check", file.to_str().unwrap()]).status.code(),
+        Some(0)
+    );
+}
+
+#[test]
+fn revise_without_a_terminal_or_yes_stops_with_a_message() {
+    let out = specmend(&["revise", "specs/paper_example1.toml"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--yes"));
+}
+
+#[test]
+fn revise_json_reports_every_round() {
+    let out = specmend(&["revise", "--yes", "--json", "specs/paper_example1.toml"]);
+    assert_eq!(out.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let rounds = v["rounds"].as_array().unwrap();
+    assert!(
+        rounds.len() >= 3,
+        "deadlock round, livelock round, final check"
+    );
+    assert_eq!(rounds[0]["proposals"][0]["cause"], "deadlock");
+    assert_eq!(rounds[0]["proposals"][0]["region"], "r2");
+    assert!((rounds[0]["proposals"][0]["distance_m"].as_f64().unwrap() - 5f64.sqrt()).abs() < 1e-9);
+    assert_eq!(v["realizable"], true);
 }

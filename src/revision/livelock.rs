@@ -1,0 +1,296 @@
+//! Livelock revisions (the paper's Section 6.2): cut states `Q_cut`, their subset `P_cut`
+//! (eq. cut_states) and the environment liveness of eq. envLiveness.
+//!
+//! `Q_cut` uses the paper's `M_X(q)` (relative to `N^c` of the state's own level and blocked
+//! goal, see [`paper_cuts`]), not [`crate::strategy::counter::CounterState::cut`].
+//!
+//! `P_cut` (documented choice): the paper keeps the cut states from which some command can
+//! move the robot into a configuration of `Q_commit` of the previous (deadlock) round, i.e. a
+//! move toward the goal the environment keeps cutting away. [`p_cut`] does exactly that with
+//! the previous rounds' committed cells; when there are none (a first round that is already a
+//! livelock) or no cut state qualifies, the caller falls back to all of `Q_cut`: every cut
+//! state has an input after which the system can leave the environment's certificate for the
+//! blocked goal, which is progress toward that goal in the sense the game knows.
+//!
+//! The disjunct of a cut state `q` is `ψ1(q) & χ'`, where `χ` holds on the legal inputs
+//! outside `M_X(q)`. With one input this is the paper's `ψ1(q) ∧ X¬ψ2(q')` (`x7 & W & !sen'`);
+//! with several it asks for an input that actually lets the robot through, not merely one
+//! different from the counterstrategy's.
+
+use super::deadlock::{Psi1, cube_next, not_cube_next};
+use crate::check::{DEFAULT_NODE_BUDGET, Loaded};
+use crate::compile::Layout;
+use crate::game::SymbolicGame;
+use crate::logic::Game;
+use crate::spec::{Expr, Symbol, Task};
+use crate::strategy::counter::CounterStrategy;
+use crate::strategy::valuations::point;
+use biodivine_lib_bdd::BddValuation;
+use std::collections::{BTreeMap, BTreeSet};
+
+/// What the environment's inputs do at one counterstrategy state, by the paper's `M_X(q)`.
+#[derive(Clone, Debug, PartialEq, Eq, Default)]
+pub struct Cut {
+    /// Legal inputs outside `M_X(q)`: after each, the system has a command all of whose
+    /// outcomes keep `ρs` and leave the environment's certificate for the blocked goal.
+    pub escapes: BTreeSet<Vec<u32>>,
+    /// Inputs `ρe` forbids at the state.
+    pub illegal: BTreeSet<Vec<u32>>,
+}
+
+/// Every input valuation over `n` inputs, in value order (input `i` is bit `i`).
+fn all_inputs(n: usize) -> impl Iterator<Item = Vec<u32>> {
+    (0..1u64 << n).map(move |bits| (0..n).map(|i| u32::from(bits >> i & 1 == 1)).collect())
+}
+
+/// `Q_cut` with the paper's `M_X(q)`: the inputs `x'` after which every available command has
+/// an outcome that breaks `ρs` or lies in `N^c` of the state's own level `m` and blocked goal
+/// `i` — the environment keeps its certificate: `(¬Js_i ∨ W1^m') ∧ W2_i^m'`. A state is cut
+/// when some legal input is outside it (the system can then fulfil the blocked goal or leave
+/// the level's `W2_i`, which is progress toward that goal).
+///
+/// This is finer than [`crate::strategy::counter::CounterState::cut`], which compares with the whole losing region: in
+/// a pure livelock the system's winning region is out of reach, so no state is cut by that
+/// test (the paper's Example 1 after the deadlock revisions), while the paper's `N^c` cuts
+/// exactly the states where the environment has to hold the robot back (x3, x7, x10).
+/// Evaluated explicitly, one BDD evaluation per (state, input, command, outcome); `cs` must
+/// come from `loaded` (the levels are recomputed and match the states' `level`).
+///
+/// # Errors
+/// The node budget.
+pub fn paper_cuts(loaded: &Loaded, cs: &CounterStrategy) -> Result<Vec<Cut>, crate::Error> {
+    let Some(motion) = &loaded.game.motion else {
+        return Ok(vec![Cut::default(); cs.states.len()]);
+    };
+    let g = SymbolicGame::new(&loaded.game, DEFAULT_NODE_BUDGET)?;
+    let env = g.solve_env()?;
+    let (rho_e, rho_s) = (g.rho_e()?, g.rho_s()?);
+    let mut moves: BTreeMap<u32, Vec<(u32, &[u32])>> = BTreeMap::new();
+    for (cell, command, succ) in &motion.moves.entries {
+        moves.entry(*cell).or_default().push((*command, succ));
+    }
+    let mut out = Vec::with_capacity(cs.states.len());
+    for s in &cs.states {
+        let mut cut = Cut::default();
+        let Some(level) = env.levels.get(s.level) else {
+            out.push(cut);
+            continue;
+        };
+        let i = s.blocked_goal;
+        let keeps = |v: &BddValuation, next: &[u32]| -> bool {
+            let there = point(&g.enc, next, None);
+            (!g.sys_live[i].eval_in(v) || level.lower.eval_in(&there))
+                && level.blocking[i].eval_in(&there)
+        };
+        let commands = moves
+            .get(&s.values[motion.cell])
+            .map_or(&[][..], Vec::as_slice);
+        for x in all_inputs(cs.input_vars.len()) {
+            let mut next = s.values.clone();
+            for (&var, &value) in cs.input_vars.iter().zip(&x) {
+                next[var] = value;
+            }
+            if !rho_e.eval_in(&point(&g.enc, &s.values, Some(&next))) {
+                cut.illegal.insert(x);
+                continue;
+            }
+            let escapes = commands.iter().any(|&(command, succ)| {
+                succ.iter().all(|&cell| {
+                    let mut to = next.clone();
+                    to[motion.command] = command;
+                    to[motion.cell] = cell;
+                    let v = point(&g.enc, &s.values, Some(&to));
+                    rho_s.eval_in(&v) && !keeps(&v, &to)
+                })
+            });
+            if escapes {
+                cut.escapes.insert(x);
+            }
+        }
+        out.push(cut);
+    }
+    Ok(out)
+}
+
+/// `Q_cut`: the states with an escape (see [`paper_cuts`]), sorted.
+pub fn cut_states(cuts: &[Cut]) -> Vec<usize> {
+    (0..cuts.len())
+        .filter(|&q| !cuts[q].escapes.is_empty())
+        .collect()
+}
+
+/// Eq. cut_states: the states of `q_cut` with an available command one of whose abstraction
+/// outcomes is a configuration in `previous_commit` (cells, 0-based).
+pub fn p_cut(cs: &CounterStrategy, q_cut: &[usize], previous_commit: &[u32]) -> Vec<usize> {
+    q_cut
+        .iter()
+        .copied()
+        .filter(|&q| {
+            cs.states[q].moves.iter().any(|m| {
+                m.outcomes.iter().any(|o| {
+                    o.config
+                        .first()
+                        .is_some_and(|c| previous_commit.contains(c))
+                })
+            })
+        })
+        .collect()
+}
+
+/// The literals fixed throughout `set` if `set` is exactly a subcube of `{0,1}^n`.
+fn as_cube(set: &BTreeSet<Vec<u32>>, n: usize) -> Option<Vec<(usize, bool)>> {
+    let first = set.iter().next()?;
+    let fixed: Vec<(usize, bool)> = (0..n)
+        .filter(|&i| set.iter().all(|x| x[i] == first[i]))
+        .map(|i| (i, first[i] == 1))
+        .collect();
+    let free = n - fixed.len();
+    (u32::try_from(free).ok().and_then(|f| 1usize.checked_shl(f)) == Some(set.len()))
+        .then_some(fixed)
+}
+
+/// What a cut state asks of the next input: a formula over primed inputs and, when it is one
+/// conjunction of literals, those literals (for the explanation).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Escape {
+    pub formula: String,
+    pub cube: Option<Vec<(String, bool)>>,
+}
+
+/// `χ'` for a cut state: true on its escaping inputs, written as simply as possible with the
+/// illegal inputs as don't-cares — a cube (`!sen'`, `!a' & b'`), the negation of one
+/// (`!(a' & b')`), or a disjunction of full valuations.
+pub fn escape(game: &Game, cs: &CounterStrategy, cut: &Cut) -> Escape {
+    let names: Vec<String> = cs
+        .input_vars
+        .iter()
+        .map(|&v| game.variables[v].name.clone())
+        .collect();
+    let n = names.len();
+    let named = |lits: &[(usize, bool)]| -> Vec<(String, bool)> {
+        lits.iter().map(|&(i, b)| (names[i].clone(), b)).collect()
+    };
+    let loose: BTreeSet<Vec<u32>> = cut.escapes.union(&cut.illegal).cloned().collect();
+    for set in [&cut.escapes, &loose] {
+        if let Some(lits) = as_cube(set, n) {
+            let cube = named(&lits);
+            return Escape {
+                formula: cube_next(&cube),
+                cube: Some(cube),
+            };
+        }
+    }
+    let complement: BTreeSet<Vec<u32>> = all_inputs(n).filter(|x| !loose.contains(x)).collect();
+    if let Some(lits) = as_cube(&complement, n) {
+        return Escape {
+            formula: not_cube_next(&named(&lits)),
+            cube: None,
+        };
+    }
+    let terms: Vec<String> = cut
+        .escapes
+        .iter()
+        .map(|x| {
+            let lits: Vec<(usize, bool)> =
+                x.iter().enumerate().map(|(i, &b)| (i, b == 1)).collect();
+            format!("({})", cube_next(&named(&lits)))
+        })
+        .collect();
+    Escape {
+        formula: format!("({})", terms.join(" | ")),
+        cube: None,
+    }
+}
+
+/// One disjunct of eq. envLiveness: `ψ1(q) & χ'` (`x7 & W & !sen'`).
+pub fn disjunct(psi1: Psi1, escape: &Escape) -> String {
+    format!("{} & {}", psi1.text(), escape.formula)
+}
+
+/// The whole liveness formula over the disjuncts (sorted, deduplicated): one disjunct bare,
+/// several each in parentheses joined by `|`.
+pub fn liveness_formula(disjuncts: &[String]) -> String {
+    match disjuncts {
+        [one] => one.clone(),
+        many => many
+            .iter()
+            .map(|d| format!("({d})"))
+            .collect::<Vec<_>>()
+            .join(" | "),
+    }
+}
+
+/// The region a system goal is about, if it mentions exactly one (e.g. `r2` for `GF r2`).
+pub fn goal_region(task: &Task, goal: usize) -> Option<String> {
+    fn regions(e: &Expr, out: &mut BTreeSet<usize>) {
+        match e {
+            Expr::Name {
+                symbol: Symbol::Region(r),
+                ..
+            } => {
+                out.insert(*r);
+            }
+            Expr::Const(..) | Expr::Name { .. } => {}
+            Expr::Not(a) | Expr::Next(a, _) => regions(a, out),
+            Expr::And(a, b) | Expr::Or(a, b) | Expr::Implies(a, b) | Expr::Iff(a, b) => {
+                regions(a, out);
+                regions(b, out);
+            }
+        }
+    }
+    let located = task.sys.liveness.get(goal)?;
+    let mut found = BTreeSet::new();
+    regions(&located.expr, &mut found);
+    match found.len() {
+        1 => found
+            .first()
+            .map(|&r| task.workspace.regions[r].name.clone()),
+        _ => None,
+    }
+}
+
+/// The cut states' `ψ1`, escape and disjunct text, sorted by `ψ1` then text, deduplicated
+/// by text. Initial positions (no command yet) are left out: a play is at one at most once,
+/// so it cannot help an "infinitely often".
+pub fn disjuncts(
+    task: &Task,
+    layout: &Layout,
+    game: &Game,
+    cs: &CounterStrategy,
+    cuts: &[Cut],
+    states: &[usize],
+) -> Vec<(Psi1, Escape, String, usize)> {
+    let mut out: Vec<(Psi1, Escape, String, usize)> = states
+        .iter()
+        .filter_map(|&q| {
+            let s = &cs.states[q];
+            let psi1 = Psi1::of(task, layout, s);
+            psi1.command?;
+            let e = escape(game, cs, &cuts[q]);
+            let text = disjunct(psi1, &e);
+            Some((psi1, e, text, q))
+        })
+        .collect();
+    out.sort_by(|a, b| (a.0, &a.2, a.3).cmp(&(b.0, &b.2, b.3)));
+    out.dedup_by(|a, b| a.2 == b.2);
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cubes() {
+        let set: BTreeSet<Vec<u32>> = [vec![0, 1], vec![0, 0]].into_iter().collect();
+        assert_eq!(as_cube(&set, 2), Some(vec![(0, false)]));
+        let set: BTreeSet<Vec<u32>> = [vec![0, 1], vec![1, 0]].into_iter().collect();
+        assert_eq!(as_cube(&set, 2), None);
+        let set: BTreeSet<Vec<u32>> = [vec![1]].into_iter().collect();
+        assert_eq!(as_cube(&set, 1), Some(vec![(0, true)]));
+        assert_eq!(
+            liveness_formula(&["x7 & W & !sen'".into(), "x3 & W & !sen'".into()]),
+            "(x7 & W & !sen') | (x3 & W & !sen')"
+        );
+    }
+}

@@ -1,0 +1,304 @@
+//! The revision proposals of one round of the paper's Algorithm 1: deadlock revisions grouped
+//! by region and input valuation, or one livelock liveness assumption, each candidate checked
+//! by writing it into the spec text and re-solving.
+//!
+//! A candidate is dropped when it takes away the environment's ability to keep its
+//! assumptions (SEMANTICS.md "Vacuity"; the paper's "falsifies the left-hand side"): some
+//! initial position from which the environment could force `νZ. ∧j μY. Pre^c(...)` in the
+//! original spec no longer lies in that set in the revised one. This covers an env safety that
+//! leaves the environment no legal move anywhere it can be driven, and a liveness assumption
+//! the system could falsify. Candidates are checked cumulatively in proposal order, so
+//! accepting all proposals of a round (or any subset of their env-safety and liveness
+//! formulas) is never vacuous for this reason.
+
+use super::apply::with_revisions;
+use super::deadlock::{self, Psi1};
+use super::livelock;
+use super::{Cause, Proposal, Revision, RevisionKind};
+use crate::check::{self, Loaded};
+use crate::explain;
+use crate::game::SymbolicGame;
+use crate::strategy::counter::CounterStrategy;
+use biodivine_lib_bdd::Bdd;
+use std::collections::{BTreeMap, BTreeSet, HashSet};
+use std::path::Path;
+
+/// A `ψ1` whose formulas survived the check: the states it comes from and its formulas.
+type KeptPsi1 = (Psi1, Vec<usize>, Vec<(RevisionKind, String)>);
+
+/// Decides whether revised spec texts keep the environment's power to force its assumptions.
+struct Judge {
+    /// Initial positions from which the environment forces its assumptions in the original.
+    forced_starts: Bdd,
+    vars: u16,
+}
+
+impl Judge {
+    fn new(loaded: &Loaded) -> Result<Judge, crate::Error> {
+        let g = SymbolicGame::new(&loaded.game, check::DEFAULT_NODE_BUDGET)?;
+        let force = g.env_can_force()?;
+        Ok(Judge {
+            forced_starts: g.init.and(&force),
+            vars: g.enc.num_vars(),
+        })
+    }
+
+    /// The text with `revisions` added keeps every such initial position forced. Revisions
+    /// change formulas only, so the revised game has the same variables and encoding (grid
+    /// games use the declared order).
+    fn keeps_force(&self, source: &str, revisions: &[Revision]) -> Result<bool, crate::Error> {
+        let text = revised_text(source, revisions)?;
+        let loaded = check::load(&text, Path::new("candidate.toml"))?;
+        let g = SymbolicGame::new(&loaded.game, check::DEFAULT_NODE_BUDGET)?;
+        if g.enc.num_vars() != self.vars {
+            return Ok(false);
+        }
+        let force = g.env_can_force()?;
+        Ok(self.forced_starts.and_not(&force).is_false())
+    }
+}
+
+/// [`with_revisions`] with its error as a spec error (the source was parsed as TOML before,
+/// so this only fails on a formula key of the wrong type, which the parser rejects too).
+fn revised_text(source: &str, revisions: &[Revision]) -> Result<String, crate::Error> {
+    with_revisions(source, revisions).map_err(|e| {
+        let message = e.to_string();
+        crate::Error::Spec(crate::spec::SpecError {
+            path: "candidate.toml".into(),
+            line: 1,
+            column: 1,
+            rendered: format!("candidate.toml:1:1: error: {message}"),
+            message,
+        })
+    })
+}
+
+/// The deadlock-committed cells of `cs` (Algorithm 2), for a later [`livelock_proposal`];
+/// empty for slugs files.
+pub fn committed_cells(loaded: &Loaded, cs: &CounterStrategy) -> Vec<u32> {
+    match &loaded.task {
+        Some((_, layout)) => deadlock::committed_cells(layout, cs, &deadlock::commit_states(cs)),
+        None => Vec::new(),
+    }
+}
+
+/// The deadlock proposals of a counterstrategy (Algorithm 1, step 1 and 2): for each group
+/// `(R_i, ψ2)` of [`deadlock::groups`], the revisions of eqs. envSafety and sysSafety for every
+/// distinct `ψ1(q)` of its committed states, with the explanation "When within `dist_i` of
+/// `R_i`, never set …". A `ψ1` whose env-safety formula would take away the environment's
+/// ability to keep its assumptions is dropped (its system-safety twin with it); formulas
+/// already in the spec are not proposed again; groups left empty are not proposed.
+///
+/// Empty for slugs files and for counterstrategies without deadlock states.
+///
+/// # Errors
+/// The node budget, or (a bug) a candidate text that does not parse.
+pub fn deadlock_proposals(
+    source: &str,
+    loaded: &Loaded,
+    cs: &CounterStrategy,
+) -> Result<Vec<Proposal>, crate::Error> {
+    let Some((task, layout)) = &loaded.task else {
+        return Ok(Vec::new());
+    };
+    if !cs.states.iter().any(|s| s.deadlock) {
+        return Ok(Vec::new());
+    }
+    let commitment = deadlock::commit_states(cs);
+    let existing: HashSet<&str> = task
+        .env
+        .safety
+        .iter()
+        .chain(&task.sys.safety)
+        .map(|l| l.text.trim())
+        .collect();
+    let judge = Judge::new(loaded)?;
+    let mut kept_so_far: Vec<Revision> = Vec::new();
+    let mut proposals = Vec::new();
+    for group in deadlock::groups(task, layout, cs, &commitment) {
+        let forbidden = deadlock::valuation(&loaded.game, cs, &group.input);
+        let place = group.place.name(task);
+        // Distinct ψ1 of the group, each with the states it comes from.
+        let mut psi1s: BTreeMap<Psi1, Vec<usize>> = BTreeMap::new();
+        for &q in &group.committed {
+            psi1s
+                .entry(Psi1::of(task, layout, &cs.states[q]))
+                .or_default()
+                .push(q);
+        }
+        let mut kept: Vec<KeptPsi1> = Vec::new();
+        let mut revisions: Vec<Revision> = Vec::new();
+        for (psi1, states) in psi1s {
+            let mut formulas = vec![(
+                RevisionKind::EnvSafety,
+                deadlock::env_safety(psi1, &forbidden),
+            )];
+            if let Some(f) = deadlock::sys_safety(psi1, &forbidden) {
+                formulas.push((RevisionKind::SysSafety, f));
+            }
+            formulas.retain(|(_, f)| !existing.contains(f.as_str()));
+            if formulas.is_empty() {
+                continue;
+            }
+            let trial: Vec<Revision> = kept_so_far
+                .iter()
+                .chain(&revisions)
+                .cloned()
+                .chain(formulas.iter().map(|(kind, f)| Revision {
+                    kind: *kind,
+                    formula: f.clone(),
+                    comment: String::new(),
+                }))
+                .collect();
+            if !judge.keeps_force(source, &trial)? {
+                continue;
+            }
+            revisions.extend(formulas.iter().map(|(kind, f)| Revision {
+                kind: *kind,
+                formula: f.clone(),
+                comment: String::new(),
+            }));
+            kept.push((psi1, states, formulas));
+        }
+        if kept.is_empty() {
+            continue;
+        }
+        let kept_states: BTreeSet<usize> = kept.iter().flat_map(|k| k.1.iter().copied()).collect();
+        let pairs = deadlock::distance_pairs(layout, cs, &commitment, &group, &|q| {
+            kept_states.contains(&q)
+        });
+        let distance = explain::furthest_pair(&task.workspace, pairs).map(|(_, _, d)| d);
+        let explanation = explain::deadlock_sentence(&place, distance, &forbidden);
+        let revisions: Vec<Revision> = kept
+            .iter()
+            .flat_map(|(psi1, states, formulas)| {
+                let ids: Vec<String> = states.iter().map(ToString::to_string).collect();
+                let comment = format!(
+                    "{explanation}\nFrom the deadlock-committed counterstrategy state{} {} (robot at {}).",
+                    if ids.len() > 1 { "s" } else { "" },
+                    explain::list(&ids, "and"),
+                    psi1.describe(),
+                );
+                formulas.iter().map(move |(kind, f)| Revision {
+                    kind: *kind,
+                    formula: f.clone(),
+                    comment: comment.clone(),
+                })
+            })
+            .collect();
+        kept_so_far.extend(revisions.iter().cloned());
+        let cells: BTreeSet<u32> = kept.iter().map(|k| k.0.cell).collect();
+        proposals.push(Proposal {
+            cause: Cause::Deadlock,
+            explanation,
+            region: match group.place {
+                deadlock::Place::Region(_) => Some(place.clone()),
+                deadlock::Place::Cell(_) => None,
+            },
+            inputs: forbidden,
+            distance_m: distance,
+            cells: cells.into_iter().map(deadlock::cell_name).collect(),
+            revisions,
+        });
+    }
+    Ok(proposals)
+}
+
+/// The livelock proposal of a deadlock-free counterstrategy (Algorithm 1, step 3): one
+/// environment liveness `GF ∨_{q ∈ P_cut} (ψ1(q) & χ_q')` (eq. envLiveness; see
+/// [`livelock`] for `χ`). `previous_commit` are the deadlock-committed cells of the earlier
+/// rounds ([`committed_cells`]); `P_cut` are the cut states with a command into one of them.
+/// When that set is empty, or its formula is already in the spec or is dropped, all of `Q_cut`
+/// is tried. A formula that would take away the environment's ability to keep its assumptions
+/// (the revised spec would be vacuous) is dropped.
+///
+/// `None` for slugs files, for counterstrategies with deadlock states or without cut states,
+/// and when every candidate is dropped.
+///
+/// # Errors
+/// The node budget, or (a bug) a candidate text that does not parse.
+pub fn livelock_proposal(
+    source: &str,
+    loaded: &Loaded,
+    cs: &CounterStrategy,
+    previous_commit: &[u32],
+) -> Result<Option<Proposal>, crate::Error> {
+    let Some((task, layout)) = &loaded.task else {
+        return Ok(None);
+    };
+    if cs.states.iter().any(|s| s.deadlock) {
+        return Ok(None);
+    }
+    let cuts = livelock::paper_cuts(loaded, cs)?;
+    let q_cut = livelock::cut_states(&cuts);
+    if q_cut.is_empty() {
+        return Ok(None);
+    }
+    let existing: HashSet<&str> = task.env.liveness.iter().map(|l| l.text.trim()).collect();
+    let mut tries = vec![livelock::p_cut(cs, &q_cut, previous_commit)];
+    if tries[0] != q_cut {
+        tries.push(q_cut);
+    }
+    let judge = Judge::new(loaded)?;
+    for states in tries.into_iter().filter(|t| !t.is_empty()) {
+        let parts = livelock::disjuncts(task, layout, &loaded.game, cs, &cuts, &states);
+        if parts.is_empty() {
+            continue;
+        }
+        let texts: Vec<String> = parts.iter().map(|p| p.2.clone()).collect();
+        let formula = livelock::liveness_formula(&texts);
+        if existing.contains(formula.as_str()) {
+            continue;
+        }
+        let probe = Revision {
+            kind: RevisionKind::EnvLiveness,
+            formula: formula.clone(),
+            comment: String::new(),
+        };
+        if !judge.keeps_force(source, std::slice::from_ref(&probe))? {
+            continue;
+        }
+        let mut cells: Vec<u32> = parts.iter().map(|p| p.0.cell).collect();
+        cells.sort_unstable();
+        cells.dedup();
+        let cell_names: Vec<String> = cells.iter().map(|&c| deadlock::cell_name(c)).collect();
+        let goals: BTreeSet<Option<String>> = states
+            .iter()
+            .map(|&q| livelock::goal_region(task, cs.states[q].blocked_goal))
+            .collect();
+        let region = match goals.into_iter().collect::<Vec<_>>().as_slice() {
+            [Some(r)] => Some(r.clone()),
+            _ => None,
+        };
+        let first = parts[0].1.cube.clone();
+        let required = if parts.iter().all(|p| p.1.cube == first) {
+            first.unwrap_or_default()
+        } else {
+            Vec::new()
+        };
+        let explanation = explain::livelock_sentence(&cell_names, region.as_deref(), &required);
+        let ids: Vec<String> = parts.iter().map(|p| p.3.to_string()).collect();
+        let comment = format!(
+            "{explanation}\nFrom the cut counterstrategy states {} (robot at {}).",
+            explain::list(&ids, "and"),
+            explain::list(
+                &parts.iter().map(|p| p.0.describe()).collect::<Vec<_>>(),
+                "and"
+            ),
+        );
+        return Ok(Some(Proposal {
+            cause: Cause::Livelock,
+            explanation,
+            region,
+            inputs: required,
+            distance_m: None,
+            cells: cell_names,
+            revisions: vec![Revision {
+                kind: RevisionKind::EnvLiveness,
+                formula,
+                comment,
+            }],
+        }));
+    }
+    Ok(None)
+}
