@@ -97,7 +97,23 @@ fn trace_of_a_realizable_task_says_so() {
 
 #[test]
 fn trace_json_of_a_livelock_has_a_cycle() {
-    let out = specmend(&["trace", "--json", "specs/factory_grid.toml"]);
+    // The door task with its deadlock revision accepted is left with a livelock.
+    let file = temp_copy("livelock", "door_grid.toml");
+    let revised = file.with_file_name("door_deadlock_free.toml");
+    let rev = specmend(&[
+        "revise",
+        "--yes",
+        file.to_str().unwrap(),
+        "-o",
+        revised.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        rev.status.code(),
+        Some(1),
+        "{}",
+        String::from_utf8_lossy(&rev.stdout)
+    );
+    let out = specmend(&["trace", "--json", revised.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(1));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["ending"]["kind"], "livelock");
@@ -193,4 +209,45 @@ fn revise_json_reports_every_round() {
     assert_eq!(rounds[0]["proposals"][0]["region"], "r2");
     assert!((rounds[0]["proposals"][0]["distance_m"].as_f64().unwrap() - 5f64.sqrt()).abs() < 1e-9);
     assert_eq!(v["realizable"], true);
+}
+
+#[test]
+fn revise_takes_the_factory_grid_through_deadlock_and_livelock_to_realizable() {
+    let out = specmend(&["revise", "--yes", "specs/factory_grid.toml"]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{stdout}");
+    assert!(
+        stdout.contains("When within 0.5 m of station_1, never set s1_occupied to true"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("When within 0.5 m of station_2, never set"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("when the robot waits to enter station_1 from x4, s1_occupied must be off"),
+        "{stdout}"
+    );
+    assert!(
+        stdout
+            .contains("when the robot waits to enter station_2 from x36, s2_occupied must be off"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.ends_with("The specification is now realizable.\n"),
+        "{stdout}"
+    );
+}
+
+#[test]
+fn revise_finds_the_doors_deadlock_revision() {
+    let out = specmend(&["revise", "--yes", "specs/door_grid.toml"]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        stdout.contains(
+            "Deadlock revisions found.\nWhen within 1.0 m of door, never set door_open to false."
+        ),
+        "{stdout}"
+    );
+    assert!(stdout.contains("x15 & E -> door_open'"), "{stdout}");
 }
