@@ -2,7 +2,15 @@
 //! why a task cannot be guaranteed.
 //!
 //! Data flows one way: spec file ([`spec`]) → [`logic::Game`] ([`compile`], [`slugs`]) →
-//! BDD game ([`game`]) → verdict ([`check`]).
+//! BDD game ([`game`]) → verdict ([`check`]), controller or counterstrategy ([`strategy`]) →
+//! revisions ([`revision`]) → sentences ([`explain`]).
+//!
+//! ```
+//! use std::path::Path;
+//! let text = include_str!("../specs/paper_example1.toml");
+//! let report = specmend::check::check_source(text, Path::new("paper_example1.toml")).unwrap();
+//! assert!(!report.realizable); // the paper's Example 1 deadlocks at x5
+//! ```
 
 pub mod abstraction;
 pub mod check;
