@@ -251,3 +251,25 @@ fn revise_finds_the_doors_deadlock_revision() {
     );
     assert!(stdout.contains("x15 & E -> door_open'"), "{stdout}");
 }
+
+#[test]
+fn a_blown_node_budget_is_a_clear_error_not_a_hang() {
+    let out = specmend(&["check", "--node-budget", "50", "specs/patrol_grid.toml"]);
+    assert_eq!(out.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("node budget of 50 nodes") && stderr.contains("--node-budget"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn a_binary_file_is_exit_2_naming_the_file() {
+    let dir = std::env::temp_dir().join(format!("specmend-cli-{}-bin", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("binary.toml");
+    std::fs::write(&file, [0u8, 0xff, 0xfe, 0x80]).unwrap();
+    let out = specmend(&["check", file.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("binary.toml"));
+}
