@@ -19,6 +19,7 @@ use crate::check::{self, Loaded};
 use crate::explain;
 use crate::game::SymbolicGame;
 use crate::strategy::counter::CounterStrategy;
+use crate::strategy::valuations::point;
 use biodivine_lib_bdd::Bdd;
 use std::collections::{BTreeMap, BTreeSet, HashSet};
 use std::path::Path;
@@ -55,6 +56,75 @@ impl Judge {
         }
         let force = g.env_can_force()?;
         Ok(self.forced_starts.and_not(&force).is_false())
+    }
+}
+
+/// Which inputs of a deadlock valuation `ψ2` matter: an input is left out of `ψ2` when the
+/// deadlock happens whatever its value (every such valuation is illegal or still leaves every
+/// available command with an outcome that breaks `ρs`). Without this, a deadlock at a station
+/// would also name the other station's sensor, and each of its values would take a round.
+struct Relevance {
+    g: SymbolicGame,
+    rho_e: Bdd,
+    rho_s: Bdd,
+}
+
+impl Relevance {
+    fn new(loaded: &Loaded) -> Result<Self, crate::Error> {
+        let g = SymbolicGame::new(&loaded.game, check::DEFAULT_NODE_BUDGET)?;
+        let rho_e = g.rho_e()?;
+        let rho_s = g.rho_s()?;
+        Ok(Self { g, rho_e, rho_s })
+    }
+
+    /// Whether input `x` (over `cs.input_vars`) is illegal or a deadlock at state `q`.
+    fn harmless(&self, cs: &CounterStrategy, q: usize, x: &[u32]) -> bool {
+        let s = &cs.states[q];
+        let mut next = s.values.clone();
+        for (&v, &value) in cs.input_vars.iter().zip(x) {
+            next[v] = value;
+        }
+        if !self
+            .rho_e
+            .eval_in(&point(&self.g.enc, &s.values, Some(&next)))
+        {
+            return true;
+        }
+        s.moves.iter().all(|m| {
+            let mut after = next.clone();
+            for (&v, &value) in cs.command_vars.iter().zip(&m.command) {
+                after[v] = value;
+            }
+            m.outcomes.iter().any(|o| {
+                for (&v, &value) in cs.config_vars.iter().zip(&o.config) {
+                    after[v] = value;
+                }
+                !self
+                    .rho_s
+                    .eval_in(&point(&self.g.enc, &s.values, Some(&after)))
+            })
+        })
+    }
+
+    /// Greedily drops inputs (in order) while every valuation of the dropped ones, with the
+    /// others as in `input`, is harmless at every deadlock state of the group.
+    fn needed_inputs(&self, cs: &CounterStrategy, deadlocks: &[usize], input: &[u32]) -> Vec<bool> {
+        let mut needed = vec![true; input.len()];
+        for i in 0..input.len() {
+            needed[i] = false;
+            let free: Vec<usize> = (0..input.len()).filter(|&k| !needed[k]).collect();
+            let all_harmless = (0..1u64 << free.len()).all(|bits| {
+                let mut x = input.to_vec();
+                for (n, &k) in free.iter().enumerate() {
+                    x[k] = u32::from(bits >> n & 1 == 1);
+                }
+                deadlocks.iter().all(|&q| self.harmless(cs, q, &x))
+            });
+            if !all_harmless {
+                needed[i] = true;
+            }
+        }
+        needed
     }
 }
 
@@ -113,10 +183,16 @@ pub fn deadlock_proposals(
         .map(|l| l.text.trim())
         .collect();
     let judge = Judge::new(loaded)?;
+    let relevance = Relevance::new(loaded)?;
     let mut kept_so_far: Vec<Revision> = Vec::new();
     let mut proposals = Vec::new();
     for group in deadlock::groups(task, layout, cs, &commitment) {
-        let forbidden = deadlock::valuation(&loaded.game, cs, &group.input);
+        let needed = relevance.needed_inputs(cs, &group.deadlocks, &group.input);
+        let forbidden: Vec<(String, bool)> = deadlock::valuation(&loaded.game, cs, &group.input)
+            .into_iter()
+            .zip(&needed)
+            .filter_map(|(literal, &keep)| keep.then_some(literal))
+            .collect();
         let place = group.place.name(task);
         // Distinct ψ1 of the group, each with the states it comes from.
         let mut psi1s: BTreeMap<Psi1, Vec<usize>> = BTreeMap::new();
@@ -136,7 +212,9 @@ pub fn deadlock_proposals(
             if let Some(f) = deadlock::sys_safety(psi1, &forbidden) {
                 formulas.push((RevisionKind::SysSafety, f));
             }
-            formulas.retain(|(_, f)| !existing.contains(f.as_str()));
+            formulas.retain(|(_, f)| {
+                !existing.contains(f.as_str()) && !kept_so_far.iter().any(|r| &r.formula == f)
+            });
             if formulas.is_empty() {
                 continue;
             }
