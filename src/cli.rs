@@ -38,6 +38,7 @@ enum Command {
 
 /// Runs the CLI on the process arguments and returns the exit code.
 pub fn run() -> i32 {
+    quiet_on_closed_pipe();
     let args = match Args::try_parse() {
         Ok(args) => args,
         Err(e) => {
@@ -68,4 +69,23 @@ pub(crate) fn source_of(file: Option<&PathBuf>) -> Result<(String, PathBuf, Stri
             DEFAULT_SPEC_NAME.to_string(),
         )),
     }
+}
+
+/// `specmend … | head` closes stdout early; Rust then panics inside `println!`. Exit quietly
+/// with the shell's code for SIGPIPE (128 + 13) instead of printing a panic; any other panic
+/// keeps the default report.
+fn quiet_on_closed_pipe() {
+    let default = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        let payload = info.payload();
+        let message = payload
+            .downcast_ref::<String>()
+            .map(String::as_str)
+            .or_else(|| payload.downcast_ref::<&str>().copied())
+            .unwrap_or("");
+        if message.contains("failed printing to stdout") && message.contains("Broken pipe") {
+            std::process::exit(141);
+        }
+        default(info);
+    }));
 }

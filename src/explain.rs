@@ -74,6 +74,28 @@ pub fn deadlock_sentence(
     format!("{when}, never set {}{at_once}.", settings(forbidden))
 }
 
+/// The system-safety revision (eq. sysSafety) in words: "Do not move S into x5 while sen is
+/// true." (`command` is `None` for a start cell: "Do not start in x5 …").
+pub fn sys_revision_sentence(
+    cell: &str,
+    command: Option<&str>,
+    forbidden: &[(String, bool)],
+) -> String {
+    let states: Vec<String> = forbidden
+        .iter()
+        .map(|(name, v)| format!("{name} is {v}"))
+        .collect();
+    let condition = if states.is_empty() {
+        String::new()
+    } else {
+        format!(" while {}", list(&states, "and"))
+    };
+    match command {
+        Some(c) => format!("Do not move {c} into {cell}{condition}."),
+        None => format!("Do not start in {cell}{condition}."),
+    }
+}
+
 /// "sen must be off", "a must be off and b on".
 fn requirement_phrase(required: &[(String, bool)]) -> String {
     let on_off = |v: bool| if v { "on" } else { "off" };

@@ -142,7 +142,12 @@ fn deadlock_round() -> (String, Vec<u32>, Vec<Proposal>) {
     assert_eq!(p.inputs, vec![("sen".to_string(), true)]);
     assert_eq!(p.cells, ["x1", "x2", "x5", "x6"]);
     for r in &p.revisions {
-        assert!(r.comment.starts_with(&p.explanation), "{}", r.comment);
+        if r.kind == specmend::revision::RevisionKind::SysSafety {
+            // The robot's guarantee first, in its own words, then the group's explanation.
+            assert!(r.comment.starts_with("Do not move "), "{}", r.comment);
+            assert!(r.comment.contains(" while sen is true."), "{}", r.comment);
+        }
+        assert!(r.comment.contains(&p.explanation), "{}", r.comment);
         assert!(r.comment.contains("counterstrategy state"), "{}", r.comment);
     }
 

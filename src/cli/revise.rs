@@ -121,7 +121,16 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
             say(&p.explanation);
             if !args.json {
                 for r in &p.revisions {
-                    println!("    {:<15} {}", section_name(r), r.formula);
+                    match r.kind {
+                        // The robot's own guarantee, in its own words.
+                        crate::revision::RevisionKind::SysSafety => println!(
+                            "    {:<15} {:<34} {}",
+                            section_name(r),
+                            r.formula,
+                            r.comment.lines().next().unwrap_or_default()
+                        ),
+                        _ => println!("    {:<15} {}", section_name(r), r.formula),
+                    }
                 }
             }
             let yes = match answers {

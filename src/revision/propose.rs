@@ -257,10 +257,19 @@ pub fn deadlock_proposals(
                     explain::list(&ids, "and"),
                     psi1.describe(),
                 );
+                let robot = explain::sys_revision_sentence(
+                    &psi1.cell_name(),
+                    psi1.command.map(|c| c.name()),
+                    &forbidden,
+                );
                 formulas.iter().map(move |(kind, f)| Revision {
                     kind: *kind,
                     formula: f.clone(),
-                    comment: comment.clone(),
+                    // The robot's guarantee gets its own sentence first.
+                    comment: match kind {
+                        RevisionKind::SysSafety => format!("{robot}\n{comment}"),
+                        _ => comment.clone(),
+                    },
                 })
             })
             .collect();
