@@ -72,6 +72,14 @@ pub fn load(source: &str, path: &Path) -> Result<Loaded, crate::Error> {
 /// # Errors
 /// The node budget.
 pub fn check_game(game: &Game, node_budget: usize) -> Result<CheckReport, GameError> {
+    Ok(solved(game, node_budget)?.0)
+}
+
+/// [`check_game`], keeping the solved game for strategy extraction.
+fn solved(
+    game: &Game,
+    node_budget: usize,
+) -> Result<(CheckReport, SymbolicGame, crate::game::Solution), GameError> {
     let started = Instant::now();
     let symbolic = SymbolicGame::new(game, node_budget)?;
     let solution = symbolic.solve()?;
@@ -82,7 +90,7 @@ pub fn check_game(game: &Game, node_budget: usize) -> Result<CheckReport, GameEr
     } else {
         false
     };
-    Ok(CheckReport {
+    let report = CheckReport {
         realizable: verdict.realizable,
         vacuous,
         initial_positions: verdict.initial_positions,
@@ -92,7 +100,31 @@ pub fn check_game(game: &Game, node_budget: usize) -> Result<CheckReport, GameEr
         relation_nodes: symbolic.relation_nodes,
         warnings: Vec::new(),
         time_ms: started.elapsed().as_secs_f64() * 1000.0,
-    })
+    };
+    Ok((report, symbolic, solution))
+}
+
+/// The check report and, when realizable, the explicit controller as JSON, from one solve.
+///
+/// # Errors
+/// The node or state budget.
+pub fn check_with_controller(
+    loaded: &Loaded,
+    node_budget: usize,
+    state_budget: usize,
+) -> Result<(CheckReport, Option<serde_json::Value>), crate::Error> {
+    let (report, symbolic, solution) = solved(&loaded.game, node_budget)?;
+    let doc = if report.realizable {
+        let controller = crate::strategy::controller::extract(&symbolic, &solution, state_budget)?;
+        Some(crate::strategy::json::to_json(
+            &loaded.game,
+            loaded.task.as_ref(),
+            &controller,
+        ))
+    } else {
+        None
+    };
+    Ok((report, doc))
 }
 
 /// The explicit controller of a realizable loaded game, as JSON.
@@ -104,14 +136,9 @@ pub fn controller_json(
     node_budget: usize,
     state_budget: usize,
 ) -> Result<serde_json::Value, crate::Error> {
-    let symbolic = SymbolicGame::new(&loaded.game, node_budget)?;
-    let solution = symbolic.solve()?;
-    let controller = crate::strategy::controller::extract(&symbolic, &solution, state_budget)?;
-    Ok(crate::strategy::json::to_json(
-        &loaded.game,
-        loaded.task.as_ref(),
-        &controller,
-    ))
+    check_with_controller(loaded, node_budget, state_budget)?
+        .1
+        .ok_or_else(|| crate::strategy::controller::ControllerError::Unrealizable.into())
 }
 
 /// Checks the text of a spec file (see [`load`] for the formats).

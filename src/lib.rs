@@ -42,6 +42,8 @@ pub enum Error {
     Controller(#[from] strategy::controller::ControllerError),
     #[error(transparent)]
     Counter(#[from] strategy::counter::CounterError),
+    #[error(transparent)]
+    Apply(#[from] revision::apply::ApplyError),
     #[error("{path}: {source}")]
     Compile {
         path: String,

@@ -63,21 +63,24 @@ pub fn run(args: &CheckArgs) -> i32 {
 fn report(args: &CheckArgs) -> Result<(String, CheckReport), crate::Error> {
     let (source, path, name) = super::source_of(args.file.as_ref())?;
     let loaded = check::load(&source, &path)?;
-    let mut report = check::check_game(&loaded.game, args.node_budget)?;
+    let (mut report, controller) = match &args.controller {
+        Some(_) => check::check_with_controller(&loaded, args.node_budget, args.state_budget)?,
+        None => (check::check_game(&loaded.game, args.node_budget)?, None),
+    };
     report.warnings = loaded.warnings.clone();
     if let Some(out) = &args.controller {
-        if report.realizable {
-            let doc = check::controller_json(&loaded, args.node_budget, args.state_budget)?;
-            let text = serde_json::to_string_pretty(&doc).unwrap_or_default();
-            std::fs::write(out, text + "\n").map_err(|source| crate::Error::Io {
-                path: out.display().to_string(),
-                source,
-            })?;
-        } else {
-            eprintln!(
+        match controller {
+            Some(doc) => {
+                let text = serde_json::to_string_pretty(&doc).unwrap_or_default();
+                std::fs::write(out, text + "\n").map_err(|source| crate::Error::Io {
+                    path: out.display().to_string(),
+                    source,
+                })?;
+            }
+            None => eprintln!(
                 "no controller written to {}: the specification is unrealizable",
                 out.display()
-            );
+            ),
         }
     }
     Ok((name, report))

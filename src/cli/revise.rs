@@ -154,10 +154,7 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
             say("No revision accepted: the specification stays unrealizable.");
             break;
         }
-        text = apply::with_revisions(&text, &accepted).map_err(|e| crate::Error::Io {
-            path: path.display().to_string(),
-            source: std::io::Error::other(e.to_string()),
-        })?;
+        text = apply::with_revisions(&text, &accepted)?;
     }
     if realizable {
         say(if vacuous {

@@ -30,16 +30,8 @@ pub fn variable_order(game: &Game) -> Vec<VarId> {
         members[g].push(id);
         group_of.push(g);
     }
-    let lists = [
-        &game.env_init,
-        &game.sys_init,
-        &game.env_safety,
-        &game.sys_safety,
-        &game.env_liveness,
-        &game.sys_liveness,
-    ];
     let mut edges: Vec<Vec<usize>> = Vec::new();
-    for list in lists {
+    for list in formula_lists(game) {
         for f in list {
             let mut groups: Vec<usize> = support(f).into_iter().map(|v| group_of[v]).collect();
             groups.sort_unstable();
@@ -134,15 +126,7 @@ impl Reach {
 fn pair_up(game: &Game, group_of: &[usize], members: &[Vec<VarId>]) -> Vec<Option<usize>> {
     let mut reach: HashMap<*const Formula, Reach> = HashMap::new();
     let mut affinity: HashMap<(usize, usize), usize> = HashMap::new();
-    let lists = [
-        &game.env_init,
-        &game.sys_init,
-        &game.env_safety,
-        &game.sys_safety,
-        &game.env_liveness,
-        &game.sys_liveness,
-    ];
-    for list in lists {
+    for list in formula_lists(game) {
         for root in list.iter() {
             // Post-order without recursion.
             let mut stack: Vec<(&F, bool)> = vec![(root, false)];
@@ -209,6 +193,18 @@ fn pair_up(game: &Game, group_of: &[usize], members: &[Vec<VarId>]) -> Vec<Optio
         }
     }
     partner
+}
+
+/// Every formula list of the game.
+fn formula_lists(game: &Game) -> [&Vec<F>; 6] {
+    [
+        &game.env_init,
+        &game.sys_init,
+        &game.env_safety,
+        &game.sys_safety,
+        &game.env_liveness,
+        &game.sys_liveness,
+    ]
 }
 
 /// The variables a formula mentions (iterative walk over the DAG).

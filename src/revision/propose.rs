@@ -29,18 +29,19 @@ type KeptPsi1 = (Psi1, Vec<usize>, Vec<(RevisionKind, String)>);
 
 /// Decides whether revised spec texts keep the environment's power to force its assumptions.
 struct Judge {
+    /// The original game (also used to judge which inputs a deadlock needs).
+    game: SymbolicGame,
     /// Initial positions from which the environment forces its assumptions in the original.
     forced_starts: Bdd,
-    vars: u16,
 }
 
 impl Judge {
     fn new(loaded: &Loaded) -> Result<Judge, crate::Error> {
-        let g = SymbolicGame::new(&loaded.game, check::DEFAULT_NODE_BUDGET)?;
-        let force = g.env_can_force()?;
+        let game = SymbolicGame::new(&loaded.game, check::DEFAULT_NODE_BUDGET)?;
+        let forced_starts = game.init.and(&game.env_can_force()?);
         Ok(Judge {
-            forced_starts: g.init.and(&force),
-            vars: g.enc.num_vars(),
+            game,
+            forced_starts,
         })
     }
 
@@ -48,10 +49,10 @@ impl Judge {
     /// change formulas only, so the revised game has the same variables and encoding (grid
     /// games use the declared order).
     fn keeps_force(&self, source: &str, revisions: &[Revision]) -> Result<bool, crate::Error> {
-        let text = revised_text(source, revisions)?;
+        let text = with_revisions(source, revisions)?;
         let loaded = check::load(&text, Path::new("candidate.toml"))?;
         let g = SymbolicGame::new(&loaded.game, check::DEFAULT_NODE_BUDGET)?;
-        if g.enc.num_vars() != self.vars {
+        if g.enc.num_vars() != self.game.enc.num_vars() {
             return Ok(false);
         }
         let force = g.env_can_force()?;
@@ -63,18 +64,19 @@ impl Judge {
 /// deadlock happens whatever its value (every such valuation is illegal or still leaves every
 /// available command with an outcome that breaks `ρs`). Without this, a deadlock at a station
 /// would also name the other station's sensor, and each of its values would take a round.
-struct Relevance {
-    g: SymbolicGame,
+struct Relevance<'a> {
+    g: &'a SymbolicGame,
     rho_e: Bdd,
     rho_s: Bdd,
 }
 
-impl Relevance {
-    fn new(loaded: &Loaded) -> Result<Self, crate::Error> {
-        let g = SymbolicGame::new(&loaded.game, check::DEFAULT_NODE_BUDGET)?;
-        let rho_e = g.rho_e()?;
-        let rho_s = g.rho_s()?;
-        Ok(Self { g, rho_e, rho_s })
+impl<'a> Relevance<'a> {
+    fn new(g: &'a SymbolicGame) -> Result<Self, crate::Error> {
+        Ok(Self {
+            g,
+            rho_e: g.rho_e()?,
+            rho_s: g.rho_s()?,
+        })
     }
 
     /// Whether input `x` (over `cs.input_vars`) is illegal or a deadlock at state `q`.
@@ -128,21 +130,6 @@ impl Relevance {
     }
 }
 
-/// [`with_revisions`] with its error as a spec error (the source was parsed as TOML before,
-/// so this only fails on a formula key of the wrong type, which the parser rejects too).
-fn revised_text(source: &str, revisions: &[Revision]) -> Result<String, crate::Error> {
-    with_revisions(source, revisions).map_err(|e| {
-        let message = e.to_string();
-        crate::Error::Spec(crate::spec::SpecError {
-            path: "candidate.toml".into(),
-            line: 1,
-            column: 1,
-            rendered: format!("candidate.toml:1:1: error: {message}"),
-            message,
-        })
-    })
-}
-
 /// The deadlock-committed cells of `cs` (Algorithm 2), for a later [`livelock_proposal`];
 /// empty for slugs files.
 pub fn committed_cells(loaded: &Loaded, cs: &CounterStrategy) -> Vec<u32> {
@@ -183,7 +170,7 @@ pub fn deadlock_proposals(
         .map(|l| l.text.trim())
         .collect();
     let judge = Judge::new(loaded)?;
-    let relevance = Relevance::new(loaded)?;
+    let relevance = Relevance::new(&judge.game)?;
     let mut kept_so_far: Vec<Revision> = Vec::new();
     let mut proposals = Vec::new();
     for group in deadlock::groups(task, layout, cs, &commitment) {

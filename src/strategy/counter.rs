@@ -23,7 +23,8 @@ use crate::game::encoding::Encoding;
 use crate::game::ops::Ops;
 use crate::game::{GameError, SymbolicGame};
 use crate::logic::{Game, InitRule, Owner, VarId};
-use crate::spec::{Robot, Task};
+use crate::spec::Task;
+use crate::strategy::json as json_labels;
 use crate::strategy::valuations::{assignments, decode, point, restrict_current};
 use biodivine_lib_bdd::{Bdd, BddVariable};
 use serde_json::{Value, json};
@@ -621,7 +622,7 @@ pub fn to_json(game: &Game, task: Option<&(Task, Layout)>, cs: &CounterStrategy)
     };
     let command_label = |command: &[u32]| -> Value {
         match task {
-            Some((task, _)) => command_name(task, command.first().copied()),
+            Some((task, _)) => json_labels::command_name(task, command.first().copied()),
             None => {
                 let map: serde_json::Map<String, Value> = cs
                     .command_vars
@@ -637,28 +638,7 @@ pub fn to_json(game: &Game, task: Option<&(Task, Layout)>, cs: &CounterStrategy)
         .states
         .iter()
         .map(|s| {
-            let labels = match task {
-                Some((task, layout)) => {
-                    let mut labels = serde_json::Map::new();
-                    let inputs: Vec<u32> = layout.inputs.iter().map(|&v| s.values[v]).collect();
-                    labels.insert("inputs".into(), input_labels(&inputs));
-                    labels.insert(
-                        "command".into(),
-                        command_name(task, Some(s.values[layout.command])),
-                    );
-                    cell_labels(task, s.values[layout.cell], &mut labels);
-                    Value::Object(labels)
-                }
-                None => {
-                    let map: serde_json::Map<String, Value> = game
-                        .variables
-                        .iter()
-                        .zip(&s.values)
-                        .map(|(v, &x)| (v.name.clone(), Value::Bool(x == 1)))
-                        .collect();
-                    Value::Object(map)
-                }
-            };
+            let labels = json_labels::position_labels(game, task, &s.values);
             let moves: Vec<Value> = s
                 .moves
                 .iter()
@@ -669,7 +649,7 @@ pub fn to_json(game: &Game, task: Option<&(Task, Layout)>, cs: &CounterStrategy)
                         .map(|o| {
                             let mut out = serde_json::Map::new();
                             if let (Some((task, _)), Some(&cell)) = (task, o.config.first()) {
-                                cell_labels(task, cell, &mut out);
+                                json_labels::cell_labels(task, cell, &mut out);
                             }
                             let (kind, successor) = match o.kind {
                                 OutcomeKind::Successor(t) => ("successor", json!(t)),
@@ -718,28 +698,4 @@ pub fn to_json(game: &Game, task: Option<&(Task, Layout)>, cs: &CounterStrategy)
         "states": states,
         "unstartable_inputs": cs.unstartable_inputs,
     })
-}
-
-/// A grid command's name, `null` for "no command yet".
-fn command_name(task: &Task, value: Option<u32>) -> Value {
-    match (&task.robot, value) {
-        (Robot::Grid(g), Some(v)) => g
-            .commands
-            .get(v as usize)
-            .map_or(Value::Null, |c| Value::String(c.name().into())),
-        _ => Value::Null,
-    }
-}
-
-/// `cell` (`x1 …`, row-major from the top-left) and `regions` of a cell.
-fn cell_labels(task: &Task, cell: u32, out: &mut serde_json::Map<String, Value>) {
-    out.insert("cell".into(), Value::String(format!("x{}", cell + 1)));
-    let regions: Vec<Value> = task
-        .workspace
-        .regions
-        .iter()
-        .filter(|r| r.cells.contains(&cell))
-        .map(|r| Value::String(r.name.clone()))
-        .collect();
-    out.insert("regions".into(), Value::Array(regions));
 }

@@ -3,7 +3,7 @@
 
 use crate::compile::Layout;
 use crate::logic::Game;
-use crate::spec::Task;
+use crate::spec::{Robot, Task};
 use crate::strategy::controller::Controller;
 use serde_json::{Value, json};
 
@@ -13,41 +13,7 @@ pub fn to_json(game: &Game, task: Option<&(Task, Layout)>, controller: &Controll
         .states
         .iter()
         .map(|s| {
-            let mut labels = serde_json::Map::new();
-            match task {
-                Some((task, layout)) => {
-                    let inputs: serde_json::Map<String, Value> = task
-                        .inputs
-                        .iter()
-                        .zip(&layout.inputs)
-                        .map(|(name, &var)| (name.clone(), Value::Bool(s.values[var] == 1)))
-                        .collect();
-                    labels.insert("inputs".into(), Value::Object(inputs));
-                    let command = match &task.robot {
-                        crate::spec::Robot::Grid(g) => g
-                            .commands
-                            .get(s.values[layout.command] as usize)
-                            .map_or(Value::Null, |c| Value::String(c.name().into())),
-                        crate::spec::Robot::Continuous { .. } => Value::Null,
-                    };
-                    labels.insert("command".into(), command);
-                    let cell = s.values[layout.cell];
-                    labels.insert("cell".into(), Value::String(format!("x{}", cell + 1)));
-                    let regions: Vec<Value> = task
-                        .workspace
-                        .regions
-                        .iter()
-                        .filter(|r| r.cells.contains(&cell))
-                        .map(|r| Value::String(r.name.clone()))
-                        .collect();
-                    labels.insert("regions".into(), Value::Array(regions));
-                }
-                None => {
-                    for (v, value) in game.variables.iter().zip(&s.values) {
-                        labels.insert(v.name.clone(), Value::Bool(*value == 1));
-                    }
-                }
-            }
+            let labels = position_labels(game, task, &s.values);
             json!({
                 "id": s.id,
                 "rank": s.rank,
@@ -64,4 +30,56 @@ pub fn to_json(game: &Game, task: Option<&(Task, Layout)>, controller: &Controll
         .map(|v| json!({"name": v.name, "domain": v.domain}))
         .collect();
     json!({ "variables": variables, "states": states })
+}
+
+/// The labels of one position: for a task its inputs, the command that moved the robot there
+/// (`null` at the start), its cell and regions; for a slugs file every variable's value.
+pub fn position_labels(game: &Game, task: Option<&(Task, Layout)>, values: &[u32]) -> Value {
+    let mut labels = serde_json::Map::new();
+    match task {
+        Some((task, layout)) => {
+            let inputs: serde_json::Map<String, Value> = task
+                .inputs
+                .iter()
+                .zip(&layout.inputs)
+                .map(|(name, &var)| (name.clone(), Value::Bool(values[var] == 1)))
+                .collect();
+            labels.insert("inputs".into(), Value::Object(inputs));
+            labels.insert(
+                "command".into(),
+                command_name(task, Some(values[layout.command])),
+            );
+            cell_labels(task, values[layout.cell], &mut labels);
+        }
+        None => {
+            for (v, value) in game.variables.iter().zip(values) {
+                labels.insert(v.name.clone(), Value::Bool(*value == 1));
+            }
+        }
+    }
+    Value::Object(labels)
+}
+
+/// A grid command's name, `null` for "no command yet".
+pub fn command_name(task: &Task, value: Option<u32>) -> Value {
+    match (&task.robot, value) {
+        (Robot::Grid(g), Some(v)) => g
+            .commands
+            .get(v as usize)
+            .map_or(Value::Null, |c| Value::String(c.name().into())),
+        _ => Value::Null,
+    }
+}
+
+/// `cell` (`x1 …`, row-major from the top-left) and `regions` of a cell.
+pub fn cell_labels(task: &Task, cell: u32, out: &mut serde_json::Map<String, Value>) {
+    out.insert("cell".into(), Value::String(format!("x{}", cell + 1)));
+    let regions: Vec<Value> = task
+        .workspace
+        .regions
+        .iter()
+        .filter(|r| r.cells.contains(&cell))
+        .map(|r| Value::String(r.name.clone()))
+        .collect();
+    out.insert("regions".into(), Value::Array(regions));
 }

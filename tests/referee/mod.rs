@@ -3,6 +3,9 @@
 //! It shares no code with `specmend`.
 
 pub mod formula;
+// Used by the replay tests only; other test binaries include the module without it.
+#[allow(dead_code)]
+pub mod from_toml;
 pub mod generator;
 pub mod known;
 pub mod solver;
