@@ -130,6 +130,24 @@ pub fn livelock_sentence(
     )
 }
 
+/// The explanation of a [`crate::revision::livelock::LivenessForm::Waiting`] revision: "If
+/// the robot keeps waiting to enter B from x14, door_open must be on infinitely often."
+pub fn waiting_sentence(
+    cells: &[String],
+    target: Option<&str>,
+    required: &[(String, bool)],
+) -> String {
+    let from = list(cells, "or");
+    let waits = match target {
+        Some(region) => format!("keeps waiting to enter {region} from {from}"),
+        None => format!("keeps waiting at {from}"),
+    };
+    format!(
+        "If the robot {waits}, {} infinitely often.",
+        requirement_phrase(required)
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

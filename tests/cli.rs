@@ -97,8 +97,13 @@ fn trace_of_a_realizable_task_says_so() {
 
 #[test]
 fn trace_json_of_a_livelock_has_a_cycle() {
-    // The door task with its deadlock revision accepted is left with a livelock.
+    // The door task without `stay`, its deadlock revision accepted, is left with a livelock
+    // (the spec's comment explains why).
     let file = temp_copy("livelock", "door_grid.toml");
+    let text = std::fs::read_to_string(&file).unwrap();
+    let without_stay = text.replace(r#""W", "stay"]"#, r#""W"]"#);
+    assert_ne!(text, without_stay, "door_grid.toml no longer has `stay`");
+    std::fs::write(&file, without_stay).unwrap();
     let revised = file.with_file_name("door_deadlock_free.toml");
     let rev = specmend(&[
         "revise",
@@ -107,11 +112,13 @@ fn trace_json_of_a_livelock_has_a_cycle() {
         "-o",
         revised.to_str().unwrap(),
     ]);
-    assert_eq!(
-        rev.status.code(),
-        Some(1),
-        "{}",
-        String::from_utf8_lossy(&rev.stdout)
+    let said = String::from_utf8_lossy(&rev.stdout);
+    assert_eq!(rev.status.code(), Some(1), "{said}");
+    // The paper's liveness form would be vacuous (the robot can stay away from x14); the
+    // waiting form is offered instead and does not suffice.
+    assert!(
+        said.contains("If the robot keeps waiting to enter B from x14, door_open must be on"),
+        "{said}"
     );
     let out = specmend(&["trace", "--json", revised.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(1));
@@ -250,6 +257,11 @@ fn revise_finds_the_doors_deadlock_revision() {
         "{stdout}"
     );
     assert!(stdout.contains("x15 & E -> door_open'"), "{stdout}");
+    assert!(
+        stdout.contains("The specification is now realizable."),
+        "{stdout}"
+    );
+    assert_eq!(out.status.code(), Some(0));
 }
 
 #[test]

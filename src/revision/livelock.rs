@@ -220,6 +220,38 @@ pub fn liveness_formula(disjuncts: &[String]) -> String {
     }
 }
 
+/// Which shape of liveness assumption a livelock proposal uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LivenessForm {
+    /// The paper's eq. envLiveness, `GF ∨ (ψ1(q) & χ_q')`: the robot must be let through
+    /// infinitely often. The robot can falsify it by staying away from the cut
+    /// configurations, so it is dropped as vacuous whenever the robot can do that.
+    Paper,
+    /// `GF (¬∨ψ1(q) | ∨ (ψ1(q) & χ_q'))`: if the robot stays in the cut configurations
+    /// from some time on, it is let through infinitely often. The environment can always keep
+    /// it by letting the robot through, so the robot cannot win by avoiding the cut cells;
+    /// it helps when the robot can wait there (a `stay` command or a cycle of cut states).
+    Waiting,
+}
+
+/// The [`LivenessForm::Waiting`] formula over the disjuncts and their configurations `ψ1`.
+pub fn waiting_formula(disjuncts: &[String], configurations: &[String]) -> String {
+    let mut away: Vec<&String> = configurations.iter().collect();
+    away.sort();
+    away.dedup();
+    let away = away
+        .iter()
+        .map(|c| format!("({c})"))
+        .collect::<Vec<_>>()
+        .join(" | ");
+    let through = disjuncts
+        .iter()
+        .map(|d| format!("({d})"))
+        .collect::<Vec<_>>()
+        .join(" | ");
+    format!("!({away}) | {through}")
+}
+
 /// The region a system goal is about, if it mentions exactly one (e.g. `r2` for `GF r2`).
 pub fn goal_region(task: &Task, goal: usize) -> Option<String> {
     fn regions(e: &Expr, out: &mut BTreeSet<usize>) {
@@ -291,6 +323,13 @@ mod tests {
         assert_eq!(
             liveness_formula(&["x7 & W & !sen'".into(), "x3 & W & !sen'".into()]),
             "(x7 & W & !sen') | (x3 & W & !sen')"
+        );
+        assert_eq!(
+            waiting_formula(
+                &["x7 & W & !sen'".into(), "x7 & S & !sen'".into()],
+                &["x7 & W".into(), "x7 & S".into()]
+            ),
+            "!((x7 & S) | (x7 & W)) | (x7 & W & !sen') | (x7 & S & !sen')"
         );
     }
 }

@@ -13,7 +13,7 @@
 
 use super::apply::with_revisions;
 use super::deadlock::{self, Psi1};
-use super::livelock;
+use super::livelock::{self, LivenessForm};
 use super::{Cause, Proposal, Revision, RevisionKind};
 use crate::check::{self, Loaded};
 use crate::explain;
@@ -282,8 +282,9 @@ pub fn deadlock_proposals(
 /// environment liveness `GF ∨_{q ∈ P_cut} (ψ1(q) & χ_q')` (eq. envLiveness; see
 /// [`livelock`] for `χ`). `previous_commit` are the deadlock-committed cells of the earlier
 /// rounds ([`committed_cells`]); `P_cut` are the cut states with a command into one of them.
-/// When that set is empty, or its formula is already in the spec or is dropped, all of `Q_cut`
-/// is tried. A formula that would take away the environment's ability to keep its assumptions
+/// When the paper's formula would be vacuous, the [`LivenessForm::Waiting`] form is tried
+/// on the same states. When that set is empty, or both formulas are already in the spec or
+/// are dropped, all of `Q_cut` is tried. A formula that would take away the environment's ability to keep its assumptions
 /// (the revised spec would be vacuous) is dropped.
 ///
 /// `None` for slugs files, for counterstrategies with deadlock states or without cut states,
@@ -320,18 +321,30 @@ pub fn livelock_proposal(
             continue;
         }
         let texts: Vec<String> = parts.iter().map(|p| p.2.clone()).collect();
-        let formula = livelock::liveness_formula(&texts);
-        if existing.contains(formula.as_str()) {
-            continue;
+        let configurations: Vec<String> = parts.iter().map(|p| p.0.text()).collect();
+        let paper = livelock::liveness_formula(&texts);
+        let waiting = livelock::waiting_formula(&texts, &configurations);
+        let mut chosen = None;
+        for (form, formula) in [
+            (LivenessForm::Paper, paper),
+            (LivenessForm::Waiting, waiting),
+        ] {
+            if existing.contains(formula.as_str()) {
+                continue;
+            }
+            let probe = Revision {
+                kind: RevisionKind::EnvLiveness,
+                formula: formula.clone(),
+                comment: String::new(),
+            };
+            if judge.keeps_force(source, std::slice::from_ref(&probe))? {
+                chosen = Some((form, formula));
+                break;
+            }
         }
-        let probe = Revision {
-            kind: RevisionKind::EnvLiveness,
-            formula: formula.clone(),
-            comment: String::new(),
+        let Some((form, formula)) = chosen else {
+            continue;
         };
-        if !judge.keeps_force(source, std::slice::from_ref(&probe))? {
-            continue;
-        }
         let mut cells: Vec<u32> = parts.iter().map(|p| p.0.cell).collect();
         cells.sort_unstable();
         cells.dedup();
@@ -350,7 +363,14 @@ pub fn livelock_proposal(
         } else {
             Vec::new()
         };
-        let explanation = explain::livelock_sentence(&cell_names, region.as_deref(), &required);
+        let explanation = match form {
+            LivenessForm::Paper => {
+                explain::livelock_sentence(&cell_names, region.as_deref(), &required)
+            }
+            LivenessForm::Waiting => {
+                explain::waiting_sentence(&cell_names, region.as_deref(), &required)
+            }
+        };
         let ids: Vec<String> = parts.iter().map(|p| p.3.to_string()).collect();
         let comment = format!(
             "{explanation}\nFrom the cut counterstrategy states {} (robot at {}).",
