@@ -81,10 +81,11 @@ pub fn compile(task: &Task) -> Result<(Game, Layout), CompileError> {
         sys_liveness: to(&task.sys.liveness),
         motion: Some(Motion {
             command,
-            no_command,
+            no_command: Some(no_command),
             cell,
             free_cells,
             moves: grid::move_table(ws, robot),
+            progress: false,
         }),
         init_rule: InitRule::Robotics,
     };

@@ -16,6 +16,7 @@ pub mod counter_solve;
 mod cpre;
 pub mod encoding;
 pub mod formula;
+pub mod motion;
 pub mod ops;
 pub mod order;
 pub mod partition;

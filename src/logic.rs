@@ -116,26 +116,165 @@ pub enum InitRule {
 }
 
 /// The robot's abstraction `δa` over the command variable `u` and the cell variable `y`.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Motion {
     /// The `Owner::Sys` variable holding the command that moved the robot into its cell.
     pub command: VarId,
-    /// The value of `command` meaning "no command is active" (initial positions only).
-    pub no_command: u32,
+    /// The value of `command` meaning "no command is active" (initial positions only); `None`
+    /// when the initial command is left to the formulas (imported slugs abstractions).
+    pub no_command: Option<u32>,
     /// The `Owner::Abstraction` variable holding the cell.
     pub cell: VarId,
-    /// Cells the robot can occupy (free cells); everything else is never a position.
+    /// Cells the robot can occupy (free cells), sorted; everything else is never a position.
     pub free_cells: Vec<u32>,
     /// The transition structure.
     pub moves: MoveTable,
+    /// The built-in progress assumption of SEMANTICS.md ("Progress"):
+    /// `GF( δa(y,u') ⊆ {y} ∨ y' ≠ y )`, added after the game's own environment liveness.
+    pub progress: bool,
 }
 
-/// `δa(y, u')` as explicit successor lists, one per (cell, command) with the command
-/// available at the cell; a missing entry means "not available".
-#[derive(Clone, Debug, PartialEq, Eq, Default)]
-pub struct MoveTable {
-    /// `(cell, command, successors)`, successors sorted and non-empty.
-    pub entries: Vec<(u32, u32, Vec<u32>)>,
+/// `δa(y, u')`: which commands are available at a cell and where they may lead.
+#[derive(Clone, Debug, PartialEq)]
+pub enum MoveTable {
+    /// Explicit successor lists `(cell, command, successors)`, one per (cell, command) with the
+    /// command available at the cell (successors sorted and non-empty); a missing entry means
+    /// "not available". Grids and imported abstractions.
+    Explicit(Vec<(u32, u32, Vec<u32>)>),
+    /// A translation-invariant abstraction of a continuous model (see [`Factored`]).
+    Factored(Factored),
+}
+
+impl MoveTable {
+    /// The successors of `command` at `cell`, or `None` when it is not available there.
+    pub fn successors(&self, cell: u32, command: u32) -> Option<Vec<u32>> {
+        match self {
+            MoveTable::Explicit(entries) => entries
+                .iter()
+                .find(|(c, u, _)| *c == cell && *u == command)
+                .map(|(_, _, s)| s.clone()),
+            MoveTable::Factored(f) => f.successors(cell, command),
+        }
+    }
+
+    /// Every `(command, successors)` available at `cell`, by command.
+    pub fn at(&self, cell: u32) -> Vec<(u32, Vec<u32>)> {
+        match self {
+            MoveTable::Explicit(entries) => entries
+                .iter()
+                .filter(|(c, _, _)| *c == cell)
+                .map(|(_, u, s)| (*u, s.clone()))
+                .collect(),
+            MoveTable::Factored(f) => (0..f.commands)
+                .filter_map(|u| f.successors(cell, u).map(|s| (u, s)))
+                .collect(),
+        }
+    }
+}
+
+/// One coordinate of a continuous model's cell, as a bit field of the cell's code.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Field {
+    /// Position of the field's least significant bit in the cell code.
+    pub shift: u32,
+    /// Number of bits.
+    pub width: u32,
+    /// Number of grid values (`≤ 2^width`); codes beyond are not cells.
+    pub size: u32,
+    /// θ: successor indices wrap around modulo `size`.
+    pub cyclic: bool,
+    /// `x`, `y`: the successor range is an offset from the current index, the same for every
+    /// index (translation invariance); otherwise it is absolute.
+    pub translational: bool,
+}
+
+impl Field {
+    /// This field's index in `code`.
+    pub fn get(&self, code: u32) -> u32 {
+        (code >> self.shift) & ((1u32 << self.width) - 1)
+    }
+}
+
+/// `δa` of a translation-invariant model (the unicycle, the double integrator): the cell code
+/// is a concatenation of [`Field`]s, internal ones (θ; or the velocities) in the low bits, then
+/// `x`, then `y`. For every command and every valuation of the internal fields, `ranges` gives
+/// each field's successor interval: absolute for internal fields, an offset for translational
+/// ones. The successors of a cell are the product of the intervals; a command is available
+/// when every successor is a free cell (the whole reach set stays in the workspace, off
+/// obstacles, and inside the state grid).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Factored {
+    pub fields: Vec<Field>,
+    pub commands: u32,
+    /// Number of internal-field valuations: the internal fields are the low `internal_bits`
+    /// bits of a code, and `internal_bits` is the sum of their widths.
+    pub internal_bits: u32,
+    /// `ranges[command << internal_bits | internal]`: one `(lo, hi)` per field; empty when the
+    /// internal valuation is not a grid value.
+    pub ranges: Vec<Vec<(i32, i32)>>,
+    /// The free cells, sorted (the same list as [`Motion::free_cells`]).
+    pub free: Vec<u32>,
+}
+
+impl Factored {
+    fn is_free(&self, code: u32) -> bool {
+        self.free.binary_search(&code).is_ok()
+    }
+
+    /// The successor intervals of `command` at `cell`, as absolute index lists per field, or
+    /// `None` when one leaves the grid.
+    fn field_values(&self, cell: u32, command: u32) -> Option<Vec<Vec<u32>>> {
+        let internal = cell & ((1u32 << self.internal_bits) - 1);
+        let index = (command as usize) << self.internal_bits | internal as usize;
+        let ranges = self.ranges.get(index)?;
+        if ranges.is_empty() {
+            return None;
+        }
+        let mut out = Vec::with_capacity(self.fields.len());
+        for (field, &(lo, hi)) in self.fields.iter().zip(ranges) {
+            let base = if field.translational {
+                i64::from(field.get(cell))
+            } else {
+                0
+            };
+            let size = i64::from(field.size);
+            let mut values = Vec::new();
+            for offset in lo..=hi {
+                let mut v = base + i64::from(offset);
+                if field.cyclic {
+                    v = v.rem_euclid(size);
+                } else if v < 0 || v >= size {
+                    return None;
+                }
+                values.push(u32::try_from(v).ok()?);
+            }
+            values.sort_unstable();
+            values.dedup();
+            out.push(values);
+        }
+        Some(out)
+    }
+
+    /// The successors of `command` at `cell` (sorted), or `None` when it is not available.
+    pub fn successors(&self, cell: u32, command: u32) -> Option<Vec<u32>> {
+        if command >= self.commands || !self.is_free(cell) {
+            return None;
+        }
+        let values = self.field_values(cell, command)?;
+        let mut codes = vec![0u32];
+        for (field, vs) in self.fields.iter().zip(&values) {
+            codes = codes
+                .iter()
+                .flat_map(|&c| vs.iter().map(move |&v| c | v << field.shift))
+                .collect();
+        }
+        if codes.iter().all(|&c| self.is_free(c)) {
+            codes.sort_unstable();
+            Some(codes)
+        } else {
+            None
+        }
+    }
 }
 
 /// A whole game: variables, formulas, and (for robot tasks) the abstraction.

@@ -71,7 +71,7 @@ pub fn move_table(ws: &Workspace, robot: &GridRobot) -> MoveTable {
             }
         }
     }
-    MoveTable { entries }
+    MoveTable::Explicit(entries)
 }
 
 /// Centre of a cell in metres, `(x, y)` with `x` to the east and `y` to the south.

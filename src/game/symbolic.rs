@@ -4,6 +4,7 @@
 use crate::game::GameError;
 use crate::game::encoding::Encoding;
 use crate::game::formula::FormulaCompiler;
+use crate::game::motion;
 use crate::game::ops::Ops;
 use crate::game::partition::Partitioned;
 use crate::logic::{Game, InitRule, Owner};
@@ -87,9 +88,6 @@ impl SymbolicGame {
         }
         drop(fc);
         let one = enc.set.mk_true();
-        if env_live.is_empty() {
-            env_live.push(one.clone());
-        }
         if sys_live.is_empty() {
             sys_live.push(one.clone());
         }
@@ -124,27 +122,17 @@ impl SymbolicGame {
             None => None,
             Some(m) => {
                 let u = &enc.vars[m.command];
-                let y = &enc.vars[m.cell];
-                init = ops.and(&init, &enc.value_set(&u.current, &[m.no_command]))?;
-                let mut delta_vars: Vec<BddVariable> = y.current.clone();
-                delta_vars.extend(&u.next);
-                delta_vars.extend(&y.next);
-                let mut delta_rows = Vec::new();
-                let mut avail_rows = Vec::new();
-                for (cell, command, successors) in &m.moves.entries {
-                    let mut prefix: Vec<bool> = bits(*cell, y.current.len());
-                    prefix.extend(bits(*command, u.next.len()));
-                    avail_rows.push(prefix.clone());
-                    for s in successors {
-                        let mut row = prefix.clone();
-                        row.extend(bits(*s, y.next.len()));
-                        delta_rows.push(row);
-                    }
+                if let Some(none) = m.no_command {
+                    init = ops.and(&init, &enc.value_set(&u.current, &[none]))?;
                 }
-                let avail_vars: Vec<BddVariable> =
-                    delta_vars[..y.current.len() + u.next.len()].to_vec();
-                let delta = enc.rows_to_bdd(&delta_vars, delta_rows);
-                let avail = enc.rows_to_bdd(&avail_vars, avail_rows);
+                let ops_a = Ops {
+                    what: "the abstraction",
+                    ..ops.clone()
+                };
+                let (delta, avail) = motion::relation(&enc, &ops_a, m)?;
+                if m.progress {
+                    env_live.push(motion::progress(&enc, &ops_a, m, &delta, &avail)?);
+                }
                 let ops_m = Ops {
                     what: "the abstraction",
                     ..ops.clone()
@@ -164,6 +152,9 @@ impl SymbolicGame {
                 })
             }
         };
+        if env_live.is_empty() {
+            env_live.push(one.clone());
+        }
         Ok(Self {
             enc,
             ops,
@@ -214,9 +205,4 @@ impl SymbolicGame {
         let others = self.enc.num_vars() as usize - over;
         set.cardinality() / 2f64.powi(i32::try_from(others).unwrap_or(i32::MAX))
     }
-}
-
-/// The `width` low bits of `value`, least significant first.
-fn bits(value: u32, width: usize) -> Vec<bool> {
-    (0..width).map(|b| (value >> b) & 1 == 1).collect()
 }

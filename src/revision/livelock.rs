@@ -65,10 +65,7 @@ pub fn paper_cuts(loaded: &Loaded, cs: &CounterStrategy) -> Result<Vec<Cut>, cra
     let g = SymbolicGame::new(&loaded.game, DEFAULT_NODE_BUDGET)?;
     let env = g.solve_env()?;
     let (rho_e, rho_s) = (g.rho_e()?, g.rho_s()?);
-    let mut moves: BTreeMap<u32, Vec<(u32, &[u32])>> = BTreeMap::new();
-    for (cell, command, succ) in &motion.moves.entries {
-        moves.entry(*cell).or_default().push((*command, succ));
-    }
+    let mut moves: BTreeMap<u32, Vec<(u32, Vec<u32>)>> = BTreeMap::new();
     let mut out = Vec::with_capacity(cs.states.len());
     for s in &cs.states {
         let mut cut = Cut::default();
@@ -83,8 +80,8 @@ pub fn paper_cuts(loaded: &Loaded, cs: &CounterStrategy) -> Result<Vec<Cut>, cra
                 && level.blocking[i].eval_in(&there)
         };
         let commands = moves
-            .get(&s.values[motion.cell])
-            .map_or(&[][..], Vec::as_slice);
+            .entry(s.values[motion.cell])
+            .or_insert_with(|| motion.moves.at(s.values[motion.cell]));
         for x in all_inputs(cs.input_vars.len()) {
             let mut next = s.values.clone();
             for (&var, &value) in cs.input_vars.iter().zip(&x) {
@@ -94,10 +91,10 @@ pub fn paper_cuts(loaded: &Loaded, cs: &CounterStrategy) -> Result<Vec<Cut>, cra
                 cut.illegal.insert(x);
                 continue;
             }
-            let escapes = commands.iter().any(|&(command, succ)| {
+            let escapes = commands.iter().any(|(command, succ)| {
                 succ.iter().all(|&cell| {
                     let mut to = next.clone();
-                    to[motion.command] = command;
+                    to[motion.command] = *command;
                     to[motion.cell] = cell;
                     let v = point(&g.enc, &s.values, Some(&to));
                     rho_s.eval_in(&v) && !keeps(&v, &to)
