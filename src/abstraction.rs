@@ -1,3 +1,4 @@
 //! Discrete abstractions of the robot: the move table `δa` and where each cell lies.
 
+pub mod continuous;
 pub mod grid;

@@ -75,8 +75,11 @@ pub fn check_game(game: &Game, node_budget: usize) -> Result<CheckReport, GameEr
     Ok(solved(game, node_budget)?.0)
 }
 
-/// [`check_game`], keeping the solved game for strategy extraction.
-fn solved(
+/// [`check_game`], keeping the solved game for strategy extraction and revisions.
+///
+/// # Errors
+/// The node budget.
+pub fn solved(
     game: &Game,
     node_budget: usize,
 ) -> Result<(CheckReport, SymbolicGame, crate::game::Solution), GameError> {

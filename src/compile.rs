@@ -1,19 +1,34 @@
-//! A resolved [`crate::spec::Task`] → [`crate::logic::Game`]: variables, the grid abstraction
-//! and the formulas with names replaced by variable predicates.
+//! A resolved [`crate::spec::Task`] → [`crate::logic::Game`]: variables, the abstraction
+//! (grid moves, or the abstraction of a continuous model) and the formulas with names
+//! replaced by variable predicates.
+//!
+//! For continuous models, region names are strengthened by eq. (epsformula): in the formula's
+//! negation normal form a positive occurrence of a region means its deflated cells
+//! `γa(Ř^ε)`, a negative one its inflated cells `γa(R̂^ε)`. A cell name `xK` means "the robot's
+//! position is in map square K" (no margin: it names abstract states, as revisions do).
 
+use crate::abstraction::continuous::{self, AbstractionError, Progress, RegionCells, StateGrid};
 use crate::abstraction::grid;
-use crate::logic::{F, Formula, Game, InitRule, Motion, Owner, VarId, Variable};
-use crate::spec::{Expr, Located, Robot, Symbol, Task};
+use crate::logic::{F, Formula, Game, InitRule, Motion, MoveTable, Owner, VarId, Variable};
+use crate::spec::{ContinuousRobot, Expr, Located, Robot, Symbol, Task};
+use std::sync::Arc;
 
-/// Why a task cannot become a game (yet).
+/// Why a task cannot become a game.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum CompileError {
-    #[error(
-        "model `{0}` is not supported yet: only `grid` tasks can be synthesized in this version"
-    )]
-    UnsupportedModel(String),
     #[error("the map has no free cell: the robot has nowhere to be")]
     NoFreeCell,
+    #[error("the robot's abstraction: {0}")]
+    Abstraction(#[from] AbstractionError),
+}
+
+/// Where the robot's cells are in the world.
+#[derive(Clone, Debug)]
+pub enum Geometry {
+    /// Cells are the map's squares.
+    Grid,
+    /// Cells are the abstraction's (position, heading or velocity) cells.
+    Continuous(Arc<StateGrid>),
 }
 
 /// Where each part of the task lives in the game.
@@ -23,20 +38,54 @@ pub struct Layout {
     pub inputs: Vec<VarId>,
     pub command: VarId,
     pub cell: VarId,
+    pub geometry: Geometry,
 }
 
-/// Builds the game of a grid task: inputs (env), the command `u` (sys, with one extra value
-/// for "no command yet"), and the cell `y` (abstraction), in that order (the BDD order).
+/// What region and cell names mean as sets of cells.
+enum Cells {
+    Grid,
+    Continuous {
+        regions: Vec<RegionCells>,
+        grid: Arc<StateGrid>,
+    },
+}
+
+/// Builds the game of a task: inputs (env), the command `u` (sys, with one extra value for
+/// "no command yet"), and the cell `y` (abstraction), in that order (the BDD order).
 ///
 /// # Errors
-/// A continuous model (not yet supported), or a map without free cells.
+/// A map without free cells, or an abstraction that fails.
 pub fn compile(task: &Task) -> Result<(Game, Layout), CompileError> {
-    let robot = match &task.robot {
-        Robot::Grid(g) => g,
-        Robot::Continuous { model } => return Err(CompileError::UnsupportedModel(model.clone())),
-    };
+    compile_with_progress(task, &mut |_, _| true)
+}
+
+/// [`compile`], reporting the abstraction's progress (continuous models) to `progress`,
+/// which can cancel it by returning `false`.
+///
+/// # Errors
+/// As [`compile`], and cancellation.
+pub fn compile_with_progress(
+    task: &Task,
+    progress: Progress<'_>,
+) -> Result<(Game, Layout), CompileError> {
     let ws = &task.workspace;
-    let free_cells = grid::free_cells(ws);
+    let (commands, free_cells, cell_domain, moves, cells, progress_assumption) = match &task.robot {
+        Robot::Grid(robot) => {
+            let free_cells = grid::free_cells(ws);
+            let cells = u32::try_from(ws.rows * ws.cols).unwrap_or(u32::MAX);
+            let commands = u32::try_from(robot.commands.len()).unwrap_or(u32::MAX);
+            let moves = grid::move_table(ws, robot);
+            (
+                commands,
+                free_cells,
+                cells.max(1),
+                moves,
+                Cells::Grid,
+                false,
+            )
+        }
+        Robot::Continuous(robot) => continuous_parts(task, robot, progress)?,
+    };
     if free_cells.is_empty() {
         return Err(CompileError::NoFreeCell);
     }
@@ -47,28 +96,36 @@ pub fn compile(task: &Task) -> Result<(Game, Layout), CompileError> {
         .collect();
     let inputs: Vec<VarId> = (0..task.inputs.len()).collect();
     let command = variables.len();
-    let no_command = u32::try_from(robot.commands.len()).unwrap_or(u32::MAX);
     variables.push(Variable {
         name: "u".into(),
         owner: Owner::Sys,
-        domain: no_command + 1,
+        domain: commands + 1,
     });
     let cell = variables.len();
-    let cells = u32::try_from(ws.rows * ws.cols).unwrap_or(u32::MAX);
     variables.push(Variable {
         name: "y".into(),
         owner: Owner::Abstraction,
-        domain: cells.max(1),
+        domain: cell_domain,
     });
+    let geometry = match &cells {
+        Cells::Grid => Geometry::Grid,
+        Cells::Continuous { grid, .. } => Geometry::Continuous(grid.clone()),
+    };
     let layout = Layout {
         inputs,
         command,
         cell,
+        geometry,
     };
 
+    let names = Names {
+        task,
+        layout: &layout,
+        cells: &cells,
+    };
     let to = |list: &[Located]| -> Vec<F> {
         list.iter()
-            .map(|l| formula(task, &layout, &l.expr, false))
+            .map(|l| names.formula(&l.expr, false, true))
             .collect()
     };
     let game = Game {
@@ -81,54 +138,133 @@ pub fn compile(task: &Task) -> Result<(Game, Layout), CompileError> {
         sys_liveness: to(&task.sys.liveness),
         motion: Some(Motion {
             command,
-            no_command: Some(no_command),
+            no_command: Some(commands),
             cell,
             free_cells,
-            moves: grid::move_table(ws, robot),
-            progress: false,
+            moves,
+            progress: progress_assumption,
         }),
         init_rule: InitRule::Robotics,
     };
     Ok((game, layout))
 }
 
-/// One formula; `primed` is set inside `(f)'`.
-fn formula(task: &Task, layout: &Layout, expr: &Expr, primed: bool) -> F {
-    let go = |e: &Expr| formula(task, layout, e, primed);
-    match expr {
-        Expr::Const(b, _) => Formula::constant(*b),
-        Expr::Name {
-            symbol, primed: p, ..
-        } => {
-            let primed = primed || *p;
-            match *symbol {
-                Symbol::Input(i) => Formula::bit(layout.inputs[i], primed),
-                Symbol::Region(r) => {
+type Parts = (u32, Vec<u32>, u32, MoveTable, Cells, bool);
+
+fn continuous_parts(
+    task: &Task,
+    robot: &ContinuousRobot,
+    progress: Progress<'_>,
+) -> Result<Parts, CompileError> {
+    let ws = &task.workspace;
+    let (grid, factored) = continuous::build(ws, robot, progress)?;
+    let regions = ws
+        .regions
+        .iter()
+        .map(|r| continuous::region_cells(ws, &grid, &r.cells, robot.epsilon))
+        .collect();
+    let commands = factored.commands;
+    let free = factored.free.clone();
+    let domain = 1u32 << grid.code_bits();
+    Ok((
+        commands,
+        free,
+        domain,
+        MoveTable::Factored(factored),
+        Cells::Continuous {
+            regions,
+            grid: Arc::new(grid),
+        },
+        robot.progress,
+    ))
+}
+
+struct Names<'a> {
+    task: &'a Task,
+    layout: &'a Layout,
+    cells: &'a Cells,
+}
+
+impl Names<'_> {
+    /// One formula; `primed` is set inside `(f)'`; `positive` is false under an odd number
+    /// of negations (the polarity in the negation normal form).
+    fn formula(&self, expr: &Expr, primed: bool, positive: bool) -> F {
+        let go = |e: &Expr, pos: bool| self.formula(e, primed, pos);
+        match expr {
+            Expr::Const(b, _) => Formula::constant(*b),
+            Expr::Name {
+                symbol, primed: p, ..
+            } => self.name(*symbol, primed || *p, positive),
+            Expr::Not(a) => Formula::not(go(a, !positive)),
+            Expr::And(a, b) => Formula::and(go(a, positive), go(b, positive)),
+            Expr::Or(a, b) => Formula::or(go(a, positive), go(b, positive)),
+            Expr::Implies(a, b) => Formula::implies(go(a, !positive), go(b, positive)),
+            // `a <-> b` is `(a -> b) & (b -> a)`: each side occurs with both polarities.
+            Expr::Iff(a, b) => match self.cells {
+                Cells::Grid => Formula::iff(go(a, positive), go(b, positive)),
+                Cells::Continuous { .. } => Formula::and(
+                    Formula::implies(go(a, !positive), go(b, positive)),
+                    Formula::implies(go(b, !positive), go(a, positive)),
+                ),
+            },
+            Expr::Next(a, _) => self.formula(a, true, positive),
+        }
+    }
+
+    fn name(&self, symbol: Symbol, primed: bool, positive: bool) -> F {
+        let (task, layout) = (self.task, self.layout);
+        match symbol {
+            Symbol::Input(i) => Formula::bit(layout.inputs[i], primed),
+            Symbol::Region(r) => match self.cells {
+                Cells::Grid => {
                     Formula::is_in(layout.cell, primed, task.workspace.regions[r].cells.clone())
                 }
-                Symbol::Command(c) => {
-                    let index = match &task.robot {
-                        Robot::Grid(g) => g.commands.iter().position(|&k| k == c),
-                        Robot::Continuous { .. } => None,
+                Cells::Continuous { regions, .. } => {
+                    let cells = if positive {
+                        &regions[r].deflated
+                    } else {
+                        &regions[r].inflated
                     };
-                    match index {
-                        Some(i) => Formula::is_in(
-                            layout.command,
-                            primed,
-                            vec![u32::try_from(i).unwrap_or(u32::MAX)],
-                        ),
-                        // The parser only resolves commands the robot has.
-                        None => Formula::constant(false),
-                    }
+                    Formula::is_in(layout.cell, primed, cells.clone())
                 }
-                Symbol::Cell(k) => Formula::is_in(layout.cell, primed, vec![k]),
+            },
+            Symbol::Command(c) => {
+                let index = match &task.robot {
+                    Robot::Grid(g) => g.commands.iter().position(|&k| k == c),
+                    Robot::Continuous(_) => None,
+                };
+                match index {
+                    Some(i) => Formula::is_in(
+                        layout.command,
+                        primed,
+                        vec![u32::try_from(i).unwrap_or(u32::MAX)],
+                    ),
+                    // The parser only resolves commands the robot has.
+                    None => Formula::constant(false),
+                }
             }
+            Symbol::Near {
+                region,
+                millimetres,
+            } => {
+                let metres = f64::from(millimetres) / 1000.0;
+                let squares = &task.workspace.regions[region].cells;
+                let cells = match self.cells {
+                    Cells::Grid => grid::cells_near(&task.workspace, squares, metres),
+                    Cells::Continuous { grid, .. } => {
+                        continuous::cells_near(&task.workspace, grid, squares, metres)
+                    }
+                };
+                Formula::is_in(layout.cell, primed, cells)
+            }
+            Symbol::Cell(k) => match self.cells {
+                Cells::Grid => Formula::is_in(layout.cell, primed, vec![k]),
+                Cells::Continuous { grid, .. } => Formula::is_in(
+                    layout.cell,
+                    primed,
+                    continuous::square_cells(&task.workspace, grid, k),
+                ),
+            },
         }
-        Expr::Not(a) => Formula::not(go(a)),
-        Expr::And(a, b) => Formula::and(go(a), go(b)),
-        Expr::Or(a, b) => Formula::or(go(a), go(b)),
-        Expr::Implies(a, b) => Formula::implies(go(a), go(b)),
-        Expr::Iff(a, b) => Formula::iff(go(a), go(b)),
-        Expr::Next(a, _) => formula(task, layout, a, true),
     }
 }

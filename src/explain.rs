@@ -74,6 +74,16 @@ pub fn deadlock_sentence(
     format!("{when}, never set {}{at_once}.", settings(forbidden))
 }
 
+/// The continuous models' deadlock sentence, with the distance the revision formula uses
+/// (centimetres): "When within 1.32 m of station_1, never set s1_occupied to true."
+pub fn zone_sentence(region: &str, metres: f64, forbidden: &[(String, bool)]) -> String {
+    let at_once = if forbidden.len() > 1 { " at once" } else { "" };
+    format!(
+        "When within {metres:.2} m of {region}, never set {}{at_once}.",
+        settings(forbidden)
+    )
+}
+
 /// The system-safety revision (eq. sysSafety) in words: "Do not move S into x5 while sen is
 /// true." (`command` is `None` for a start cell: "Do not start in x5 …").
 pub fn sys_revision_sentence(

@@ -14,6 +14,7 @@ pub enum GameError {
 
 pub mod counter_solve;
 mod cpre;
+pub mod deadlock;
 pub mod encoding;
 pub mod formula;
 pub mod motion;

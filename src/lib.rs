@@ -16,6 +16,8 @@ pub mod abstraction;
 pub mod check;
 pub mod cli;
 pub mod compile;
+pub mod dddmp;
+pub mod dynamics;
 pub mod explain;
 pub mod game;
 pub mod logic;

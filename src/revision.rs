@@ -9,8 +9,10 @@
 
 pub mod apply;
 pub mod deadlock;
+mod judge;
 pub mod livelock;
 pub mod propose;
+pub mod zone;
 
 /// Which section a revision formula is added to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize)]

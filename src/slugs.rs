@@ -1,11 +1,13 @@
 //! Import of slugs' `.structuredslugs` and `.slugsin` files (SLUGS_FORMAT.md) into a
-//! [`crate::logic::Game`] with slugs' own initial-state rule.
+//! [`crate::logic::Game`] with slugs' own initial-state rule, and of the paper's own input:
+//! `.slugsin` files with motion sections and a DDDMP abstraction ([`parse_with_abstraction`]).
 
 mod arith;
 mod infix;
 mod integers;
 mod lexer;
 mod lines;
+mod motion;
 mod prefix;
 mod report;
 mod scope;
@@ -61,4 +63,44 @@ pub fn parse(source: &str, path: &Path, dialect: Dialect) -> Result<Game, SlugsE
         Dialect::Structured => structured::parse(source, &path),
         Dialect::Slugsin => slugsin::parse(source, &path),
     }
+}
+
+pub use motion::{MAX_COMMAND_BITS, MAX_STATE_BITS, MAX_TRANSITIONS};
+
+/// Parses a `.slugsin` file with the paper fork's motion sections (`[MOTION STATE OUTPUT]`,
+/// `[MOTION CONTROLLER OUTPUT]`, `[OTHER OUTPUT]`) and its abstraction `δa`, a DDDMP text BDD
+/// over the current state bits, next command bits and next state bits, into a game with an
+/// explicit move table, the progress assumption and slugs' initial rule, as
+/// `slugs --nonDeterministicMotion` reads them (the bit numbering and every choice are
+/// documented in `src/slugs/motion.rs`).
+///
+/// # Errors
+/// The first problem found, located in the spec or in the abstraction file.
+pub fn parse_with_abstraction(
+    source: &str,
+    path: &Path,
+    abstraction: &str,
+    abstraction_path: &Path,
+) -> Result<Game, SlugsError> {
+    parse_with_abstraction_and_warnings(source, path, abstraction, abstraction_path)
+        .map(|(game, _)| game)
+}
+
+/// [`parse_with_abstraction`], also returning rendered warnings about the pair (an abstraction
+/// over a different number of BDD variables than the spec's bits make).
+///
+/// # Errors
+/// As [`parse_with_abstraction`].
+pub fn parse_with_abstraction_and_warnings(
+    source: &str,
+    path: &Path,
+    abstraction: &str,
+    abstraction_path: &Path,
+) -> Result<(Game, Vec<String>), SlugsError> {
+    motion::parse(
+        source,
+        &path.display().to_string(),
+        abstraction,
+        &abstraction_path.display().to_string(),
+    )
 }

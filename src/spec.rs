@@ -1,6 +1,7 @@
 //! Spec files (SPEC_FORMAT.md): TOML in, a resolved [`Task`] out, with caret errors.
 
 pub mod ast;
+mod continuous;
 mod formula;
 mod load;
 mod names;

@@ -252,17 +252,24 @@ fn every_feature_parses() {
 
     let continuous = FULL
         .replace(
-            "model = \"grid\"",
-            "model = \"unicycle\"\ntau = 0.35\neta = [0.1, 0.1, 0.1]",
+            "model = \"grid\"\ncommands = [\"N\", \"S\", \"E\", \"W\", \"stay\"]\nslip = 1\n\n[robot.moves]\nx1 = [\"E\", \"stay\"]\nx12 = []",
+            "model = \"unicycle\"\ntau = 0.35\neta = [0.1, 0.1, 0.1]\nmu = [0.2, 0.5]\nv = [0.2, 0.6]\nomega = [-1, 1]\nepsilon = 0.25",
         )
         .replace("(left & E)' -> !(x2 & stay)'", "left' -> x2'");
     let (task, _) = parse(&continuous).unwrap();
-    assert_eq!(
-        task.robot,
-        Robot::Continuous {
-            model: "unicycle".into()
-        }
+    let Robot::Continuous(robot) = &task.robot else {
+        panic!("{:?}", task.robot);
+    };
+    assert_eq!(robot.model, "unicycle");
+    assert_eq!(robot.eta, vec![0.1, 0.1, 0.1]);
+    assert_eq!(robot.input_bounds, vec![(0.2, 0.6), (-1.0, 1.0)]);
+    assert!(
+        robot.progress,
+        "progress is on by default for continuous models"
     );
+    // ε below b·τ (0.6 m/s × 0.35 s = 0.21 m) is an error that says so.
+    let low = continuous.replace("epsilon = 0.25", "epsilon = 0.2");
+    assert_error(&low, "0.2\n", 0, &["b·τ", "0.2100"]);
 }
 
 #[test]

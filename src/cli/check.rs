@@ -1,7 +1,7 @@
-//! `specmend check FILE [--json]`.
+//! `specmend check FILE [--json] [--abstraction BDD]`.
 
 use crate::check::{self, CheckReport, DEFAULT_NODE_BUDGET};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 #[derive(clap::Args, Debug)]
 pub struct CheckArgs {
@@ -20,6 +20,11 @@ pub struct CheckArgs {
     /// Largest explicit controller (in states) `--controller` may build.
     #[arg(long, default_value_t = 1_000_000)]
     pub state_budget: usize,
+    /// The robot's abstraction for a `.slugsin` file in the paper's motion format
+    /// (`[MOTION STATE OUTPUT]` …): a DDDMP text BDD (Pessoa, SCOTS) over the current state,
+    /// next command and next state bits, read as `slugs --nonDeterministicMotion` reads it.
+    #[arg(long, value_name = "BDD")]
+    pub abstraction: Option<PathBuf>,
 }
 
 /// `specmend` with no arguments: check the embedded paper example.
@@ -30,6 +35,7 @@ pub fn run_default() -> i32 {
         node_budget: DEFAULT_NODE_BUDGET,
         controller: None,
         state_budget: 1_000_000,
+        abstraction: None,
     })
 }
 
@@ -62,7 +68,10 @@ pub fn run(args: &CheckArgs) -> i32 {
 
 fn report(args: &CheckArgs) -> Result<(String, CheckReport), crate::Error> {
     let (source, path, name) = super::source_of(args.file.as_ref())?;
-    let loaded = check::load(&source, &path)?;
+    let loaded = match &args.abstraction {
+        None => check::load(&source, &path)?,
+        Some(bdd) => with_abstraction(&source, &path, bdd)?,
+    };
     let (mut report, controller) = match &args.controller {
         Some(_) => check::check_with_controller(&loaded, args.node_budget, args.state_budget)?,
         None => (check::check_game(&loaded.game, args.node_budget)?, None),
@@ -84,6 +93,31 @@ fn report(args: &CheckArgs) -> Result<(String, CheckReport), crate::Error> {
         }
     }
     Ok((name, report))
+}
+
+/// A motion `.slugsin` spec and its `--abstraction` BDD as a loaded game.
+fn with_abstraction(source: &str, path: &Path, bdd: &Path) -> Result<check::Loaded, crate::Error> {
+    if path.extension().and_then(|e| e.to_str()) != Some("slugsin") {
+        let path = path.display().to_string();
+        let message = "--abstraction goes with a `.slugsin` file in the paper's motion format \
+                       ([MOTION STATE OUTPUT], [MOTION CONTROLLER OUTPUT], [OTHER OUTPUT])";
+        return Err(crate::slugs::SlugsError {
+            rendered: format!("{path}: error: {message}"),
+            path,
+            line: 1,
+            column: 1,
+            message: message.to_string(),
+        }
+        .into());
+    }
+    let text = check::read(bdd)?;
+    let (game, warnings) =
+        crate::slugs::parse_with_abstraction_and_warnings(source, path, &text, bdd)?;
+    Ok(check::Loaded {
+        game,
+        warnings,
+        task: None,
+    })
 }
 
 /// The human-readable report.

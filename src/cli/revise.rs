@@ -4,7 +4,7 @@
 //! as the paper's Section 7 shows, and re-synthesizes with the accepted ones.
 
 use crate::check::{self, DEFAULT_NODE_BUDGET};
-use crate::revision::{Cause, Proposal, Revision, apply, propose};
+use crate::revision::{Cause, Proposal, Revision, apply, propose, zone};
 use serde_json::{Value, json};
 use std::io::{BufRead, IsTerminal, Write};
 use std::path::{Path, PathBuf};
@@ -78,7 +78,11 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
     for round in 1..=args.max_rounds {
         let started = Instant::now();
         let loaded = check::load(&text, &path)?;
-        let report = check::check_game(&loaded.game, args.node_budget)?;
+        let continuous = loaded
+            .task
+            .as_ref()
+            .is_some_and(|(_, l)| matches!(l.geometry, crate::compile::Geometry::Continuous(_)));
+        let (report, symbolic, solution) = check::solved(&loaded.game, args.node_budget)?;
         if report.realizable {
             realizable = true;
             vacuous = report.vacuous;
@@ -88,23 +92,40 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
             );
             break;
         }
-        let cs = check::counterstrategy(&loaded, args.node_budget, args.state_budget)?;
-        let deadlocks = propose::deadlock_proposals(&text, &loaded, &cs)?;
-        let committed = propose::committed_cells(&loaded, &cs);
-        let proposals: Vec<Proposal> = if deadlocks.is_empty() {
-            propose::livelock_proposal(&text, &loaded, &cs, &previous_commit)?
-                .into_iter()
-                .collect()
+        let (proposals, committed, mut record) = if continuous {
+            // The explicit counterstrategy of a continuous abstraction has millions of
+            // states: the deadlock region is read symbolically instead.
+            let (proposals, stats) =
+                zone::zone_proposals(&text, &loaded, &symbolic, &solution.win)?;
+            let record = json!({
+                "round": round,
+                "realizable": false,
+                "deadlock_positions": stats.deadlock_positions,
+                "committed_positions": stats.committed_positions,
+                "check_ms": report.time_ms,
+            });
+            (proposals, Vec::new(), record)
         } else {
-            deadlocks
+            drop((symbolic, solution));
+            let cs = check::counterstrategy(&loaded, args.node_budget, args.state_budget)?;
+            let deadlocks = propose::deadlock_proposals(&text, &loaded, &cs)?;
+            let committed = propose::committed_cells(&loaded, &cs);
+            let proposals: Vec<Proposal> = if deadlocks.is_empty() {
+                propose::livelock_proposal(&text, &loaded, &cs, &previous_commit)?
+                    .into_iter()
+                    .collect()
+            } else {
+                deadlocks
+            };
+            let record = json!({
+                "round": round,
+                "realizable": false,
+                "counterstrategy_states": cs.states.len(),
+                "deadlock_states": cs.states.iter().filter(|s| s.deadlock).count(),
+                "check_ms": report.time_ms,
+            });
+            (proposals, committed, record)
         };
-        let mut record = json!({
-            "round": round,
-            "realizable": false,
-            "counterstrategy_states": cs.states.len(),
-            "deadlock_states": cs.states.iter().filter(|s| s.deadlock).count(),
-            "check_ms": report.time_ms,
-        });
         if proposals.is_empty() {
             say("No revisions found: specmend cannot make this task realizable by revising it.");
             record["proposals"] = json!([]);

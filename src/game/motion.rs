@@ -14,7 +14,7 @@ use crate::game::ops::Ops;
 use crate::logic::{Factored, Motion, MoveTable};
 use biodivine_lib_bdd::{Bdd, BddVariable};
 
-/// `δa` and `avail` of `motion`.
+/// `δa(y, u', y')` (masked by availability) and `avail(y, u')` of `motion`.
 ///
 /// # Errors
 /// The node budget.

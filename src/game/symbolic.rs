@@ -14,6 +14,7 @@ use biodivine_lib_bdd::{Bdd, BddVariable};
 pub struct MotionBdds {
     /// `δa(y, u', y')`.
     pub delta: Bdd,
+
     /// `avail(y, u')`: the command has at least one successor.
     pub avail: Bdd,
     /// `avail(y,u') ∧ ∀y'. δa → ρs`: commands that are safe whatever the abstraction does
@@ -133,16 +134,12 @@ impl SymbolicGame {
                 if m.progress {
                     env_live.push(motion::progress(&enc, &ops_a, m, &delta, &avail)?);
                 }
-                let ops_m = Ops {
-                    what: "the abstraction",
-                    ..ops.clone()
-                };
                 // The monolithic `ρs` is needed only here, for the abstraction's constant
                 // factors (robot tasks are small next to slugs' generated files).
-                let rho_s = rho_s_parts.conjunction(&ops_m, one.clone())?;
-                let safe_all = ops_m.imp_for_all(&delta, &rho_s, &y_next)?;
-                let avail_safe = ops_m.and(&avail, &safe_all)?;
-                let can_break = ops_m.and_exists(&delta, &rho_s.not(), &y_next)?;
+                let rho_s = rho_s_parts.conjunction(&ops_a, one.clone())?;
+                let safe_all = ops_a.imp_for_all(&delta, &rho_s, &y_next)?;
+                let avail_safe = ops_a.and(&avail, &safe_all)?;
+                let can_break = ops_a.and_exists(&delta, &rho_s.not(), &y_next)?;
                 relation_nodes = relation_nodes.max(delta.size()).max(avail_safe.size());
                 Some(MotionBdds {
                     delta,

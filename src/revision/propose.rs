@@ -11,54 +11,20 @@
 //! accepting all proposals of a round (or any subset of their env-safety and liveness
 //! formulas) is never vacuous for this reason.
 
-use super::apply::with_revisions;
 use super::deadlock::{self, Psi1};
+use super::judge::Judge;
 use super::livelock::{self, LivenessForm};
 use super::{Cause, Proposal, Revision, RevisionKind};
-use crate::check::{self, Loaded};
+use crate::check::Loaded;
 use crate::explain;
 use crate::game::SymbolicGame;
 use crate::strategy::counter::CounterStrategy;
 use crate::strategy::valuations::point;
 use biodivine_lib_bdd::Bdd;
 use std::collections::{BTreeMap, BTreeSet, HashSet};
-use std::path::Path;
 
 /// A `ψ1` whose formulas survived the check: the states it comes from and its formulas.
 type KeptPsi1 = (Psi1, Vec<usize>, Vec<(RevisionKind, String)>);
-
-/// Decides whether revised spec texts keep the environment's power to force its assumptions.
-struct Judge {
-    /// The original game (also used to judge which inputs a deadlock needs).
-    game: SymbolicGame,
-    /// Initial positions from which the environment forces its assumptions in the original.
-    forced_starts: Bdd,
-}
-
-impl Judge {
-    fn new(loaded: &Loaded) -> Result<Judge, crate::Error> {
-        let game = SymbolicGame::new(&loaded.game, check::DEFAULT_NODE_BUDGET)?;
-        let forced_starts = game.init.and(&game.env_can_force()?);
-        Ok(Judge {
-            game,
-            forced_starts,
-        })
-    }
-
-    /// The text with `revisions` added keeps every such initial position forced. Revisions
-    /// change formulas only, so the revised game has the same variables and encoding (grid
-    /// games use the declared order).
-    fn keeps_force(&self, source: &str, revisions: &[Revision]) -> Result<bool, crate::Error> {
-        let text = with_revisions(source, revisions)?;
-        let loaded = check::load(&text, Path::new("candidate.toml"))?;
-        let g = SymbolicGame::new(&loaded.game, check::DEFAULT_NODE_BUDGET)?;
-        if g.enc.num_vars() != self.game.enc.num_vars() {
-            return Ok(false);
-        }
-        let force = g.env_can_force()?;
-        Ok(self.forced_starts.and_not(&force).is_false())
-    }
-}
 
 /// Which inputs of a deadlock valuation `ψ2` matter: an input is left out of `ψ2` when the
 /// deadlock happens whatever its value (every such valuation is illegal or still leaves every

@@ -64,6 +64,9 @@ pub enum Symbol {
     Command(Command),
     /// A cell, 0-based row-major index (`x1` is 0).
     Cell(u32),
+    /// `near(region, metres)`: the robot's position is within that distance (Euclidean, in
+    /// metres, from the centre of its cell) of the region. Stored in millimetres.
+    Near { region: usize, millimetres: u32 },
 }
 
 /// A formula with resolved names. `Next` wraps a primed parenthesised formula `(f)'`;
@@ -129,15 +132,34 @@ pub struct GridRobot {
     pub moves: BTreeMap<u32, Vec<Command>>,
 }
 
+/// `[robot]` for a continuous model (`unicycle`, `double-integrator`): the discretisation of
+/// the paper's Definition 2 and the region margin of eq. (epsformula).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ContinuousRobot {
+    /// The model's name, as [`crate::dynamics::model_named`] knows it.
+    pub model: String,
+    /// Sampling time `τ`, seconds.
+    pub tau: f64,
+    /// State grid resolution `η`, one per state coordinate (`x, y, θ` or `x, y, vx, vy`).
+    pub eta: Vec<f64>,
+    /// Input grid resolution `μ`, one per input.
+    pub mu: Vec<f64>,
+    /// Input bounds, one `(lo, hi)` per input (`v`, `omega`; or `ax`, `ay`).
+    pub input_bounds: Vec<(f64, f64)>,
+    /// Bounds of the bounded state coordinates (the double integrator's velocities), one per
+    /// state coordinate; `None` for positions (the map gives them) and angles.
+    pub state_bounds: Vec<Option<(f64, f64)>>,
+    /// Region inflation / deflation `ε`, metres.
+    pub epsilon: f64,
+    /// The built-in progress assumption (SEMANTICS.md "Progress").
+    pub progress: bool,
+}
+
 /// `[robot]`.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Robot {
     Grid(GridRobot),
-    /// Continuous models arrive with a later issue; the raw table is kept so the parser can
-    /// say so precisely.
-    Continuous {
-        model: String,
-    },
+    Continuous(ContinuousRobot),
 }
 
 /// One player's formulas.

@@ -24,6 +24,8 @@ enum Tok<'a> {
     RParen,
     Prime,
     Name(&'a str),
+    /// `near(region, metres)`: the region's name, its byte range, and the distance in mm.
+    Near(&'a str, (usize, usize), u32),
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -62,6 +64,7 @@ fn describe(tok: Tok<'_>) -> String {
         Tok::RParen => "`)`".into(),
         Tok::Prime => "`'`".into(),
         Tok::Name(name) => format!("`{}`", clip(name)),
+        Tok::Near(name, _, mm) => format!("`near({}, {})`", clip(name), f64::from(mm) / 1000.0),
     }
 }
 
@@ -97,12 +100,78 @@ impl<'a> Lexer<'a> {
                     .iter()
                     .take_while(|c| c.is_ascii_alphanumeric() || **c == b'_')
                     .count();
-                (Tok::Name(&self.text[start..start + len]), len)
+                let name = &self.text[start..start + len];
+                if name == "near" && self.text[start + len..].trim_start().starts_with('(') {
+                    return self.near(start, start + len, origin).map(Some);
+                }
+                (Tok::Name(name), len)
             }
             _ => return Err(self.unexpected(start, origin)),
         };
         self.pos = start + len;
         Ok(Some((tok, start..start + len)))
+    }
+
+    /// `near(region, metres)` from `start`; `after` is just past `near`.
+    fn near(
+        &mut self,
+        start: usize,
+        after: usize,
+        origin: &Origin,
+    ) -> Result<(Tok<'a>, Range<usize>), Diagnostic> {
+        let text = self.text;
+        let bytes = text.as_bytes();
+        let skip = |mut i: usize| {
+            while i < bytes.len() && bytes[i].is_ascii_whitespace() {
+                i += 1;
+            }
+            i
+        };
+        let usage = "write `near(region, metres)`, e.g. `near(station_1, 1.3)`";
+        let fail = |at: usize, what: &str| {
+            let end = (at + 1).min(text.len()).max(at);
+            Diagnostic::new(origin.span(at..end), what.to_string()).note(usage)
+        };
+        let mut i = skip(after) + 1; // past `(`
+        i = skip(i);
+        let name_start = i;
+        while i < bytes.len() && (bytes[i].is_ascii_alphanumeric() || bytes[i] == b'_') {
+            i += 1;
+        }
+        if i == name_start {
+            return Err(fail(name_start, "expected a region name after `near(`"));
+        }
+        let name_range = name_start..i;
+        i = skip(i);
+        if bytes.get(i) != Some(&b',') {
+            return Err(fail(i, "expected `,` after the region name in `near(...)`"));
+        }
+        i = skip(i + 1);
+        let number_start = i;
+        while i < bytes.len() && (bytes[i].is_ascii_digit() || bytes[i] == b'.') {
+            i += 1;
+        }
+        let metres: Option<f64> = text[number_start..i].parse().ok();
+        let Some(metres) = metres.filter(|m| m.is_finite() && *m >= 0.0 && *m <= 1.0e6) else {
+            return Err(fail(
+                number_start,
+                "expected a distance in metres in `near(...)`",
+            ));
+        };
+        i = skip(i);
+        if bytes.get(i) != Some(&b')') {
+            return Err(fail(i, "expected `)` to close `near(...)`"));
+        }
+        self.pos = i + 1;
+        let millimetres = (metres * 1000.0).round() as u32;
+        Ok((
+            Tok::Near(
+                &text[name_range.clone()],
+                (name_range.start, name_range.end),
+                millimetres,
+            ),
+            start..i + 1,
+        ))
     }
 
     fn unexpected(&self, start: usize, origin: &Origin) -> Diagnostic {
@@ -301,6 +370,33 @@ pub(crate) fn parse(
             match tok {
                 Tok::Not => p.push_op(Op::Not(range.clone()), range)?,
                 Tok::LParen => p.push_op(Op::LParen(range.clone()), range)?,
+                Tok::Near(name, (from, to), millimetres) => {
+                    let name_range = from..to;
+                    let region = match resolve(name, origin.span(name_range.clone()))? {
+                        Symbol::Region(r) => r,
+                        _ => {
+                            return Err(Diagnostic::new(
+                                origin.span(name_range),
+                                format!("`near(...)` needs a region; `{}` is not one", clip(name)),
+                            ));
+                        }
+                    };
+                    p.operands.push(Operand {
+                        expr: Expr::Name {
+                            symbol: Symbol::Near {
+                                region,
+                                millimetres,
+                            },
+                            primed: false,
+                            span,
+                        },
+                        height: 1,
+                        primed: false,
+                        kind: Kind::Name,
+                        range,
+                    });
+                    expect_operand = false;
+                }
                 Tok::Name(name) => {
                     let (expr, kind) = match name {
                         "true" => (Expr::Const(true, span), Kind::Const),
@@ -378,7 +474,7 @@ pub(crate) fn parse(
                         ..top
                     });
                 }
-                Tok::Not | Tok::LParen | Tok::Name(_) => {
+                Tok::Not | Tok::LParen | Tok::Name(_) | Tok::Near(..) => {
                     return Err(Diagnostic::new(
                         span,
                         format!(

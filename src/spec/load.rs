@@ -40,7 +40,11 @@ pub(crate) fn task(source: &str) -> Result<(Task, Vec<Diagnostic>), Diagnostic> 
         Diagnostic::new(start, "missing [robot]")
             .note("expected [robot] with model = \"grid\", \"unicycle\" or \"double-integrator\"")
     })?;
-    let robot = robot::read(source, robot_table, robot_header, cells)?;
+    let extent = (
+        workspace.cols as f64 * workspace.cell_size,
+        workspace.rows as f64 * workspace.cell_size,
+    );
+    let robot = robot::read(source, robot_table, robot_header, cells, extent)?;
     let commands: Vec<Command> = match &robot {
         Robot::Grid(grid) => grid.commands.clone(),
         Robot::Continuous { .. } => Vec::new(),
@@ -71,6 +75,18 @@ pub(crate) fn task(source: &str) -> Result<(Task, Vec<Diagnostic>), Diagnostic> 
             .unwrap_or_default(),
         Symbol::Command(c) => c.name().to_string(),
         Symbol::Cell(k) => format!("x{}", u64::from(k) + 1),
+        Symbol::Near {
+            region,
+            millimetres,
+        } => format!(
+            "near({}, {})",
+            workspace
+                .regions
+                .get(region)
+                .map(|r| r.name.clone())
+                .unwrap_or_default(),
+            f64::from(millimetres) / 1000.0
+        ),
     };
 
     let mut warnings = Vec::new();

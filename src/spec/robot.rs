@@ -18,6 +18,7 @@ pub(crate) fn read(
     table: &DeTable<'_>,
     header: Span,
     cells: usize,
+    extent: (f64, f64),
 ) -> Result<Robot, Diagnostic> {
     let model_value = value::get(table, "model").ok_or_else(|| {
         Diagnostic::new(header, "[robot] has no `model`")
@@ -26,10 +27,9 @@ pub(crate) fn read(
     let model = value::string(source, model_value, "`model` in [robot]")?;
     match model.text {
         "grid" => read_grid(source, table, cells).map(Robot::Grid),
-        // Their keys belong to the abstraction of continuous dynamics, which reads them.
-        "unicycle" | "double-integrator" => Ok(Robot::Continuous {
-            model: model.text.to_string(),
-        }),
+        "unicycle" | "double-integrator" => {
+            super::continuous::read(table, header, model.text, extent).map(Robot::Continuous)
+        }
         other => Err(
             Diagnostic::new(model.span, format!("unknown robot model `{}`", clip(other)))
                 .note(format!("expected one of: {}", quoted(&MODELS))),

@@ -20,6 +20,7 @@ fn kind(symbol: Symbol) -> &'static str {
         Symbol::Region(_) => "a region",
         Symbol::Command(_) => "a command",
         Symbol::Cell(_) => "a cell",
+        Symbol::Near { .. } => "a distance to a region",
     }
 }
 

@@ -1,0 +1,259 @@
+//! Deadlock revisions for continuous models, from the symbolic deadlock region
+//! ([`crate::game::deadlock`]) instead of an explicit counterstrategy, which has millions of
+//! states on such abstractions.
+//!
+//! The paper explains a deadlock revision by the triple `(R_i, dist_i, ψ2)`: "When within
+//! 1.32 m of station_1, never set s1_occupied to true." Here that sentence *is* the revision:
+//! the assumption written back is `near(station_1, 1.32) -> !s1_occupied'`, with `dist_i` the
+//! largest distance from a deadlock-committed cell (for that input) to the region, rounded up
+//! to the centimetre. It restricts the environment at every cell within that distance — at
+//! least every committed one (the paper's `ψ1(q)` over `Q_commit`), so it removes every
+//! deadlock the exact formulas would, in words a person can check against the map. The
+//! environment-side revisions only: the paper's factory prompts are assumptions, and a
+//! guarantee "never enter the zone while the input is set" could leave a robot that cannot
+//! stop no legal move. Each candidate still goes through the vacuity guard.
+//!
+//! `ψ2` per cell: the literals the environment must avoid, a smallest set such that every
+//! input with which it forces the deadlock from that cell sets one of them (a greedy cover).
+//! One proposal per literal (one prompt per region and sensor).
+
+use super::judge::Judge;
+use super::{Cause, Proposal, Revision, RevisionKind};
+use crate::abstraction::continuous::{StateGrid, distance_to_squares};
+use crate::check::Loaded;
+use crate::compile::Geometry;
+use crate::game::SymbolicGame;
+use crate::game::deadlock::DeadlockRegion;
+use crate::strategy::valuations::{assignments, decode};
+use std::collections::{BTreeMap, BTreeSet, HashSet};
+
+/// Most (cell, input) pairs read out of the deadlock region.
+const MAX_PAIRS: usize = 2_000_000;
+
+/// How large the deadlock region of a round was (positions of the game).
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
+pub struct ZoneStats {
+    pub deadlock_positions: f64,
+    pub committed_positions: f64,
+}
+
+/// The deadlock proposals of a continuous task whose solved game is `g` (losing region
+/// `¬win`); empty when there is no deadlock (or for other tasks).
+///
+/// # Errors
+/// The node budget, or (a bug) a candidate text that does not parse.
+pub fn zone_proposals(
+    source: &str,
+    loaded: &Loaded,
+    g: &SymbolicGame,
+    win: &biodivine_lib_bdd::Bdd,
+) -> Result<(Vec<Proposal>, ZoneStats), crate::Error> {
+    let Some((task, layout)) = &loaded.task else {
+        return Ok((Vec::new(), ZoneStats::default()));
+    };
+    let Geometry::Continuous(grid) = &layout.geometry else {
+        return Ok((Vec::new(), ZoneStats::default()));
+    };
+    let region = g.deadlock_region(win)?;
+    let stats = ZoneStats {
+        deadlock_positions: g.count_current(&region.dead),
+        committed_positions: g.count_current(&region.committed),
+    };
+    if region.dead.is_false() {
+        return Ok((Vec::new(), stats));
+    }
+    let forcing = inputs_by_cell(g, layout, &region.forcing)?;
+    let legal = inputs_by_cell(g, layout, &g.ops.and(&g.rho_e()?, &region.committed)?)?;
+    let broken = breaking_cells(g, layout, &region);
+    let ws = &task.workspace;
+    // Cells per forbidden literal (input, value).
+    let mut zones: BTreeMap<(usize, bool), Vec<u32>> = BTreeMap::new();
+    for (cell, inputs) in &forcing {
+        // Where every legal input forces the deadlock, no assumption about the inputs helps
+        // (the dynamics alone doom the robot there, e.g. heading into a wall).
+        if legal.get(cell).is_none_or(|l| l.is_subset(inputs)) {
+            continue;
+        }
+        for literal in cover(inputs, task.inputs.len()) {
+            zones.entry(literal).or_default().push(*cell);
+        }
+    }
+    let existing: HashSet<&str> = task.env.safety.iter().map(|l| l.text.trim()).collect();
+    let judge = Judge::new(loaded)?;
+    let mut accepted_so_far: Vec<Revision> = Vec::new();
+    let mut proposals = Vec::new();
+    for ((input, value), cells) in zones {
+        let Some(r) = attributed_region(ws, grid, &broken, &cells) else {
+            continue;
+        };
+        let squares = &ws.regions[r].cells;
+        let farthest = cells
+            .iter()
+            .map(|&c| {
+                let centre = grid.centre(c);
+                distance_to_squares(ws, squares, centre[0], centre[1])
+            })
+            .fold(0.0, f64::max);
+        let metres = (farthest * 100.0 - 1e-6).ceil().max(0.0) / 100.0;
+        let name = &task.inputs[input];
+        let region_name = &ws.regions[r].name;
+        let literal = if value {
+            format!("!{name}'")
+        } else {
+            format!("{name}'")
+        };
+        let formula = format!("near({region_name}, {metres}) -> {literal}");
+        if existing.contains(formula.as_str()) {
+            continue;
+        }
+        let explanation =
+            crate::explain::zone_sentence(region_name, metres, &[(name.clone(), value)]);
+        let revision = Revision {
+            kind: RevisionKind::EnvSafety,
+            formula,
+            comment: format!(
+                "{explanation}\nFrom {} deadlock-committed cells of the abstraction.",
+                cells.len()
+            ),
+        };
+        let mut trial = accepted_so_far.clone();
+        trial.push(revision.clone());
+        if !judge.keeps_force(source, &trial)? {
+            continue;
+        }
+        accepted_so_far.push(revision.clone());
+        let labels: BTreeSet<String> = cells
+            .iter()
+            .filter_map(|&c| {
+                let centre = grid.centre(c);
+                StateGrid::map_square(ws, centre[0], centre[1]).map(|k| format!("x{}", k + 1))
+            })
+            .collect();
+        proposals.push(Proposal {
+            cause: Cause::Deadlock,
+            explanation,
+            region: Some(region_name.clone()),
+            inputs: vec![(name.clone(), value)],
+            distance_m: Some(metres),
+            cells: labels.into_iter().collect(),
+            revisions: vec![revision],
+        });
+    }
+    Ok((proposals, stats))
+}
+
+/// For every cell, the input valuations (one `u32` per input, in `Task::inputs` order) of
+/// `set` (over current positions and next inputs) at some position in it.
+fn inputs_by_cell(
+    g: &SymbolicGame,
+    layout: &crate::compile::Layout,
+    set: &biodivine_lib_bdd::Bdd,
+) -> Result<BTreeMap<u32, BTreeSet<Vec<u32>>>, crate::Error> {
+    let y = &g.enc.vars[layout.cell];
+    let mut others = Vec::new();
+    for (index, bits) in g.enc.vars.iter().enumerate() {
+        if index != layout.cell {
+            others.extend(bits.current.iter().copied());
+        }
+    }
+    let projected = g.ops.exists(set, &others)?;
+    let input_bits: Vec<_> = layout
+        .inputs
+        .iter()
+        .map(|&v| g.enc.vars[v].next[0])
+        .collect();
+    let mut bits = y.current.clone();
+    bits.extend(&input_bits);
+    let mut out: BTreeMap<u32, BTreeSet<Vec<u32>>> = BTreeMap::new();
+    for row in assignments(&projected, &bits, MAX_PAIRS) {
+        let (cell_bits, input_values) = row.split_at(y.current.len());
+        out.entry(decode(cell_bits))
+            .or_default()
+            .insert(input_values.iter().map(|&b| u32::from(b)).collect());
+    }
+    Ok(out)
+}
+
+/// The next cells through which a dead position's safety breaks.
+fn breaking_cells(
+    g: &SymbolicGame,
+    layout: &crate::compile::Layout,
+    region: &DeadlockRegion,
+) -> Vec<u32> {
+    let y = &g.enc.vars[layout.cell];
+    assignments(&region.breaking_cells, &y.next, MAX_PAIRS)
+        .iter()
+        .map(|row| decode(row))
+        .collect()
+}
+
+/// A smallest-first greedy set of literals `(input, value)` such that every valuation in
+/// `forcing` sets one of them.
+fn cover(forcing: &BTreeSet<Vec<u32>>, inputs: usize) -> Vec<(usize, bool)> {
+    let mut left: Vec<&Vec<u32>> = forcing.iter().collect();
+    let mut chosen = Vec::new();
+    while !left.is_empty() {
+        let best = (0..inputs)
+            .flat_map(|i| [(i, true), (i, false)])
+            .max_by_key(|&(i, v)| {
+                (
+                    left.iter().filter(|x| (x[i] == 1) == v).count(),
+                    // Prefer forbidding `true` (setting a sensor) on ties.
+                    v,
+                )
+            });
+        let Some((i, v)) = best else { break };
+        let before = left.len();
+        left.retain(|x| (x[i] == 1) != v);
+        if left.len() == before {
+            break;
+        }
+        chosen.push((i, v));
+    }
+    chosen
+}
+
+/// The region the deadlocks of `cells` force the robot into: of the regions holding a
+/// breaking cell, the one nearest (on average) to `cells`.
+fn attributed_region(
+    ws: &crate::spec::Workspace,
+    grid: &StateGrid,
+    broken: &[u32],
+    cells: &[u32],
+) -> Option<usize> {
+    let mut candidates: BTreeSet<usize> = BTreeSet::new();
+    for &b in broken {
+        let c = grid.centre(b);
+        for (r, region) in ws.regions.iter().enumerate() {
+            if distance_to_squares(ws, &region.cells, c[0], c[1]) <= 1e-9 + grid.axes[0].width {
+                candidates.insert(r);
+            }
+        }
+    }
+    candidates.into_iter().min_by(|&a, &b| {
+        let mean = |r: usize| {
+            cells
+                .iter()
+                .map(|&c| {
+                    let p = grid.centre(c);
+                    distance_to_squares(ws, &ws.regions[r].cells, p[0], p[1])
+                })
+                .sum::<f64>()
+                / cells.len().max(1) as f64
+        };
+        mean(a).total_cmp(&mean(b))
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cover_picks_the_sensor_every_forcing_input_sets() {
+        let forcing: BTreeSet<Vec<u32>> = [vec![1, 0], vec![1, 1]].into_iter().collect();
+        assert_eq!(cover(&forcing, 2), vec![(0, true)]);
+        let forcing: BTreeSet<Vec<u32>> = [vec![1, 0], vec![0, 1]].into_iter().collect();
+        assert_eq!(cover(&forcing, 2).len(), 2);
+    }
+}
