@@ -55,33 +55,7 @@ pub fn extract(
     sol: &Solution,
     state_budget: usize,
 ) -> Result<Controller, ControllerError> {
-    let enc = &g.enc;
-    let ops = Ops {
-        what: "the controller",
-        ..g.ops.clone()
-    };
-    let n_goals = g.sys_live.len();
-    let z_next = enc.prime(&sol.win);
-    let primed_rings: Vec<Vec<Bdd>> = sol
-        .rings
-        .iter()
-        .map(|rs| rs.iter().map(|r| enc.prime(r)).collect())
-        .collect();
-    let env_vars: Vec<usize> = (0..enc.vars.len())
-        .filter(|&i| enc.vars[i].owner == Owner::Env)
-        .collect();
-    let sys_vars: Vec<usize> = (0..enc.vars.len())
-        .filter(|&i| enc.vars[i].owner == Owner::Sys)
-        .collect();
-    let abs_vars: Vec<usize> = (0..enc.vars.len())
-        .filter(|&i| enc.vars[i].owner == Owner::Abstraction)
-        .collect();
-    let x_bits = g.x_next.clone();
-    let u_bits = g.u_next.clone();
-    let y_bits = g.y_next.clone();
-
-    let rho_e = g.rho_e()?;
-    let rho_s = g.rho_s()?;
+    let chooser = Chooser::new(g, sol)?;
     let initial = initial_states(g, sol)?;
     if initial.is_empty() && !g.init.is_false() {
         return Err(ControllerError::Unrealizable);
@@ -103,64 +77,11 @@ pub fn extract(
     }
     while let Some(id) = queue.pop_front() {
         let (values, rank) = (states[id].values.clone(), states[id].rank);
-        let here = valuations::point(enc, &values, None);
-        let ring = sol.rings[rank].iter().position(|r| r.eval_in(&here));
-        let Some(ring) = ring else {
-            return Err(ControllerError::Unrealizable);
-        };
-        let j = sol.xs[rank][ring]
-            .iter()
-            .position(|x| x.eval_in(&here))
-            .unwrap_or(0);
-        let lower = if ring == 0 {
-            enc.set.mk_false()
-        } else {
-            primed_rings[rank][ring - 1].clone()
-        };
-        let stay = ops.and_not(&enc.prime(&sol.xs[rank][ring][j]), &g.env_live[j])?;
-        let goal = ops.and(&g.sys_live[rank], &z_next)?;
-        let target = ops.or(&ops.or(&goal, &lower)?, &stay)?;
-        let target_here = valuations::restrict_current(enc, &target, &values);
-        let rho_e_here = valuations::restrict_current(enc, &rho_e, &values);
         let mut successors = Vec::new();
-        for x_row in assignments(&rho_e_here, &x_bits, usize::MAX) {
-            let mut next = values.clone();
-            split_into(&mut next, &env_vars, enc, &x_row);
-            let fix_x: Vec<_> = x_bits.iter().copied().zip(x_row.iter().copied()).collect();
-            let options = match &g.motion {
-                Some(m) => {
-                    let safe =
-                        valuations::restrict_current(enc, &m.avail_safe, &values).restrict(&fix_x);
-                    let delta_here = valuations::restrict_current(enc, &m.delta, &values);
-                    let t = target_here.restrict(&fix_x);
-                    ops.and(&safe, &ops.imp_for_all(&delta_here, &t, &y_bits)?)?
-                }
-                None => {
-                    let rs = valuations::restrict_current(enc, &rho_s, &values).restrict(&fix_x);
-                    ops.and(&rs, &target_here.restrict(&fix_x))?
-                }
-            };
-            let Some(u_row) = assignments(&options.exists(&y_bits), &u_bits, 1)
-                .into_iter()
-                .next()
-            else {
-                return Err(ControllerError::Unrealizable);
-            };
-            split_into(&mut next, &sys_vars, enc, &u_row);
-            let fix_u: Vec<_> = u_bits.iter().copied().zip(u_row.iter().copied()).collect();
-            let y_rows = match &g.motion {
-                Some(m) => {
-                    let d = valuations::restrict_current(enc, &m.delta, &values).restrict(&fix_u);
-                    assignments(&d, &y_bits, usize::MAX)
-                }
-                None => vec![vec![]],
-            };
-            for y_row in y_rows {
-                let mut succ = next.clone();
-                split_into(&mut succ, &abs_vars, enc, &y_row);
-                let step = valuations::point(enc, &values, Some(&succ));
-                let reached = g.sys_live[rank].eval_in(&step) && z_next.eval_in(&step);
-                let new_rank = if reached { (rank + 1) % n_goals } else { rank };
+        for inputs in chooser.legal_inputs(&values) {
+            let next = chooser.command(&values, rank, &inputs)?;
+            for succ in chooser.outcomes(&values, &next) {
+                let new_rank = chooser.next_rank(&values, rank, &succ);
                 let key = (succ.clone(), new_rank);
                 let sid = match index.get(&key) {
                     Some(&s) => s,
@@ -190,6 +111,179 @@ pub fn extract(
         states[id].successors = successors;
     }
     Ok(Controller { states })
+}
+
+/// The controller's choice at one state, shared by [`extract`] and the step-by-step
+/// [`crate::strategy::online`] controller.
+pub struct Chooser<'a> {
+    g: &'a SymbolicGame,
+    sol: &'a Solution,
+    ops: Ops,
+    z_next: Bdd,
+    primed_rings: Vec<Vec<Bdd>>,
+    rho_e: Bdd,
+    rho_s: Bdd,
+    env_vars: Vec<usize>,
+    sys_vars: Vec<usize>,
+    abs_vars: Vec<usize>,
+}
+
+impl<'a> Chooser<'a> {
+    /// # Errors
+    /// The node budget.
+    pub fn new(g: &'a SymbolicGame, sol: &'a Solution) -> Result<Self, GameError> {
+        let enc = &g.enc;
+        let of = |owner: Owner| -> Vec<usize> {
+            (0..enc.vars.len())
+                .filter(|&i| enc.vars[i].owner == owner)
+                .collect()
+        };
+        Ok(Self {
+            g,
+            sol,
+            ops: Ops {
+                what: "the controller",
+                ..g.ops.clone()
+            },
+            z_next: enc.prime(&sol.win),
+            primed_rings: sol
+                .rings
+                .iter()
+                .map(|rs| rs.iter().map(|r| enc.prime(r)).collect())
+                .collect(),
+            rho_e: g.rho_e()?,
+            rho_s: g.rho_s()?,
+            env_vars: of(Owner::Env),
+            sys_vars: of(Owner::Sys),
+            abs_vars: of(Owner::Abstraction),
+        })
+    }
+
+    /// Whether the system wins from the position `values`.
+    pub fn wins(&self, values: &[u32]) -> bool {
+        self.sol
+            .win
+            .eval_in(&valuations::point(&self.g.enc, values, None))
+    }
+
+    /// Every input the environment may pick at `values` (`ρe`), as the position with the
+    /// new inputs written in (the other variables keep their current values).
+    pub fn legal_inputs(&self, values: &[u32]) -> Vec<Vec<u32>> {
+        let enc = &self.g.enc;
+        let here = valuations::restrict_current(enc, &self.rho_e, values);
+        assignments(&here, &self.g.x_next, usize::MAX)
+            .into_iter()
+            .map(|row| {
+                let mut next = values.to_vec();
+                split_into(&mut next, &self.env_vars, enc, &row);
+                next
+            })
+            .collect()
+    }
+
+    /// The command at `(values, rank)` after the inputs of `inputs` (a position whose input
+    /// variables hold the new inputs): in ring `r` (least `r` with `v ∈ Y_i^r`) and least `j`
+    /// with `v ∈ X_{i,r,j}`, the first command `u'` (in value order) with `avail ∧ ∀y' ∈ δa.
+    /// ρs ∧ ((Js_i ∧ Z') ∨ Y_i^{r-1}' ∨ (¬Je_j ∧ X_{i,r,j}'))`. Returns `inputs` with the
+    /// command variables set.
+    ///
+    /// # Errors
+    /// Unrealizable (no ring holds the position, or no command qualifies), or the node budget.
+    pub fn command(
+        &self,
+        values: &[u32],
+        rank: usize,
+        inputs: &[u32],
+    ) -> Result<Vec<u32>, ControllerError> {
+        let (g, sol, ops, enc) = (self.g, self.sol, &self.ops, &self.g.enc);
+        let here = valuations::point(enc, values, None);
+        let Some(ring) = sol.rings[rank].iter().position(|r| r.eval_in(&here)) else {
+            return Err(ControllerError::Unrealizable);
+        };
+        let j = sol.xs[rank][ring]
+            .iter()
+            .position(|x| x.eval_in(&here))
+            .unwrap_or(0);
+        let lower = if ring == 0 {
+            enc.set.mk_false()
+        } else {
+            self.primed_rings[rank][ring - 1].clone()
+        };
+        let stay = ops.and_not(&enc.prime(&sol.xs[rank][ring][j]), &g.env_live[j])?;
+        let goal = ops.and(&g.sys_live[rank], &self.z_next)?;
+        let target = ops.or(&ops.or(&goal, &lower)?, &stay)?;
+        let target_here = valuations::restrict_current(enc, &target, values);
+        let x_row: Vec<bool> = self
+            .env_vars
+            .iter()
+            .flat_map(|&v| {
+                let n = enc.vars[v].next.len();
+                (0..n).map(move |b| (inputs[v] >> b) & 1 == 1)
+            })
+            .collect();
+        let fix_x: Vec<_> = g.x_next.iter().copied().zip(x_row).collect();
+        let options = match &g.motion {
+            Some(m) => {
+                let safe =
+                    valuations::restrict_current(enc, &m.avail_safe, values).restrict(&fix_x);
+                let delta_here = valuations::restrict_current(enc, &m.delta, values);
+                let t = target_here.restrict(&fix_x);
+                ops.and(&safe, &ops.imp_for_all(&delta_here, &t, &g.y_next)?)?
+            }
+            None => {
+                let rs = valuations::restrict_current(enc, &self.rho_s, values).restrict(&fix_x);
+                ops.and(&rs, &target_here.restrict(&fix_x))?
+            }
+        };
+        let Some(u_row) = assignments(&options.exists(&g.y_next), &g.u_next, 1)
+            .into_iter()
+            .next()
+        else {
+            return Err(ControllerError::Unrealizable);
+        };
+        let mut next = inputs.to_vec();
+        split_into(&mut next, &self.sys_vars, enc, &u_row);
+        Ok(next)
+    }
+
+    /// Every abstraction outcome of the command in `next` (inputs and command set): the
+    /// successor positions.
+    pub fn outcomes(&self, values: &[u32], next: &[u32]) -> Vec<Vec<u32>> {
+        let (g, enc) = (self.g, &self.g.enc);
+        let Some(m) = &g.motion else {
+            return vec![next.to_vec()];
+        };
+        let u_row: Vec<bool> = self
+            .sys_vars
+            .iter()
+            .flat_map(|&v| {
+                let n = enc.vars[v].next.len();
+                (0..n).map(move |b| (next[v] >> b) & 1 == 1)
+            })
+            .collect();
+        let fix_u: Vec<_> = g.u_next.iter().copied().zip(u_row).collect();
+        let d = valuations::restrict_current(enc, &m.delta, values).restrict(&fix_u);
+        assignments(&d, &g.y_next, usize::MAX)
+            .into_iter()
+            .map(|y_row| {
+                let mut succ = next.to_vec();
+                split_into(&mut succ, &self.abs_vars, enc, &y_row);
+                succ
+            })
+            .collect()
+    }
+
+    /// The rank after the step `values → succ`: the next goal when the transition fulfils
+    /// `Js_rank` into the winning region.
+    pub fn next_rank(&self, values: &[u32], rank: usize, succ: &[u32]) -> usize {
+        let step = valuations::point(&self.g.enc, values, Some(succ));
+        let reached = self.g.sys_live[rank].eval_in(&step) && self.z_next.eval_in(&step);
+        if reached {
+            (rank + 1) % self.g.sys_live.len()
+        } else {
+            rank
+        }
+    }
 }
 
 /// Writes the values of the variables `which` (bits concatenated in variable order) into `values`.
