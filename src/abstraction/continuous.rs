@@ -462,16 +462,19 @@ fn inside_map(ws: &Workspace, b: &Box2) -> bool {
 /// The cells of one region for eq. (epsformula), all sorted.
 #[derive(Clone, Debug, PartialEq, Eq, Default)]
 pub struct RegionCells {
-    /// `γa(Ř^ε)`: cells whose centre lies at least `ε` inside the region (infinity norm):
-    /// used where the region occurs positively.
+    /// `γa(Ř^ε)`: cells lying wholly at least `ε` inside the region (infinity norm): used
+    /// where the region occurs positively.
     pub deflated: Vec<u32>,
-    /// `γa(R̂^ε)`: cells whose centre lies within `ε` of the region: used where the region
-    /// occurs negatively.
+    /// `γa(R̂^ε)`: cells some point of which lies within `ε` of the region: used where the
+    /// region occurs negatively.
     pub inflated: Vec<u32>,
 }
 
-/// Cells for the map squares `squares` (a region), by the paper's `γa(R) = [R]η` (a cell
-/// belongs when its centre, a grid point, does).
+/// Cells for the map squares `squares` (a region). The paper's `γa(R) = [R]η` takes a cell
+/// when its centre (a grid point) does; but at a sample the robot is anywhere in its cell,
+/// so that rule can be off by `η/2`. Here the whole cell counts: a cell is in `Ř^ε` when
+/// its box grown by `ε` lies inside the region, in `R̂^ε` when that grown box meets it. With
+/// `ε ≥ b·τ` the continuous trajectory then satisfies the formula between samples too.
 pub fn region_cells(
     ws: &Workspace,
     grid: &StateGrid,
@@ -479,14 +482,14 @@ pub fn region_cells(
     epsilon: f64,
 ) -> RegionCells {
     let inside = |k: u32| squares.binary_search(&k).is_ok();
+    let (hx, hy) = (grid.axes[0].width / 2.0, grid.axes[1].width / 2.0);
     positions_to_cells(grid, |cx, cy| {
         let b = Box2 {
-            x: (cx - epsilon, cx + epsilon),
-            y: (cy - epsilon, cy + epsilon),
+            x: (cx - epsilon - hx, cx + epsilon + hx),
+            y: (cy - epsilon - hy, cy + epsilon + hy),
         };
-        let deflated = inside_map(ws, &b)
-            && squares_overlapping(ws, &b, false).into_iter().all(inside)
-            && StateGrid::map_square(ws, cx, cy).is_some_and(inside);
+        let deflated =
+            inside_map(ws, &b) && squares_overlapping(ws, &b, false).into_iter().all(inside);
         let inflated = squares_overlapping(ws, &b, true).into_iter().any(inside);
         (deflated, inflated)
     })

@@ -22,8 +22,8 @@ pub struct DeadlockRegion {
     pub committed: Bdd,
     /// `Forcing(v, x')` for `v ∈ Commit`: over current positions and next inputs.
     pub forcing: Bdd,
-    /// The successor cells `y'` through which a dead position's safety breaks: over the
-    /// abstraction's next bits only.
+    /// The successor cells `y'` through which a dead position's safety breaks, with the
+    /// inputs `x'` after which it does: over the next inputs and cell bits only.
     pub breaking_cells: Bdd,
 }
 
@@ -68,7 +68,8 @@ impl SymbolicGame {
                 let rho_s = self.rho_s()?;
                 let broken =
                     ops.and(&ops.and(&m.delta, &rho_s.not())?, &ops.and(&stuck, &dead)?)?;
-                let keep: Vec<_> = self.y_next.clone();
+                let mut keep: Vec<_> = self.y_next.clone();
+                keep.extend(&self.x_next);
                 let others: Vec<_> = self
                     .enc
                     .set

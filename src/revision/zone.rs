@@ -65,6 +65,10 @@ pub fn zone_proposals(
     let forcing = inputs_by_cell(g, layout, &region.forcing)?;
     let legal = inputs_by_cell(g, layout, &g.ops.and(&g.rho_e()?, &region.committed)?)?;
     let broken = breaking_cells(g, layout, &region);
+    let epsilon = match &task.robot {
+        crate::spec::Robot::Continuous(r) => r.epsilon,
+        crate::spec::Robot::Grid(_) => 0.0,
+    };
     let ws = &task.workspace;
     // Cells per forbidden literal (input, value).
     let mut zones: BTreeMap<(usize, bool), Vec<u32>> = BTreeMap::new();
@@ -83,7 +87,12 @@ pub fn zone_proposals(
     let mut accepted_so_far: Vec<Revision> = Vec::new();
     let mut proposals = Vec::new();
     for ((input, value), cells) in zones {
-        let Some(r) = attributed_region(ws, grid, &broken, &cells) else {
+        let broken_here: Vec<u32> = broken
+            .iter()
+            .filter(|(_, x)| (x[input] == 1) == value)
+            .map(|(c, _)| *c)
+            .collect();
+        let Some(r) = attributed_region(ws, grid, &broken_here, epsilon) else {
             continue;
         };
         let squares = &ws.regions[r].cells;
@@ -174,16 +183,27 @@ fn inputs_by_cell(
     Ok(out)
 }
 
-/// The next cells through which a dead position's safety breaks.
+/// The next cells through which a dead position's safety breaks, each with the input
+/// valuation after which it does.
 fn breaking_cells(
     g: &SymbolicGame,
     layout: &crate::compile::Layout,
     region: &DeadlockRegion,
-) -> Vec<u32> {
+) -> Vec<(u32, Vec<u32>)> {
     let y = &g.enc.vars[layout.cell];
-    assignments(&region.breaking_cells, &y.next, MAX_PAIRS)
+    let mut bits = y.next.clone();
+    let input_bits: Vec<_> = layout
+        .inputs
         .iter()
-        .map(|row| decode(row))
+        .map(|&v| g.enc.vars[v].next[0])
+        .collect();
+    bits.extend(&input_bits);
+    assignments(&region.breaking_cells, &bits, MAX_PAIRS)
+        .iter()
+        .map(|row| {
+            let (cell, inputs) = row.split_at(y.next.len());
+            (decode(cell), inputs.iter().map(|&b| u32::from(b)).collect())
+        })
         .collect()
 }
 
@@ -213,36 +233,27 @@ fn cover(forcing: &BTreeSet<Vec<u32>>, inputs: usize) -> Vec<(usize, bool)> {
     chosen
 }
 
-/// The region the deadlocks of `cells` force the robot into: of the regions holding a
-/// breaking cell, the one nearest (on average) to `cells`.
+/// The region the deadlocks force the robot into: the one holding the most of the cells
+/// `broken` through which safety breaks (a cell counts for a region when it lies within
+/// `ε` plus a cell of it: the strengthened region the guarantee keeps the robot out of).
 fn attributed_region(
     ws: &crate::spec::Workspace,
     grid: &StateGrid,
     broken: &[u32],
-    cells: &[u32],
+    epsilon: f64,
 ) -> Option<usize> {
-    let mut candidates: BTreeSet<usize> = BTreeSet::new();
+    let reach = epsilon + grid.axes[0].width.max(grid.axes[1].width);
+    let mut counts = vec![0usize; ws.regions.len()];
     for &b in broken {
         let c = grid.centre(b);
         for (r, region) in ws.regions.iter().enumerate() {
-            if distance_to_squares(ws, &region.cells, c[0], c[1]) <= 1e-9 + grid.axes[0].width {
-                candidates.insert(r);
+            if distance_to_squares(ws, &region.cells, c[0], c[1]) <= reach {
+                counts[r] += 1;
             }
         }
     }
-    candidates.into_iter().min_by(|&a, &b| {
-        let mean = |r: usize| {
-            cells
-                .iter()
-                .map(|&c| {
-                    let p = grid.centre(c);
-                    distance_to_squares(ws, &ws.regions[r].cells, p[0], p[1])
-                })
-                .sum::<f64>()
-                / cells.len().max(1) as f64
-        };
-        mean(a).total_cmp(&mean(b))
-    })
+    let best = (0..counts.len()).max_by_key(|&r| (counts[r], std::cmp::Reverse(r)))?;
+    (counts[best] > 0).then_some(best)
 }
 
 #[cfg(test)]
