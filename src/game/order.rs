@@ -8,13 +8,24 @@
 //! of their hyperedges until the total span stops shrinking. A group is one slugs integer
 //! (the bits `x@0.0.5`, `x@1`, … stay together, least significant first) or one Boolean.
 
-use crate::logic::{F, Formula, Game, VarId};
+use crate::logic::{F, Formula, Game, Owner, VarId};
 use std::collections::{HashMap, HashSet};
 
 /// The game variables in the order their bits should be allocated.
 pub fn variable_order(game: &Game) -> Vec<VarId> {
     let declared: Vec<VarId> = (0..game.variables.len()).collect();
-    if game.motion.is_some() || game.variables.len() < 3 {
+    if game.motion.is_some() {
+        // Robot games: the command and the cell first, the environment's inputs last. The
+        // abstraction `δa(y, u', y')` does not read the inputs, and the fixpoint's
+        // relational products quantify `u'` and `y'`: with the inputs below them the
+        // products split by input value at the bottom, not at the top (measured on the
+        // unicycle factory: 13.7 s → 6.7 s per check).
+        let owner = |v: &VarId| game.variables[*v].owner == Owner::Env;
+        let mut order: Vec<VarId> = declared.iter().copied().filter(|v| !owner(v)).collect();
+        order.extend(declared.iter().copied().filter(owner));
+        return order;
+    }
+    if game.variables.len() < 3 {
         return declared;
     }
     // Groups in declaration order of their first bit.
