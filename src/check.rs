@@ -27,8 +27,31 @@ pub struct CheckReport {
     pub relation_nodes: usize,
     /// Warnings about the file, rendered.
     pub warnings: Vec<String>,
+    /// Assumptions the model adds to the file's own (the progress assumption).
+    pub assumptions: Vec<String>,
+    /// The robot's abstraction, for continuous models.
+    pub abstraction: Option<AbstractionSummary>,
     pub time_ms: f64,
 }
+
+/// How large a continuous model's abstraction is and what it cost.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct AbstractionSummary {
+    pub model: String,
+    /// Abstract states (free cells of `[X]η`).
+    pub cells: usize,
+    /// Commands (`[U]μ`).
+    pub commands: u32,
+    /// `(cell, command, successor)` triples of `δa`.
+    pub transitions: f64,
+    /// Nodes of the `δa` BDD.
+    pub delta_nodes: usize,
+    /// Time to compute the abstraction (integration, growth bounds, successor intervals).
+    pub build_ms: f64,
+}
+
+/// The built-in progress assumption, as shown to the user.
+pub const PROGRESS_ASSUMPTION: &str = "progress (built in): always eventually, the robot leaves its cell whenever its command allows leaving, GF(δa(y,u') ⊆ {y} | y' != y)";
 
 /// Default node budget of one BDD (about 12 bytes a node: 20 M nodes is 240 MB per BDD).
 pub const DEFAULT_NODE_BUDGET: usize = 20_000_000;
@@ -39,6 +62,8 @@ pub struct Loaded {
     pub warnings: Vec<String>,
     /// Present for TOML tasks.
     pub task: Option<(Task, Layout)>,
+    /// Milliseconds spent computing a continuous model's abstraction.
+    pub abstraction_ms: Option<f64>,
 }
 
 /// Reads a spec file's text into a game; the format is chosen by `path`'s extension
@@ -47,23 +72,43 @@ pub struct Loaded {
 /// # Errors
 /// A located parse error, or a task the engine cannot take yet.
 pub fn load(source: &str, path: &Path) -> Result<Loaded, crate::Error> {
+    load_with_progress(source, path, &mut |_, _| true)
+}
+
+/// [`load`], reporting a continuous model's abstraction progress to `progress` (commands
+/// done, commands), which cancels it by returning `false`.
+///
+/// # Errors
+/// As [`load`], and cancellation.
+pub fn load_with_progress(
+    source: &str,
+    path: &Path,
+    progress: crate::abstraction::continuous::Progress<'_>,
+) -> Result<Loaded, crate::Error> {
     if let Some(dialect) = slugs::Dialect::from_path(path) {
         let game = slugs::parse(source, path, dialect)?;
         return Ok(Loaded {
             game,
             warnings: Vec::new(),
             task: None,
+            abstraction_ms: None,
         });
     }
     let (task, warnings) = spec::parse(source, path)?;
-    let (game, layout) = compile::compile(&task).map_err(|source| crate::Error::Compile {
-        path: path.display().to_string(),
-        source,
+    let started = Instant::now();
+    let (game, layout) = compile::compile_with_progress(&task, progress).map_err(|source| {
+        crate::Error::Compile {
+            path: path.display().to_string(),
+            source,
+        }
     })?;
+    let abstraction_ms = matches!(layout.geometry, compile::Geometry::Continuous(_))
+        .then(|| started.elapsed().as_secs_f64() * 1000.0);
     Ok(Loaded {
         game,
         warnings: warnings.into_iter().map(|w| w.message).collect(),
         task: Some((task, layout)),
+        abstraction_ms,
     })
 }
 
@@ -102,9 +147,52 @@ pub fn solved(
         winning_region_nodes: solution.win.size(),
         relation_nodes: symbolic.relation_nodes,
         warnings: Vec::new(),
+        assumptions: game
+            .motion
+            .as_ref()
+            .filter(|m| m.progress)
+            .map(|_| vec![PROGRESS_ASSUMPTION.to_string()])
+            .unwrap_or_default(),
+        abstraction: abstraction_summary(game, &symbolic),
         time_ms: started.elapsed().as_secs_f64() * 1000.0,
     };
     Ok((report, symbolic, solution))
+}
+
+fn abstraction_summary(game: &Game, g: &SymbolicGame) -> Option<AbstractionSummary> {
+    let m = game.motion.as_ref()?;
+    let crate::logic::MoveTable::Factored(f) = &m.moves else {
+        return None;
+    };
+    let bdds = g.motion.as_ref()?;
+    let (u, y) = (&g.enc.vars[m.command], &g.enc.vars[m.cell]);
+    let bits = y.current.len() + u.next.len() + y.next.len();
+    Some(AbstractionSummary {
+        model: String::new(),
+        cells: f.free.len(),
+        commands: f.commands,
+        transitions: g.count_over(&bdds.delta, bits),
+        delta_nodes: bdds.delta.size(),
+        build_ms: 0.0,
+    })
+}
+
+/// Fills in what only the loader knows (the model, the abstraction's build time).
+pub fn complete_report(report: &mut CheckReport, loaded: &Loaded) {
+    report.warnings = loaded.warnings.clone();
+    if let Some(a) = &mut report.abstraction {
+        if let Some((
+            Task {
+                robot: spec::Robot::Continuous(r),
+                ..
+            },
+            _,
+        )) = &loaded.task
+        {
+            a.model = r.model.clone();
+        }
+        a.build_ms = loaded.abstraction_ms.unwrap_or(0.0);
+    }
 }
 
 /// The check report and, when realizable, the explicit controller as JSON, from one solve.

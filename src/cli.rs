@@ -71,6 +71,32 @@ pub(crate) fn source_of(file: Option<&PathBuf>) -> Result<(String, PathBuf, Stri
     }
 }
 
+/// A progress line on stderr for a continuous model's abstraction (`abstraction: 12/33
+/// commands`), drawn only when stderr is a terminal and erased when done.
+pub(crate) fn progress_bar() -> impl FnMut(usize, usize) -> bool {
+    use std::io::{IsTerminal, Write};
+    let live = std::io::stderr().is_terminal();
+    move |done, total| {
+        if live {
+            let mut err = std::io::stderr();
+            if done < total {
+                let width = 30;
+                let filled = done * width / total.max(1);
+                let _ = write!(
+                    err,
+                    "\rabstraction [{}{}] {done}/{total} commands",
+                    "#".repeat(filled),
+                    "-".repeat(width - filled)
+                );
+            } else {
+                let _ = write!(err, "\r{:60}\r", "");
+            }
+            let _ = err.flush();
+        }
+        true
+    }
+}
+
 /// `specmend … | head` closes stdout early; Rust then panics inside `println!`. Exit quietly
 /// with the shell's code for SIGPIPE (128 + 13) instead of printing a panic; any other panic
 /// keeps the default report.

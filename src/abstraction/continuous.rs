@@ -10,7 +10,8 @@
 //! is even). A velocity has cells centred on `lo + k·η` for `k = 0 ..= ⌊(hi − lo)/η⌋`.
 //!
 //! Successors. For a command `u` and a cell centred on `c`, the reach set at `τ` is the box
-//! `φ(τ; c, u) ± r(τ)` with `r(0) = η/2`; a successor is every cell whose box meets it. Both
+//! `φ(τ; c, u) ± r(τ)` with `r(0) = η/2`; a successor is every cell whose box overlaps it
+//! (sharing only a boundary does not count: cells are half-open). Both
 //! models are translation-invariant in `x, y`, so the offsets depend only on the command and
 //! the internal coordinates (θ; or the velocities): that is the [`Factored`] table. A command
 //! is available at a cell when every successor is a free cell: the reach set stays inside the
@@ -27,7 +28,7 @@ use crate::logic::{Factored, Field};
 use crate::spec::{ContinuousRobot, Workspace};
 use std::f64::consts::{PI, TAU};
 
-/// Numerical slack when a reach box exactly touches a cell boundary (the cell is included).
+/// Numerical slack when a reach box exactly touches a cell boundary.
 const TOUCH: f64 = 1e-9;
 
 /// One axis of the state grid.
@@ -254,7 +255,10 @@ fn successor_range(axis: &Axis, delta: f64, end: f64, r: f64) -> (i32, i32) {
             (end + reach - axis.first) / axis.width,
         ),
     };
-    let (lo, hi) = ((lo - TOUCH).ceil() as i32, (hi + TOUCH).floor() as i32);
+    // Cells are half-open (`[c − η/2, c + η/2)`, as `Axis::index_of` assigns them), and so is
+    // the set a cell's states reach: a cell that only touches the reach box is not a
+    // successor (otherwise a robot at rest would "move" into its neighbours).
+    let (lo, hi) = ((lo + TOUCH).ceil() as i32, (hi - TOUCH).floor() as i32);
     if axis.kind == CoordinateKind::Cyclic
         && i64::from(hi) - i64::from(lo) + 1 >= i64::from(axis.count)
     {

@@ -69,14 +69,14 @@ pub fn run(args: &CheckArgs) -> i32 {
 fn report(args: &CheckArgs) -> Result<(String, CheckReport), crate::Error> {
     let (source, path, name) = super::source_of(args.file.as_ref())?;
     let loaded = match &args.abstraction {
-        None => check::load(&source, &path)?,
+        None => check::load_with_progress(&source, &path, &mut super::progress_bar())?,
         Some(bdd) => with_abstraction(&source, &path, bdd)?,
     };
     let (mut report, controller) = match &args.controller {
         Some(_) => check::check_with_controller(&loaded, args.node_budget, args.state_budget)?,
         None => (check::check_game(&loaded.game, args.node_budget)?, None),
     };
-    report.warnings = loaded.warnings.clone();
+    check::complete_report(&mut report, &loaded);
     if let Some(out) = &args.controller {
         match controller {
             Some(doc) => {
@@ -117,6 +117,7 @@ fn with_abstraction(source: &str, path: &Path, bdd: &Path) -> Result<check::Load
         game,
         warnings,
         task: None,
+        abstraction_ms: None,
     })
 }
 
@@ -129,15 +130,30 @@ pub fn render(name: &str, r: &CheckReport) -> String {
         }
         (false, _) => "unrealizable",
     };
-    format!(
-        "{name}: {verdict}\n  initial positions: {} ({} winning)\n  positions: {}\n  BDD nodes: winning region {}, largest relation {}\n  time: {:.1} ms\n",
+    let mut out = format!(
+        "{name}: {verdict}\n  initial positions: {} ({} winning)\n  positions: {}\n  BDD nodes: winning region {}, largest relation {}\n",
         count(r.initial_positions),
         count(r.winning_initial),
         count(r.positions),
         r.winning_region_nodes,
         r.relation_nodes,
-        r.time_ms
-    )
+    );
+    if let Some(a) = &r.abstraction {
+        out.push_str(&format!(
+            "  abstraction ({}): {} cells, {} commands, {} transitions, δa {} BDD nodes, built in {:.1} ms\n",
+            a.model,
+            a.cells,
+            a.commands,
+            count(a.transitions),
+            a.delta_nodes,
+            a.build_ms
+        ));
+    }
+    for assumption in &r.assumptions {
+        out.push_str(&format!("  assumption: {assumption}\n"));
+    }
+    out.push_str(&format!("  time: {:.1} ms\n", r.time_ms));
+    out
 }
 
 fn count(x: f64) -> String {

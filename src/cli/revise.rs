@@ -77,7 +77,7 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
     };
     for round in 1..=args.max_rounds {
         let started = Instant::now();
-        let loaded = check::load(&text, &path)?;
+        let loaded = check::load_with_progress(&text, &path, &mut super::progress_bar())?;
         let continuous = loaded
             .task
             .as_ref()
