@@ -41,6 +41,48 @@ pub struct Layout {
     pub geometry: Geometry,
 }
 
+impl Layout {
+    /// How a cell is shown: `x7` on a grid, `(x 1.20, y 0.45, theta 0.30)` (its centre) for a
+    /// continuous model.
+    pub fn cell_name(&self, cell: u32) -> String {
+        match &self.geometry {
+            Geometry::Grid => format!("x{}", u64::from(cell) + 1),
+            Geometry::Continuous(grid) => grid.label(cell),
+        }
+    }
+
+    /// How a command value is shown (`E`; `v 0.40, omega -0.20`), `None` for "no command
+    /// yet".
+    pub fn command_name(&self, task: &Task, value: u32) -> Option<String> {
+        match (&task.robot, &self.geometry) {
+            (Robot::Grid(g), _) => g.commands.get(value as usize).map(|c| c.name().to_string()),
+            (Robot::Continuous(_), Geometry::Continuous(grid)) => grid
+                .inputs
+                .get(value as usize)
+                .map(|_| grid.command_label(value)),
+            (Robot::Continuous(_), Geometry::Grid) => None,
+        }
+    }
+
+    /// The regions a cell is in: on a grid its square's; for a continuous model those
+    /// holding the cell's centre (the plain regions, without the ε margins).
+    pub fn regions_at(&self, task: &Task, cell: u32) -> Vec<String> {
+        let ws = &task.workspace;
+        let square = match &self.geometry {
+            Geometry::Grid => Some(cell),
+            Geometry::Continuous(grid) => {
+                let c = grid.centre(cell);
+                StateGrid::map_square(ws, c[0], c[1])
+            }
+        };
+        ws.regions
+            .iter()
+            .filter(|r| square.is_some_and(|k| r.cells.binary_search(&k).is_ok()))
+            .map(|r| r.name.clone())
+            .collect()
+    }
+}
+
 /// What region and cell names mean as sets of cells.
 enum Cells {
     Grid,

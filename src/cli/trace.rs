@@ -66,27 +66,53 @@ fn flags(values: &[(String, bool)]) -> String {
 /// The trace as a table, then how it ends.
 pub fn render(name: &str, t: &Trace) -> String {
     let mut out = format!("{name}: unrealizable; the environment wins this execution:\n");
-    out.push_str(&format!(
-        "  {:>4}  {:<6} {:<14} {:<9} {:<16} {:<16} {}\n",
-        "step", "cell", "regions", "moved by", "inputs", "env sets next", "keeps from"
-    ));
-    for (k, s) in t.steps.iter().enumerate() {
+    let rows: Vec<[String; 5]> = t
+        .steps
+        .iter()
+        .map(|s| {
+            [
+                s.cell.clone(),
+                if s.regions.is_empty() {
+                    "-".into()
+                } else {
+                    s.regions.join(",")
+                },
+                s.command.clone().unwrap_or_else(|| "-".into()),
+                flags(&s.inputs),
+                flags(&s.next_inputs),
+            ]
+        })
+        .collect();
+    let headers = ["cell", "regions", "moved by", "inputs", "env sets next"];
+    // Columns as wide as their widest entry (continuous cells and commands are long).
+    let widths: Vec<usize> = (0..headers.len())
+        .map(|c| {
+            rows.iter()
+                .map(|r| r[c].chars().count())
+                .chain([headers[c].len()])
+                .max()
+                .unwrap_or(0)
+        })
+        .collect();
+    let cells = |values: [&str; 5]| -> String {
+        values
+            .iter()
+            .zip(&widths)
+            .map(|(v, &w)| format!("{v:<w$}"))
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    out.push_str(&format!("  {:>4}  {} keeps from\n", "step", cells(headers)));
+    for (k, (s, row)) in t.steps.iter().zip(&rows).enumerate() {
         let marker = match &t.ending {
             Ending::Livelock { cycle_start, .. } if *cycle_start == k => "↻",
             _ => " ",
         };
+        let [a, b, c, d, e] = row;
         out.push_str(&format!(
-            "{marker} {:>4}  {:<6} {:<14} {:<9} {:<16} {:<16} GF {}\n",
+            "{marker} {:>4}  {} GF {}\n",
             k,
-            s.cell,
-            if s.regions.is_empty() {
-                "-".into()
-            } else {
-                s.regions.join(",")
-            },
-            s.command.clone().unwrap_or_else(|| "-".into()),
-            flags(&s.inputs),
-            flags(&s.next_inputs),
+            cells([a, b, c, d, e]),
             s.blocking
         ));
     }

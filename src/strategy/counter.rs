@@ -622,7 +622,9 @@ pub fn to_json(game: &Game, task: Option<&(Task, Layout)>, cs: &CounterStrategy)
     };
     let command_label = |command: &[u32]| -> Value {
         match task {
-            Some((task, _)) => json_labels::command_name(task, command.first().copied()),
+            Some((task, layout)) => {
+                json_labels::command_name(task, layout, command.first().copied())
+            }
             None => {
                 let map: serde_json::Map<String, Value> = cs
                     .command_vars
@@ -648,8 +650,8 @@ pub fn to_json(game: &Game, task: Option<&(Task, Layout)>, cs: &CounterStrategy)
                         .iter()
                         .map(|o| {
                             let mut out = serde_json::Map::new();
-                            if let (Some((task, _)), Some(&cell)) = (task, o.config.first()) {
-                                json_labels::cell_labels(task, cell, &mut out);
+                            if let (Some((task, layout)), Some(&cell)) = (task, o.config.first()) {
+                                json_labels::cell_labels(task, layout, cell, &mut out);
                             }
                             let (kind, successor) = match o.kind {
                                 OutcomeKind::Successor(t) => ("successor", json!(t)),

@@ -3,7 +3,7 @@
 
 use crate::compile::Layout;
 use crate::logic::Game;
-use crate::spec::{Robot, Task};
+use crate::spec::Task;
 use crate::strategy::controller::Controller;
 use serde_json::{Value, json};
 
@@ -47,9 +47,11 @@ pub fn position_labels(game: &Game, task: Option<&(Task, Layout)>, values: &[u32
             labels.insert("inputs".into(), Value::Object(inputs));
             labels.insert(
                 "command".into(),
-                command_name(task, Some(values[layout.command])),
+                layout
+                    .command_name(task, values[layout.command])
+                    .map_or(Value::Null, Value::String),
             );
-            cell_labels(task, values[layout.cell], &mut labels);
+            cell_labels(task, layout, values[layout.cell], &mut labels);
         }
         None => {
             for (v, value) in game.variables.iter().zip(values) {
@@ -60,26 +62,26 @@ pub fn position_labels(game: &Game, task: Option<&(Task, Layout)>, values: &[u32
     Value::Object(labels)
 }
 
-/// A grid command's name, `null` for "no command yet".
-pub fn command_name(task: &Task, value: Option<u32>) -> Value {
-    match (&task.robot, value) {
-        (Robot::Grid(g), Some(v)) => g
-            .commands
-            .get(v as usize)
-            .map_or(Value::Null, |c| Value::String(c.name().into())),
-        _ => Value::Null,
-    }
+/// A command's name (see [`Layout::command_name`]), `null` for "no command yet".
+pub fn command_name(task: &Task, layout: &Layout, value: Option<u32>) -> Value {
+    value
+        .and_then(|v| layout.command_name(task, v))
+        .map_or(Value::Null, Value::String)
 }
 
-/// `cell` (`x1 …`, row-major from the top-left) and `regions` of a cell.
-pub fn cell_labels(task: &Task, cell: u32, out: &mut serde_json::Map<String, Value>) {
-    out.insert("cell".into(), Value::String(format!("x{}", cell + 1)));
-    let regions: Vec<Value> = task
-        .workspace
-        .regions
-        .iter()
-        .filter(|r| r.cells.contains(&cell))
-        .map(|r| Value::String(r.name.clone()))
+/// `cell` (`x1 …` on a grid, the cell's centre for a continuous model) and `regions` of a
+/// cell.
+pub fn cell_labels(
+    task: &Task,
+    layout: &Layout,
+    cell: u32,
+    out: &mut serde_json::Map<String, Value>,
+) {
+    out.insert("cell".into(), Value::String(layout.cell_name(cell)));
+    let regions: Vec<Value> = layout
+        .regions_at(task, cell)
+        .into_iter()
+        .map(Value::String)
         .collect();
     out.insert("regions".into(), Value::Array(regions));
 }

@@ -160,16 +160,6 @@ impl<'a> Names<'a> {
         }
     }
 
-    fn command(&self, value: u32) -> Option<String> {
-        let (task, _) = self.loaded.task.as_ref()?;
-        match &task.robot {
-            crate::spec::Robot::Grid(g) => {
-                g.commands.get(value as usize).map(|c| c.name().to_string())
-            }
-            crate::spec::Robot::Continuous { .. } => None,
-        }
-    }
-
     fn inputs(&self, cs: &CounterStrategy, values: &[u32]) -> Vec<(String, bool)> {
         cs.input_vars
             .iter()
@@ -184,17 +174,10 @@ impl<'a> Names<'a> {
         let (cell, regions, command) = match &self.loaded.task {
             Some((task, layout)) => {
                 let cell = s.values[layout.cell];
-                let regions = task
-                    .workspace
-                    .regions
-                    .iter()
-                    .filter(|r| r.cells.contains(&cell))
-                    .map(|r| r.name.clone())
-                    .collect();
                 (
-                    format!("x{}", cell + 1),
-                    regions,
-                    self.command(s.values[layout.command]),
+                    layout.cell_name(cell),
+                    layout.regions_at(task, cell),
+                    layout.command_name(task, s.values[layout.command]),
                 )
             }
             None => {
@@ -252,8 +235,13 @@ fn broken_moves(
             let point = valuations::point(&g.enc, &s.values, Some(&next));
             if let Some((_, text)) = guarantees.iter().find(|(b, _)| !b.eval_in(&point)) {
                 out.push(BrokenMove {
-                    command: names.command(next[layout.command]).unwrap_or_default(),
-                    cell: format!("x{}", next[layout.cell] + 1),
+                    command: names
+                        .loaded
+                        .task
+                        .as_ref()
+                        .and_then(|(task, _)| layout.command_name(task, next[layout.command]))
+                        .unwrap_or_default(),
+                    cell: layout.cell_name(next[layout.cell]),
                     guarantee: text.clone(),
                 });
             }
