@@ -44,75 +44,21 @@ impl SymbolicGame {
         let mut previous: Vec<Option<RecycledXs>> = vec![None; self.sys_live.len()];
         loop {
             let z_next = self.enc.prime(&z);
+            // Within a pass every goal's `μY` reads the same `Z`: they are independent and run
+            // on the machine's cores (the BDDs are plain data; each thread builds its own).
+            let passes = parallel_map(self.sys_live.len(), |i| {
+                self.goal_pass(i, &z, &z_next, &not_je, previous[i].as_ref())
+            });
             let mut new_z = self.valid.clone();
             let mut all_rings = Vec::with_capacity(self.sys_live.len());
             let mut all_xs = Vec::with_capacity(self.sys_live.len());
-            for (i, js) in self.sys_live.iter().enumerate() {
-                let goal = ops.and(js, &z_next)?;
-                let mut y = self.enc.set.mk_false();
-                let mut rings = Vec::new();
-                let mut xs_of_rings = Vec::new();
-                loop {
-                    let base = ops.or(&goal, &self.enc.prime(&y))?;
-                    // Without an abstraction the system step distributes over `∨`: its part
-                    // for `(Js_i ∧ Z') ∨ Y'` is computed once per `Y` iterate, not per `X`.
-                    let base_system = match self.motion {
-                        None => Some(self.system_step(&base)?),
-                        Some(_) => None,
-                    };
-                    let mut union = self.enc.set.mk_false();
-                    let mut xs = Vec::with_capacity(not_je.len());
-                    for (j, nje) in not_je.iter().enumerate() {
-                        let bound = previous[i].as_ref().map(|(per_ring, last)| {
-                            per_ring.get(rings.len()).map_or(&last[j], |ring| &ring[j])
-                        });
-                        let mut x = match bound {
-                            Some(b) => ops.and(b, &z)?,
-                            None => z.clone(),
-                        };
-                        loop {
-                            let stay = ops.and(nje, &self.enc.prime(&x))?;
-                            let t0 = std::time::Instant::now();
-                            let system = match &base_system {
-                                Some(b) => ops.or(b, &self.system_step(&stay)?)?,
-                                None => self.system_step(&ops.or(&base, &stay)?)?,
-                            };
-                            let t1 = t0.elapsed();
-                            let new_x = ops.and(&self.environment_step(&system)?, &z)?;
-                            cpre_calls += 1;
-                            if trace() {
-                                eprintln!(
-                                    "cpre #{cpre_calls}: X' {} nodes, system step {} nodes in {:?}, X {} nodes in {:?}",
-                                    stay.size(),
-                                    system.size(),
-                                    t1,
-                                    new_x.size(),
-                                    t0.elapsed() - t1
-                                );
-                            }
-                            // With `Je_j = true` the target does not depend on `X`: one step is
-                            // the fixpoint (slugs files without env liveness halve their calls).
-                            if new_x == x || nje.is_false() {
-                                x = new_x;
-                                break;
-                            }
-                            x = new_x;
-                        }
-                        union = ops.or(&union, &x)?;
-                        xs.push(x);
-                    }
-                    let new_y = ops.or(&y, &union)?;
-                    if new_y == y {
-                        previous[i] = Some((xs_of_rings.clone(), xs));
-                        break;
-                    }
-                    y = new_y;
-                    rings.push(y.clone());
-                    xs_of_rings.push(xs);
-                }
-                new_z = ops.and(&new_z, &y)?;
-                all_rings.push(rings);
-                all_xs.push(xs_of_rings);
+            for (i, pass) in passes.into_iter().enumerate() {
+                let pass = pass?;
+                cpre_calls += pass.cpre_calls;
+                new_z = ops.and(&new_z, &pass.y)?;
+                previous[i] = Some((pass.xs_of_rings.clone(), pass.last_xs));
+                all_rings.push(pass.rings);
+                all_xs.push(pass.xs_of_rings);
             }
             if new_z == z {
                 return Ok(Solution {
@@ -123,6 +69,86 @@ impl SymbolicGame {
                 });
             }
             z = new_z;
+        }
+    }
+
+    /// One goal's `μY. ∨j νX. CPre((Js_i ∧ Z') ∨ Y' ∨ (¬Je_j ∧ X'))` for the current `Z`.
+    fn goal_pass(
+        &self,
+        i: usize,
+        z: &Bdd,
+        z_next: &Bdd,
+        not_je: &[Bdd],
+        previous: Option<&RecycledXs>,
+    ) -> Result<GoalPass, GameError> {
+        let ops = &self.ops;
+        let mut cpre_calls = 0;
+        let goal = ops.and(&self.sys_live[i], z_next)?;
+        let mut y = self.enc.set.mk_false();
+        let mut rings = Vec::new();
+        let mut xs_of_rings = Vec::new();
+        loop {
+            let base = ops.or(&goal, &self.enc.prime(&y))?;
+            // Without an abstraction the system step distributes over `∨`: its part for
+            // `(Js_i ∧ Z') ∨ Y'` is computed once per `Y` iterate, not per `X`.
+            let base_system = match self.motion {
+                None => Some(self.system_step(&base)?),
+                Some(_) => None,
+            };
+            let mut union = self.enc.set.mk_false();
+            let mut xs = Vec::with_capacity(not_je.len());
+            for (j, nje) in not_je.iter().enumerate() {
+                let bound = previous.map(|(per_ring, last)| {
+                    per_ring.get(rings.len()).map_or(&last[j], |ring| &ring[j])
+                });
+                let mut x = match bound {
+                    Some(b) => ops.and(b, z)?,
+                    None => z.clone(),
+                };
+                loop {
+                    let stay = ops.and(nje, &self.enc.prime(&x))?;
+                    let t0 = std::time::Instant::now();
+                    let system = match &base_system {
+                        Some(b) => ops.or(b, &self.system_step(&stay)?)?,
+                        None => self.system_step(&ops.or(&base, &stay)?)?,
+                    };
+                    let t1 = t0.elapsed();
+                    let new_x = ops.and(&self.environment_step(&system)?, z)?;
+                    cpre_calls += 1;
+                    if trace() {
+                        eprintln!(
+                            "cpre (goal {i}) #{cpre_calls}: X' {} nodes, system step {} nodes in {:?}, X {} nodes in {:?}",
+                            stay.size(),
+                            system.size(),
+                            t1,
+                            new_x.size(),
+                            t0.elapsed() - t1
+                        );
+                    }
+                    // With `Je_j = true` the target does not depend on `X`: one step is the
+                    // fixpoint (slugs files without env liveness halve their calls).
+                    if new_x == x || nje.is_false() {
+                        x = new_x;
+                        break;
+                    }
+                    x = new_x;
+                }
+                union = ops.or(&union, &x)?;
+                xs.push(x);
+            }
+            let new_y = ops.or(&y, &union)?;
+            if new_y == y {
+                return Ok(GoalPass {
+                    y,
+                    rings,
+                    xs_of_rings,
+                    last_xs: xs,
+                    cpre_calls,
+                });
+            }
+            y = new_y;
+            rings.push(y.clone());
+            xs_of_rings.push(xs);
         }
     }
 
@@ -221,6 +247,58 @@ impl SymbolicGame {
 /// The `X` sets of one system goal from the last `Z` pass: per ring, and of the final
 /// (non-growing) `Y` iteration.
 type RecycledXs = (Vec<Vec<Bdd>>, Vec<Bdd>);
+
+/// One goal's result of a `Z` pass.
+struct GoalPass {
+    y: Bdd,
+    rings: Vec<Bdd>,
+    xs_of_rings: Vec<Vec<Bdd>>,
+    last_xs: Vec<Bdd>,
+    cpre_calls: usize,
+}
+
+/// Worker threads for the fixpoint: `SPECMEND_THREADS`, or the machine's cores.
+fn threads() -> usize {
+    std::env::var("SPECMEND_THREADS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or_else(|| {
+            std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
+        })
+        .max(1)
+}
+
+/// `f(0), …, f(n − 1)` on up to as many threads as the machine has cores, in order.
+fn parallel_map<T: Send>(n: usize, f: impl Fn(usize) -> T + Sync) -> Vec<T> {
+    let threads = threads().min(n);
+    if threads <= 1 {
+        return (0..n).map(&f).collect();
+    }
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let results: Vec<std::sync::Mutex<Option<T>>> =
+        (0..n).map(|_| std::sync::Mutex::new(None)).collect();
+    std::thread::scope(|scope| {
+        for _ in 0..threads {
+            scope.spawn(|| {
+                loop {
+                    let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                    if k >= n {
+                        break;
+                    }
+                    let value = f(k);
+                    if let Ok(mut slot) = results[k].lock() {
+                        *slot = Some(value);
+                    }
+                }
+            });
+        }
+    });
+    results
+        .into_iter()
+        .map(|m| m.into_inner().ok().flatten())
+        .collect::<Option<Vec<T>>>()
+        .unwrap_or_else(|| (0..n).map(&f).collect())
+}
 
 /// Outcome of the initial-position rule.
 #[derive(Clone, Copy, Debug)]
