@@ -3,6 +3,7 @@
 
 mod check;
 mod revise;
+mod simulate;
 mod trace;
 
 use clap::{Parser, Subcommand};
@@ -34,6 +35,9 @@ enum Command {
     /// Propose revisions that make an unrealizable task realizable (the paper's Algorithm 1),
     /// asking before adding each.
     Revise(revise::ReviseArgs),
+    /// Run the controller of a continuous-model task in closed loop on its dynamics (the
+    /// paper's Section 7), checking every step; CSV and SVG (Figure 6) output.
+    Simulate(simulate::SimulateArgs),
 }
 
 /// Runs the CLI on the process arguments and returns the exit code.
@@ -51,6 +55,7 @@ pub fn run() -> i32 {
         Some(Command::Check(a)) => check::run(&a),
         Some(Command::Trace(a)) => trace::run(&a),
         Some(Command::Revise(a)) => revise::run(&a),
+        Some(Command::Simulate(a)) => simulate::run(&a),
         None => check::run_default(),
     }
 }

@@ -22,6 +22,7 @@ pub mod explain;
 pub mod game;
 pub mod logic;
 pub mod revision;
+pub mod simulate;
 pub mod slugs;
 pub mod spec;
 pub mod strategy;

@@ -114,7 +114,7 @@ pub fn extract(
 }
 
 /// The controller's choice at one state, shared by [`extract`] and the step-by-step
-/// [`crate::strategy::online`] controller.
+/// simulation (`crate::simulate`).
 pub struct Chooser<'a> {
     g: &'a SymbolicGame,
     sol: &'a Solution,
