@@ -130,7 +130,9 @@ pub fn solved(
 ) -> Result<(CheckReport, SymbolicGame, crate::game::Solution), GameError> {
     let started = Instant::now();
     let symbolic = SymbolicGame::new(game, node_budget)?;
+    let built = started.elapsed();
     let solution = symbolic.solve()?;
+    let solved_at = started.elapsed();
     let verdict = symbolic.initial_verdict(&solution.win)?;
     let vacuous = if verdict.realizable {
         let force = symbolic.env_can_force()?;
@@ -138,6 +140,14 @@ pub fn solved(
     } else {
         false
     };
+    if std::env::var_os("SPECMEND_TRACE").is_some() {
+        eprintln!(
+            "encoding {built:?}, GR(1) fixpoint {:?} ({} CPre), vacuity {:?}",
+            solved_at - built,
+            solution.cpre_calls,
+            started.elapsed() - solved_at
+        );
+    }
     let report = CheckReport {
         realizable: verdict.realizable,
         vacuous,
