@@ -31,6 +31,9 @@ pub struct CheckReport {
     pub assumptions: Vec<String>,
     /// The robot's abstraction, for continuous models.
     pub abstraction: Option<AbstractionSummary>,
+    /// For the paper authors' motion files (`--abstraction`): the verdict of their tool's
+    /// initial-state test ([`SymbolicGame::paper_code_verdict`]).
+    pub paper_code_verdict: Option<bool>,
     pub time_ms: f64,
 }
 
@@ -164,6 +167,12 @@ pub fn solved(
             .map(|_| vec![PROGRESS_ASSUMPTION.to_string()])
             .unwrap_or_default(),
         abstraction: abstraction_summary(game, &symbolic),
+        paper_code_verdict: match (&game.motion, game.init_rule) {
+            (Some(m), crate::logic::InitRule::Slugs) if m.no_command.is_none() => {
+                Some(symbolic.paper_code_verdict(&solution.win)?)
+            }
+            _ => None,
+        },
         time_ms: started.elapsed().as_secs_f64() * 1000.0,
     };
     Ok((report, symbolic, solution))

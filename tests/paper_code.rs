@@ -118,6 +118,11 @@ fn verdicts_match_the_paper_code() {
             "{spec}: the paper code's verdict from our winning region"
         );
         assert_eq!(
+            report.paper_code_verdict,
+            Some(expected),
+            "{spec}: specmend's report of the paper code's verdict"
+        );
+        assert_eq!(
             report.realizable,
             specmend_verdict(&spec, fork),
             "{spec}: specmend's verdict"

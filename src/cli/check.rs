@@ -149,6 +149,17 @@ pub fn render(name: &str, r: &CheckReport) -> String {
             a.build_ms
         ));
     }
+    if let Some(paper) = r.paper_code_verdict {
+        let theirs = if paper { "realizable" } else { "unrealizable" };
+        out.push_str(&format!(
+            "  the paper code's initial test (∀x ∃y,u. θe → θs ∧ Win) says: {theirs}{}\n",
+            if paper != r.realizable {
+                " (through a start cell outside [ENV_INIT], which satisfies its implication vacuously)"
+            } else {
+                ""
+            }
+        ));
+    }
     for assumption in &r.assumptions {
         out.push_str(&format!("  assumption: {assumption}\n"));
     }

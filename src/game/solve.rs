@@ -228,6 +228,28 @@ impl SymbolicGame {
         }
     }
 
+    /// The paper authors' tool's realizability test for imported motion files (their slugs
+    /// fork's `--nonDeterministicMotion`, see `src/slugs/motion.rs`):
+    /// `∀x. ∃y, u. (θe → θs ∧ Win)`. A cell and command outside `θe` satisfy it vacuously, so
+    /// it says "realizable" whenever `θe` pins the start cell, whatever happens from there;
+    /// specmend reports it beside its own verdict, which does not accept such witnesses.
+    ///
+    /// # Errors
+    /// The node budget.
+    pub fn paper_code_verdict(&self, win: &Bdd) -> Result<bool, GameError> {
+        let ops = &self.ops;
+        let non_inputs: Vec<_> = self
+            .enc
+            .current_bits()
+            .iter()
+            .copied()
+            .filter(|b| !self.x_current.contains(b))
+            .collect();
+        let body = ops.or(&self.env_init.not(), &ops.and(&self.sys_init, win)?)?;
+        let some = ops.exists(&body, &non_inputs)?;
+        Ok(ops.for_all(&some, &self.x_current)?.is_true())
+    }
+
     /// Whether a realizable game is vacuous: from some initial position the controller may
     /// start in (every initial position for the robotics rule; for slugs' rule, any winning
     /// output choice), the environment cannot force its assumptions.
