@@ -20,9 +20,15 @@ pub const DEFAULT_SPEC_NAME: &str = "specs/paper_example1.toml (embedded)";
     version,
     about = "Why a robot task cannot be guaranteed, and how to fix it."
 )]
+#[command(args_conflicts_with_subcommands = true)]
 struct Args {
     #[command(subcommand)]
     command: Option<Command>,
+    /// Open this task in the terminal UI (the embedded paper example when omitted).
+    file: Option<PathBuf>,
+    /// The UI's theme: dark, light, high-contrast, or a theme file.
+    #[arg(long)]
+    theme: Option<String>,
 }
 
 #[derive(Subcommand, Debug)]
@@ -56,7 +62,26 @@ pub fn run() -> i32 {
         Some(Command::Trace(a)) => trace::run(&a),
         Some(Command::Revise(a)) => revise::run(&a),
         Some(Command::Simulate(a)) => simulate::run(&a),
-        None => check::run_default(),
+        None => open_ui(args.file.as_ref(), args.theme.as_deref()),
+    }
+}
+
+/// `specmend [FILE]`: the terminal UI on a terminal; without one (a pipe, a script) the
+/// check of the same file, so scripts keep working.
+fn open_ui(file: Option<&PathBuf>, theme: Option<&str>) -> i32 {
+    use std::io::IsTerminal;
+    if !(std::io::stdin().is_terminal() && std::io::stdout().is_terminal()) {
+        return match file {
+            None => check::run_default(),
+            Some(f) => check::run_file(f),
+        };
+    }
+    match source_of(file) {
+        Ok((source, path, name)) => crate::tui::run(source, path, name, theme),
+        Err(e) => {
+            eprintln!("{e}");
+            2
+        }
     }
 }
 

@@ -26,6 +26,7 @@ pub mod simulate;
 pub mod slugs;
 pub mod spec;
 pub mod strategy;
+pub mod tui;
 
 /// Everything that can go wrong in the library, for the CLI to print.
 #[derive(Debug, thiserror::Error)]

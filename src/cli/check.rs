@@ -39,6 +39,18 @@ pub fn run_default() -> i32 {
     })
 }
 
+/// `specmend FILE` without a terminal: check FILE.
+pub fn run_file(file: &std::path::Path) -> i32 {
+    run(&CheckArgs {
+        file: Some(file.to_path_buf()),
+        json: false,
+        node_budget: DEFAULT_NODE_BUDGET,
+        controller: None,
+        state_budget: 1_000_000,
+        abstraction: None,
+    })
+}
+
 pub fn run(args: &CheckArgs) -> i32 {
     match report(args) {
         Ok((name, report)) => {

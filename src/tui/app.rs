@@ -1,0 +1,300 @@
+//! The UI's state and what each key does. No terminal here: [`App::key`] takes a key and
+//! returns what the event loop must do, so scripted sessions drive it headlessly.
+
+use super::analysis::Analysis;
+use super::theme::Theme;
+use super::worker::Job;
+use crate::revision::{Proposal, Revision};
+use std::path::PathBuf;
+
+/// One key binding, as the help overlay lists it.
+pub struct Binding {
+    pub keys: &'static str,
+    pub what: &'static str,
+}
+
+/// Every binding (the help overlay is generated from this list).
+pub const KEYMAP: [Binding; 11] = [
+    Binding {
+        keys: "q, Ctrl-C",
+        what: "quit",
+    },
+    Binding {
+        keys: "?",
+        what: "show or hide this help",
+    },
+    Binding {
+        keys: "↑ ↓ / k j",
+        what: "select a revision",
+    },
+    Binding {
+        keys: "space",
+        what: "accept or reject the selected revision (re-synthesizes)",
+    },
+    Binding {
+        keys: "enter",
+        what: "show or hide the selected revision's formulas",
+    },
+    Binding {
+        keys: "→ ← / l h",
+        what: "next / previous step of the execution",
+    },
+    Binding {
+        keys: "g",
+        what: "jump to the deadlock or to the start of the livelock cycle",
+    },
+    Binding {
+        keys: "0",
+        what: "back to the first step",
+    },
+    Binding {
+        keys: "w",
+        what: "write the accepted revisions to FILE.revised.toml",
+    },
+    Binding {
+        keys: "t",
+        what: "next theme",
+    },
+    Binding {
+        keys: "r",
+        what: "re-synthesize",
+    },
+];
+
+/// A key, as the UI understands it (independent of the terminal library).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Key {
+    Char(char),
+    Up,
+    Down,
+    Left,
+    Right,
+    Enter,
+    CtrlC,
+    Esc,
+}
+
+/// What the event loop does after a key.
+#[derive(Debug, PartialEq, Eq)]
+pub enum Effect {
+    None,
+    Quit,
+    /// Start a synthesis job.
+    Synthesize,
+    /// Write the revised spec.
+    Write,
+}
+
+/// An entry of the revisions list: an accepted revision group, or a proposal of this round.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Entry {
+    pub proposal: Proposal,
+    pub accepted: bool,
+}
+
+/// Everything on screen.
+pub struct App {
+    /// The file as read (never modified by the UI).
+    pub source: String,
+    pub path: PathBuf,
+    /// What the title bar calls the task.
+    pub name: String,
+    /// The last good analysis; kept on screen while a new one runs or when it fails.
+    pub analysis: Option<Analysis>,
+    /// A parse or engine error of the latest job (shown in its panel).
+    pub error: Option<String>,
+    /// Accepted proposals, in the order they were accepted (earlier rounds first).
+    pub accepted: Vec<Proposal>,
+    pub selected: usize,
+    pub expanded: bool,
+    pub step: usize,
+    pub help: bool,
+    pub theme: Theme,
+    pub themes: Vec<String>,
+    /// Jobs sent; the latest one's result is the one shown.
+    pub generation: u64,
+    pub busy: bool,
+    /// A message in the status bar (written file, theme error, …).
+    pub message: Option<String>,
+    /// Rounds of Algorithm 1 so far (1 + number of accept/reject changes).
+    pub round: usize,
+    /// Show times in the status bar (off for deterministic snapshots).
+    pub show_times: bool,
+}
+
+impl App {
+    pub fn new(source: String, path: PathBuf, name: String, theme: Theme) -> App {
+        App {
+            source,
+            path,
+            name,
+            analysis: None,
+            error: None,
+            accepted: Vec::new(),
+            selected: 0,
+            expanded: false,
+            step: 0,
+            help: false,
+            theme,
+            themes: super::theme::BUILT_IN
+                .iter()
+                .map(|(n, _)| (*n).to_string())
+                .collect(),
+            generation: 0,
+            busy: false,
+            message: None,
+            round: 1,
+            show_times: true,
+        }
+    }
+
+    /// The revisions the next job adds to the file.
+    pub fn accepted_revisions(&self) -> Vec<Revision> {
+        self.accepted
+            .iter()
+            .flat_map(|p| p.revisions.iter().cloned())
+            .collect()
+    }
+
+    /// The next synthesis job (and marks the UI busy).
+    pub fn job(&mut self) -> Job {
+        self.generation += 1;
+        self.busy = true;
+        Job {
+            generation: self.generation,
+            source: self.source.clone(),
+            path: self.path.clone(),
+            accepted: self.accepted_revisions(),
+        }
+    }
+
+    /// A worker result: shown when it answers the latest job.
+    pub fn finished(&mut self, generation: u64, result: Result<Analysis, String>) {
+        if generation != self.generation {
+            return;
+        }
+        self.busy = false;
+        match result {
+            Ok(a) => {
+                self.analysis = Some(a);
+                self.error = None;
+                self.step = 0;
+                self.selected = self.selected.min(self.entries().len().saturating_sub(1));
+            }
+            Err(e) => self.error = Some(e),
+        }
+    }
+
+    /// The revisions list: accepted groups first, then this round's proposals.
+    pub fn entries(&self) -> Vec<Entry> {
+        let mut out: Vec<Entry> = self
+            .accepted
+            .iter()
+            .map(|p| Entry {
+                proposal: p.clone(),
+                accepted: true,
+            })
+            .collect();
+        if let Some(a) = &self.analysis {
+            out.extend(a.proposals.iter().map(|p| Entry {
+                proposal: p.clone(),
+                accepted: false,
+            }));
+        }
+        out
+    }
+
+    fn steps(&self) -> usize {
+        self.analysis
+            .as_ref()
+            .and_then(|a| a.trace.as_ref())
+            .map_or(0, |t| t.steps.len())
+    }
+
+    /// Handles one key.
+    pub fn key(&mut self, key: Key) -> Effect {
+        if self.help {
+            return match key {
+                Key::Char('q') | Key::CtrlC => Effect::Quit,
+                _ => {
+                    self.help = false;
+                    Effect::None
+                }
+            };
+        }
+        let entries = self.entries().len();
+        match key {
+            Key::Char('q') | Key::CtrlC => return Effect::Quit,
+            Key::Char('?') => self.help = true,
+            Key::Esc => self.expanded = false,
+            Key::Up | Key::Char('k') => self.selected = self.selected.saturating_sub(1),
+            Key::Down | Key::Char('j') => {
+                self.selected = (self.selected + 1).min(entries.saturating_sub(1));
+            }
+            Key::Enter => self.expanded = !self.expanded,
+            Key::Right | Key::Char('l') => {
+                self.step = (self.step + 1).min(self.steps().saturating_sub(1));
+            }
+            Key::Left | Key::Char('h') => self.step = self.step.saturating_sub(1),
+            Key::Char('0') => self.step = 0,
+            Key::Char('g') => {
+                self.step = match self.analysis.as_ref().and_then(|a| a.trace.as_ref()) {
+                    Some(t) => match &t.ending {
+                        crate::strategy::trace::Ending::Livelock { cycle_start, .. } => {
+                            *cycle_start
+                        }
+                        crate::strategy::trace::Ending::Deadlock { .. } => {
+                            t.steps.len().saturating_sub(1)
+                        }
+                    },
+                    None => 0,
+                };
+            }
+            Key::Char(' ') => return self.toggle(),
+            Key::Char('w') => return Effect::Write,
+            Key::Char('r') => return Effect::Synthesize,
+            Key::Char('t') => self.next_theme(),
+            _ => {}
+        }
+        Effect::None
+    }
+
+    /// Accepts the selected proposal or rejects an accepted one; then re-synthesizes.
+    fn toggle(&mut self) -> Effect {
+        let entries = self.entries();
+        let Some(entry) = entries.get(self.selected) else {
+            return Effect::None;
+        };
+        if entry.accepted {
+            self.accepted.retain(|p| p != &entry.proposal);
+        } else {
+            self.accepted.push(entry.proposal.clone());
+        }
+        self.round += 1;
+        Effect::Synthesize
+    }
+
+    fn next_theme(&mut self) {
+        let at = self
+            .themes
+            .iter()
+            .position(|n| *n == self.theme.name)
+            .map_or(0, |i| (i + 1) % self.themes.len());
+        match super::theme::Theme::named(&self.themes[at]) {
+            Ok(t) => {
+                self.message = Some(format!("theme: {}", t.name));
+                self.theme = t;
+            }
+            Err(e) => self.message = Some(e),
+        }
+    }
+
+    /// The revised file's path: `FILE.revised.toml`.
+    pub fn revised_path(&self) -> PathBuf {
+        let stem = self
+            .path
+            .file_stem()
+            .map_or_else(|| "task".into(), |s| s.to_string_lossy().into_owned());
+        self.path.with_file_name(format!("{stem}.revised.toml"))
+    }
+}

@@ -1,0 +1,129 @@
+//! Drawing one frame from the [`App`]: title, map, revisions, trace, status bar, and the help
+//! overlay. Pure: the same state draws the same frame (snapshot tests rely on it).
+
+mod map;
+mod side;
+
+use super::app::{App, KEYMAP};
+use ratatui::Frame;
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Borders, Clear, Paragraph, Wrap};
+
+/// The smallest terminal the layout works in.
+pub const MIN_WIDTH: u16 = 80;
+pub const MIN_HEIGHT: u16 = 24;
+
+/// Draws the whole UI.
+pub fn draw(frame: &mut Frame<'_>, app: &App) {
+    let area = frame.area();
+    if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
+        let text = format!(
+            "specmend needs a terminal of at least {MIN_WIDTH}×{MIN_HEIGHT}; this one is {}×{}. Enlarge it, or press q to quit.",
+            area.width, area.height
+        );
+        frame.render_widget(
+            Paragraph::new(text)
+                .style(app.theme.style("error"))
+                .wrap(Wrap { trim: true }),
+            area,
+        );
+        return;
+    }
+    let [title, body, status] = Layout::vertical([
+        Constraint::Length(1),
+        Constraint::Min(10),
+        Constraint::Length(1),
+    ])
+    .areas(area);
+    draw_title(frame, app, title);
+    let map_width = map::width(app).clamp(30, body.width / 2);
+    let [left, right] =
+        Layout::horizontal([Constraint::Length(map_width), Constraint::Min(40)]).areas(body);
+    map::draw(frame, app, left);
+    side::draw(frame, app, right);
+    draw_status(frame, app, status);
+    if app.help {
+        draw_help(frame, app, area);
+    }
+}
+
+fn draw_title(frame: &mut Frame<'_>, app: &App, area: Rect) {
+    let title = Line::from(vec![
+        Span::styled(" specmend ", app.theme.style("title")),
+        Span::styled(format!("{}  ", app.name), app.theme.style("chrome")),
+        Span::styled(
+            format!("round {} of Algorithm 1", app.round),
+            app.theme.style("chrome"),
+        ),
+        Span::styled("   ? help  q quit", app.theme.style("chrome")),
+    ]);
+    frame.render_widget(Paragraph::new(title), area);
+}
+
+fn draw_status(frame: &mut Frame<'_>, app: &App, area: Rect) {
+    let t = &app.theme;
+    let mut spans = Vec::new();
+    match &app.analysis {
+        None => spans.push(Span::styled(" synthesizing…", t.style("chrome"))),
+        Some(a) => {
+            let (word, style) = match (a.report.realizable, a.report.vacuous) {
+                (true, false) => ("REALIZABLE", t.style("good")),
+                (true, true) => ("REALIZABLE (vacuous)", t.style("bad")),
+                (false, _) => ("UNREALIZABLE", t.style("bad")),
+            };
+            spans.push(Span::styled(format!(" {word} "), style));
+            let mut facts = format!(
+                " {} positions, winning region {} BDD nodes",
+                a.report.positions, a.report.winning_region_nodes
+            );
+            if app.show_times {
+                facts.push_str(&format!(", {:.0} ms", a.elapsed_ms));
+            }
+            spans.push(Span::styled(facts, t.style("chrome")));
+        }
+    }
+    if app.busy && app.analysis.is_some() {
+        spans.push(Span::styled("  re-synthesizing…", t.style("chrome")));
+    }
+    if app.error.is_some() {
+        spans.push(Span::styled(
+            "  the file has an error (last good result shown)",
+            t.style("error"),
+        ));
+    }
+    if let Some(m) = &app.message {
+        spans.push(Span::styled(format!("  {m}"), t.style("chrome")));
+    }
+    frame.render_widget(Paragraph::new(Line::from(spans)), area);
+}
+
+fn draw_help(frame: &mut Frame<'_>, app: &App, area: Rect) {
+    let width = 72.min(area.width);
+    let height = (KEYMAP.len() as u16 + 4).min(area.height);
+    let popup = Rect {
+        x: area.x + (area.width - width) / 2,
+        y: area.y + (area.height - height) / 2,
+        width,
+        height,
+    };
+    let lines: Vec<Line<'_>> = KEYMAP
+        .iter()
+        .map(|b| {
+            Line::from(vec![
+                Span::styled(format!("{:>12}  ", b.keys), app.theme.style("title")),
+                Span::styled(b.what, app.theme.style("chrome")),
+            ])
+        })
+        .collect();
+    frame.render_widget(Clear, popup);
+    frame.render_widget(
+        Paragraph::new(lines).block(
+            Block::default()
+                .borders(Borders::ALL)
+                .title(" keys (any key closes) ")
+                .style(app.theme.style("chrome")),
+        ),
+        popup,
+    );
+}

@@ -1,0 +1,107 @@
+//! The workspace as a character map: regions in their colours (the map's own characters),
+//! obstacles, the execution's path coloured by the environment's state, deadlock, committed
+//! and cut cells with their own glyphs as well as colours, the robot at the current step, and
+//! a legend.
+
+use crate::tui::analysis::{Analysis, Mark};
+use crate::tui::app::App;
+use ratatui::Frame;
+use ratatui::layout::Rect;
+use ratatui::style::Style;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Borders, Paragraph};
+
+/// Columns the map panel wants.
+pub fn width(app: &App) -> u16 {
+    let cols = app
+        .analysis
+        .as_ref()
+        .and_then(|a| a.workspace.as_ref())
+        .map_or(20, |w| w.cols);
+    u16::try_from(cols + 4).unwrap_or(u16::MAX)
+}
+
+pub fn draw(frame: &mut Frame<'_>, app: &App, area: Rect) {
+    let block = Block::default()
+        .borders(Borders::ALL)
+        .title(" workspace ")
+        .style(app.theme.style("chrome"));
+    let lines = match &app.analysis {
+        Some(a) => match &a.workspace {
+            Some(_) => map_lines(app, a),
+            None => vec![Line::from("(a slugs file has no workspace)")],
+        },
+        None => vec![Line::from("synthesizing…")],
+    };
+    frame.render_widget(Paragraph::new(lines).block(block), area);
+}
+
+fn map_lines<'a>(app: &'a App, a: &'a Analysis) -> Vec<Line<'a>> {
+    let t = &app.theme;
+    let Some(ws) = &a.workspace else {
+        return Vec::new();
+    };
+    let robot = a.placed.get(app.step).and_then(|p| p.square);
+    let mut path: std::collections::BTreeMap<u32, bool> = std::collections::BTreeMap::new();
+    for p in a.placed.iter().take(app.step + 1) {
+        if let Some(k) = p.square {
+            path.insert(k, p.inputs_on);
+        }
+    }
+    let region_of = |k: u32| {
+        ws.regions
+            .iter()
+            .position(|r| r.cells.binary_search(&k).is_ok())
+    };
+    let mut lines = Vec::new();
+    for row in 0..ws.rows {
+        let mut spans = vec![Span::raw(" ")];
+        for col in 0..ws.cols {
+            let k = u32::try_from(row * ws.cols + col).unwrap_or(u32::MAX);
+            let ch = ws.map[row][col];
+            let (glyph, style): (char, Style) = if Some(k) == robot {
+                (t.glyph("robot"), t.style("robot"))
+            } else if let Some(mark) = a.marks.get(&k) {
+                match mark {
+                    Mark::Deadlock => (t.glyph("deadlock"), t.style("deadlock")),
+                    Mark::Committed => (t.glyph("committed"), t.style("committed")),
+                    Mark::Cut => (t.glyph("cut"), t.style("cut")),
+                }
+            } else if let Some(&on) = path.get(&k) {
+                let role = if on { "trace_on" } else { "trace_off" };
+                (t.glyph("trace"), t.style(role))
+            } else if ws.obstacles.binary_search(&k).is_ok() {
+                ('#', t.style("obstacle"))
+            } else if let Some(r) = region_of(k) {
+                (ch, t.region(r))
+            } else {
+                (ch, t.style("free"))
+            };
+            spans.push(Span::styled(glyph.to_string(), style));
+        }
+        lines.push(Line::from(spans));
+    }
+    lines.push(Line::from(""));
+    for (i, r) in ws.regions.iter().enumerate() {
+        let chars: String = r.chars.iter().collect();
+        lines.push(Line::from(vec![
+            Span::styled(format!(" {chars} "), t.region(i)),
+            Span::styled(r.name.clone(), t.style("chrome")),
+        ]));
+    }
+    let legend = [
+        ("robot", "robot", "robot at this step"),
+        ("trace", "trace_off", "path (inputs off)"),
+        ("trace", "trace_on", "path (an input on)"),
+        ("deadlock", "deadlock", "deadlock"),
+        ("committed", "committed", "deadlock-committed"),
+        ("cut", "cut", "cut (livelock)"),
+    ];
+    for (glyph, role, what) in legend {
+        lines.push(Line::from(vec![
+            Span::styled(format!(" {} ", t.glyph(glyph)), t.style(role)),
+            Span::styled(what, t.style("chrome")),
+        ]));
+    }
+    lines
+}

@@ -1,0 +1,170 @@
+//! The right-hand panels: the revisions (accepted ones and this round's proposals, with
+//! their explanations and, expanded, their formulas), the current step of the execution, and
+//! the error panel when the file does not parse.
+
+use crate::strategy::trace::Ending;
+use crate::tui::app::App;
+use ratatui::Frame;
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Borders, Paragraph, Wrap};
+
+pub fn draw(frame: &mut Frame<'_>, app: &App, area: Rect) {
+    let error_height = if app.error.is_some() { 9 } else { 0 };
+    let [revisions, trace, error] = Layout::vertical([
+        Constraint::Min(6),
+        Constraint::Length(9),
+        Constraint::Length(error_height),
+    ])
+    .areas(area);
+    draw_revisions(frame, app, revisions);
+    draw_trace(frame, app, trace);
+    if let Some(e) = &app.error {
+        frame.render_widget(
+            Paragraph::new(e.as_str())
+                .style(app.theme.style("error"))
+                .wrap(Wrap { trim: false })
+                .block(Block::default().borders(Borders::ALL).title(" error ")),
+            error,
+        );
+    }
+}
+
+fn draw_revisions(frame: &mut Frame<'_>, app: &App, area: Rect) {
+    let t = &app.theme;
+    let mut lines: Vec<Line<'_>> = Vec::new();
+    let entries = app.entries();
+    if entries.is_empty() {
+        let text = match &app.analysis {
+            Some(a) if a.report.realizable => "The task is realizable: nothing to revise.",
+            Some(_) => {
+                "No revisions found: specmend cannot make this task realizable by revising it."
+            }
+            None => "",
+        };
+        lines.push(Line::styled(text, t.style("chrome")));
+    }
+    for (i, e) in entries.iter().enumerate() {
+        let mark = if e.accepted { "[x]" } else { "[ ]" };
+        let cause = match e.proposal.cause {
+            crate::revision::Cause::Deadlock => "deadlock",
+            crate::revision::Cause::Livelock => "livelock",
+        };
+        let mut style = if e.accepted {
+            t.style("accepted")
+        } else {
+            t.style("title")
+        };
+        if i == app.selected {
+            style = style.patch(t.style("selected"));
+        }
+        lines.push(Line::from(vec![
+            Span::styled(format!("{mark} {cause}: "), style),
+            Span::styled(e.proposal.explanation.clone(), style),
+        ]));
+        if i == app.selected && app.expanded {
+            for r in &e.proposal.revisions {
+                let (table, key) = r.kind.section();
+                lines.push(Line::styled(
+                    format!("      [{table}] {key}  {}", r.formula),
+                    t.style("chrome"),
+                ));
+            }
+        }
+    }
+    let title = if app.busy {
+        " revisions (re-synthesizing…) "
+    } else {
+        " revisions (space accepts, enter shows formulas) "
+    };
+    frame.render_widget(
+        Paragraph::new(lines)
+            .wrap(Wrap { trim: false })
+            .block(Block::default().borders(Borders::ALL).title(title))
+            .style(t.style("chrome")),
+        area,
+    );
+}
+
+fn draw_trace(frame: &mut Frame<'_>, app: &App, area: Rect) {
+    let t = &app.theme;
+    let mut lines: Vec<Line<'_>> = Vec::new();
+    let trace = app.analysis.as_ref().and_then(|a| a.trace.as_ref());
+    match trace {
+        None => {
+            let note = app
+                .analysis
+                .as_ref()
+                .and_then(|a| a.note.clone())
+                .unwrap_or_else(|| "no execution to show".into());
+            lines.push(Line::styled(note, t.style("chrome")));
+        }
+        Some(tr) => {
+            let step = app.step.min(tr.steps.len().saturating_sub(1));
+            if let Some(s) = tr.steps.get(step) {
+                let flags = |v: &[(String, bool)]| -> String {
+                    v.iter()
+                        .map(|(n, b)| if *b { n.clone() } else { format!("!{n}") })
+                        .collect::<Vec<_>>()
+                        .join(" ")
+                };
+                lines.push(Line::styled(
+                    format!("step {} of {}", step, tr.steps.len().saturating_sub(1)),
+                    t.style("title"),
+                ));
+                lines.push(Line::from(format!(
+                    "cell {}  regions {}  moved by {}",
+                    s.cell,
+                    if s.regions.is_empty() {
+                        "-".into()
+                    } else {
+                        s.regions.join(",")
+                    },
+                    s.command.clone().unwrap_or_else(|| "-".into())
+                )));
+                lines.push(Line::from(format!(
+                    "inputs {}  env sets next {}",
+                    flags(&s.inputs),
+                    flags(&s.next_inputs)
+                )));
+                lines.push(Line::from(format!(
+                    "the environment keeps the robot from GF {}",
+                    s.blocking
+                )));
+            }
+            let ending = match &tr.ending {
+                Ending::Deadlock { broken } if step + 1 == tr.steps.len() => {
+                    let mut text =
+                        "deadlock here: every available command breaks a guarantee".to_string();
+                    if let Some(b) = broken.first() {
+                        text.push_str(&format!(
+                            " ({} may lead to {}, breaking `{}`)",
+                            b.command, b.cell, b.guarantee
+                        ));
+                    } else {
+                        text = "deadlock here: no possible system moves".into();
+                    }
+                    text
+                }
+                Ending::Deadlock { .. } => "ends in a deadlock (g jumps there)".into(),
+                Ending::Livelock { cycle_start, .. } => {
+                    format!(
+                        "livelock: the steps from {cycle_start} on repeat forever (g jumps there)"
+                    )
+                }
+            };
+            lines.push(Line::styled(ending, t.style("bad")));
+        }
+    }
+    frame.render_widget(
+        Paragraph::new(lines)
+            .wrap(Wrap { trim: false })
+            .block(
+                Block::default()
+                    .borders(Borders::ALL)
+                    .title(" execution (← → steps) "),
+            )
+            .style(t.style("chrome")),
+        area,
+    );
+}

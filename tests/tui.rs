@@ -1,0 +1,209 @@
+//! The terminal UI, headless: frames drawn from scripted sessions into ratatui's TestBackend
+//! and compared with committed snapshots (`tests/snapshots/`; CI fails on a missing one), plus
+//! the themes and the styles of the highlighted cells.
+
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use ratatui::buffer::Buffer;
+use specmend::tui::analysis::analyse;
+use specmend::tui::app::{App, Effect, Key};
+use specmend::tui::theme::{self, Theme};
+use specmend::tui::view;
+use std::path::{Path, PathBuf};
+
+fn spec(name: &str) -> (String, PathBuf) {
+    let path = PathBuf::from(format!("{}/specs/{name}", env!("CARGO_MANIFEST_DIR")));
+    (std::fs::read_to_string(&path).unwrap(), path)
+}
+
+/// An app with its first analysis done (synchronously, as the worker would).
+fn opened(name: &str, theme: &str) -> App {
+    let (source, path) = spec(name);
+    let mut app = App::new(
+        source,
+        path,
+        format!("specs/{name}"),
+        Theme::named(theme).unwrap(),
+    );
+    app.show_times = false;
+    settle(&mut app);
+    app
+}
+
+/// Runs the pending job the way the worker does.
+fn settle(app: &mut App) {
+    let job = app.job();
+    let result = analyse(&job.source, &job.path, &job.accepted).map_err(|e| e.to_string());
+    app.finished(job.generation, result);
+}
+
+fn press(app: &mut App, key: Key) {
+    match app.key(key) {
+        Effect::Synthesize => settle(app),
+        Effect::Quit | Effect::Write | Effect::None => {}
+    }
+}
+
+fn frame(app: &App, width: u16, height: u16) -> Buffer {
+    let mut terminal = Terminal::new(TestBackend::new(width, height)).unwrap();
+    terminal.draw(|f| view::draw(f, app)).unwrap();
+    terminal.backend().buffer().clone()
+}
+
+fn text(buffer: &Buffer) -> String {
+    let area = buffer.area;
+    let mut out = String::new();
+    for y in 0..area.height {
+        let line: String = (0..area.width)
+            .map(|x| buffer[(x, y)].symbol().to_string())
+            .collect();
+        out.push_str(line.trim_end());
+        out.push('\n');
+    }
+    out
+}
+
+#[test]
+fn every_theme_file_loads_and_a_bad_theme_is_an_error() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("themes");
+    let mut seen = 0;
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        let t = Theme::named(path.to_str().unwrap()).unwrap_or_else(|e| panic!("{e}"));
+        assert!(!t.name.is_empty());
+        seen += 1;
+    }
+    assert_eq!(seen, theme::BUILT_IN.len(), "every theme file is built in");
+    let bad = theme::BUILT_IN[0].1.replace("deadlock = {", "deadlok = {");
+    let e = theme::parse(&bad, "bad.toml").unwrap_err();
+    assert!(e.contains("unknown role `deadlok`"), "{e}");
+    let bad = theme::BUILT_IN[0].1.replace("\"yellow\"", "\"yelow\"");
+    assert!(
+        theme::parse(&bad, "bad.toml")
+            .unwrap_err()
+            .contains("unknown colour `yelow`")
+    );
+    let bad = theme::BUILT_IN[0].1.replace("cut = \"%\"", "cut = \"X\"");
+    assert!(
+        theme::parse(&bad, "bad.toml")
+            .unwrap_err()
+            .contains("must differ")
+    );
+}
+
+#[test]
+fn paper_example_first_frame() {
+    let app = opened("paper_example1.toml", "dark");
+    insta::assert_snapshot!(text(&frame(&app, 100, 30)));
+}
+
+#[test]
+fn paper_example_help_overlay() {
+    let mut app = opened("paper_example1.toml", "dark");
+    press(&mut app, Key::Char('?'));
+    insta::assert_snapshot!(text(&frame(&app, 100, 30)));
+    press(&mut app, Key::Char('x'));
+    assert!(!app.help, "any key closes the help");
+}
+
+#[test]
+fn paper_example_after_accepting_the_deadlock_revision_shows_the_livelock() {
+    let mut app = opened("paper_example1.toml", "dark");
+    press(&mut app, Key::Enter);
+    press(&mut app, Key::Char(' '));
+    assert_eq!(app.accepted.len(), 1);
+    assert_eq!(app.round, 2);
+    press(&mut app, Key::Enter);
+    let shown = text(&frame(&app, 100, 30));
+    assert!(
+        shown.contains("[x] deadlock: When within 2.2 m of r2"),
+        "{shown}"
+    );
+    assert!(shown.contains("[ ] livelock:"), "{shown}");
+    insta::assert_snapshot!(shown);
+    // Accepting the livelock revision too makes it realizable: Algorithm 1 by keyboard.
+    press(&mut app, Key::Down);
+    press(&mut app, Key::Char(' '));
+    let a = app.analysis.as_ref().unwrap();
+    assert!(a.report.realizable && !a.report.vacuous);
+    insta::assert_snapshot!(text(&frame(&app, 100, 30)));
+}
+
+#[test]
+fn stepping_through_the_execution() {
+    let mut app = opened("paper_example1.toml", "dark");
+    let steps = app
+        .analysis
+        .as_ref()
+        .unwrap()
+        .trace
+        .as_ref()
+        .unwrap()
+        .steps
+        .len();
+    press(&mut app, Key::Char('g'));
+    assert_eq!(app.step, steps - 1, "g jumps to the deadlock");
+    press(&mut app, Key::Left);
+    press(&mut app, Key::Char('0'));
+    assert_eq!(app.step, 0);
+    press(&mut app, Key::Right);
+    assert_eq!(app.step, 1.min(steps - 1));
+}
+
+#[test]
+fn a_parse_error_keeps_the_last_good_result_on_screen() {
+    let mut app = opened("door_grid.toml", "dark");
+    let good = app.analysis.as_ref().unwrap().report.realizable;
+    app.source = app
+        .source
+        .replace("liveness = [\"A\", \"B\"]", "liveness = [\"A\", \"B & \"]");
+    settle(&mut app);
+    assert!(app.error.is_some());
+    assert_eq!(app.analysis.as_ref().unwrap().report.realizable, good);
+    let shown = text(&frame(&app, 100, 40));
+    assert!(shown.contains("error"), "{shown}");
+    insta::assert_snapshot!(shown);
+}
+
+#[test]
+fn a_small_terminal_gets_a_message() {
+    let app = opened("paper_example1.toml", "dark");
+    insta::assert_snapshot!(text(&frame(&app, 60, 20)));
+}
+
+#[test]
+fn highlights_have_their_theme_styles_and_glyphs() {
+    for name in theme::BUILT_IN.map(|(n, _)| n) {
+        let app = opened("factory_grid.toml", name);
+        let buffer = frame(&app, 100, 34);
+        let t = &app.theme;
+        let mut found = 0;
+        for (what, role) in [
+            ("deadlock", "deadlock"),
+            ("committed", "committed"),
+            ("robot", "robot"),
+        ] {
+            let glyph = t.glyph(what).to_string();
+            let area = buffer.area;
+            // Inside the map panel, left of the legend text.
+            let hit = (1..area.height.min(12))
+                .flat_map(|y| (1..20).map(move |x| (x, y)))
+                .find(|&(x, y)| buffer[(x, y)].symbol() == glyph);
+            if let Some((x, y)) = hit {
+                let cell = &buffer[(x, y)];
+                assert_eq!(
+                    cell.bg,
+                    t.style(role).bg.unwrap_or(cell.bg),
+                    "{name} {what}"
+                );
+                assert_eq!(
+                    cell.fg,
+                    t.style(role).fg.unwrap_or(cell.fg),
+                    "{name} {what}"
+                );
+                found += 1;
+            }
+        }
+        assert!(found >= 2, "{name}: highlighted cells on the factory map");
+    }
+}
