@@ -65,13 +65,25 @@ fn the_binary_runs_in_a_real_terminal_and_restores_it() {
     t(&["send-keys", "-t", &session, "j"]);
     t(&["send-keys", "-t", &session, " "]);
     shot("round 3 of Algorithm 1");
-    let done = shot("[x] livelock:");
-    let status = done
-        .lines()
-        .rev()
-        .find(|l| !l.trim().is_empty())
-        .unwrap_or_default();
-    assert!(status.starts_with(" REALIZABLE "), "{done}");
+    // The status bar (the last line) turns to the new verdict once the worker is done.
+    let start = Instant::now();
+    loop {
+        let s = t(&["capture-pane", "-t", &session, "-p"]);
+        let status = s
+            .lines()
+            .rev()
+            .find(|l| !l.trim().is_empty())
+            .unwrap_or_default();
+        if status.starts_with(" REALIZABLE ") && !status.contains("re-synthesizing") {
+            assert!(s.contains("[x] livelock:"), "{s}");
+            break;
+        }
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "never realizable:\n{s}"
+        );
+        std::thread::sleep(Duration::from_millis(100));
+    }
     t(&["send-keys", "-t", &session, "?"]);
     shot("keys (any key closes)");
     t(&["send-keys", "-t", &session, "q"]);
