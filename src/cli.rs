@@ -77,7 +77,7 @@ fn open_ui(file: Option<&PathBuf>, theme: Option<&str>) -> i32 {
         };
     }
     match source_of(file) {
-        Ok((source, path, name)) => crate::tui::run(source, path, name, theme),
+        Ok((source, path, name)) => crate::tui::run(source, path, name, file.is_none(), theme),
         Err(e) => {
             eprintln!("{e}");
             2

@@ -11,6 +11,7 @@ pub mod analysis;
 pub mod app;
 pub mod theme;
 pub mod view;
+pub mod watch;
 pub mod worker;
 
 use app::{App, Effect, Key};
@@ -19,7 +20,13 @@ use std::path::PathBuf;
 use std::time::Duration;
 
 /// Runs the UI on the terminal; the exit code is 0, or 2 when the terminal fails.
-pub fn run(source: String, path: PathBuf, name: String, theme: Option<&str>) -> i32 {
+pub fn run(
+    source: String,
+    path: PathBuf,
+    name: String,
+    embedded: bool,
+    theme: Option<&str>,
+) -> i32 {
     let (theme, message) = match theme.map(theme::Theme::named) {
         None => (theme::Theme::default_theme(), None),
         Some(Ok(t)) => (t, None),
@@ -27,6 +34,7 @@ pub fn run(source: String, path: PathBuf, name: String, theme: Option<&str>) -> 
     };
     let mut app = App::new(source, path, name, theme);
     app.message = message;
+    app.embedded = embedded;
     let worker = worker::Worker::start(|| {});
     worker.submit(app.job());
     // `ratatui::init` enters raw mode and the alternate screen, and restores the terminal on
@@ -43,29 +51,60 @@ pub fn run(source: String, path: PathBuf, name: String, theme: Option<&str>) -> 
     }
 }
 
+/// How long the loop sleeps between looks at the worker and the file watch when nothing
+/// happens on the terminal (no redraw unless something changed).
+const TICK: Duration = Duration::from_millis(40);
+/// Changes to the file closer together than this are one change (an editor's save is often
+/// several events).
+const DEBOUNCE: Duration = Duration::from_millis(60);
+
 fn event_loop(
     terminal: &mut ratatui::DefaultTerminal,
     app: &mut App,
     worker: &worker::Worker,
 ) -> std::io::Result<()> {
-    loop {
-        terminal.draw(|f| view::draw(f, app))?;
-        // Idle: block on the terminal (no redraw loop). Busy: poll, so results show up.
-        let event = if app.busy {
-            if let Ok(done) = worker.results.try_recv() {
-                app.finished(done.generation, done.result);
-                continue;
-            }
-            if event::poll(Duration::from_millis(50))? {
-                Some(event::read()?)
-            } else {
+    let watch = if app.embedded {
+        None
+    } else {
+        match watch::watch(&app.path) {
+            Ok(w) => Some(w),
+            Err(e) => {
+                app.message = Some(e);
                 None
             }
-        } else {
-            Some(event::read()?)
-        };
-        let Some(event) = event else { continue };
-        let key = match event {
+        }
+    };
+    app.watching = watch.is_some();
+    let mut reload_at: Option<std::time::Instant> = None;
+    let mut dirty = true;
+    loop {
+        if dirty {
+            terminal.draw(|f| view::draw(f, app))?;
+            dirty = false;
+        }
+        while let Ok(done) = worker.results.try_recv() {
+            app.finished(done.generation, done.result);
+            dirty = true;
+        }
+        if let Some(w) = &watch {
+            while w.changes.try_recv().is_ok() {
+                reload_at = Some(std::time::Instant::now() + DEBOUNCE);
+            }
+        }
+        if reload_at.is_some_and(|at| std::time::Instant::now() >= at) {
+            reload_at = None;
+            if app.reload_from_disk() {
+                worker.submit(app.job());
+            }
+            dirty = true;
+        }
+        if dirty {
+            continue;
+        }
+        if !event::poll(TICK)? {
+            continue;
+        }
+        let key = match event::read()? {
             Event::Key(k) if k.kind != KeyEventKind::Release => match k.code {
                 KeyCode::Char('c') if k.modifiers.contains(KeyModifiers::CONTROL) => Key::CtrlC,
                 KeyCode::Char(c) => Key::Char(c),
@@ -77,16 +116,50 @@ fn event_loop(
                 KeyCode::Esc => Key::Esc,
                 _ => continue,
             },
-            // A resize just redraws.
+            Event::Resize(..) => {
+                dirty = true;
+                continue;
+            }
             _ => continue,
         };
+        dirty = true;
         match app.key(key) {
             Effect::Quit => return Ok(()),
             Effect::Synthesize => worker.submit(app.job()),
             Effect::Write => write_revised(app),
+            Effect::Edit => {
+                edit(terminal, app)?;
+                if app.reload_from_disk() {
+                    worker.submit(app.job());
+                }
+            }
             Effect::None => {}
         }
     }
+}
+
+/// `e`: the user's `$EDITOR` (or `vi`) on the file, with the terminal handed over and taken
+/// back afterwards.
+fn edit(terminal: &mut ratatui::DefaultTerminal, app: &mut App) -> std::io::Result<()> {
+    if app.embedded {
+        app.message = Some(
+            "the embedded example has no file to edit: open a file with `specmend FILE`".into(),
+        );
+        return Ok(());
+    }
+    let editor = std::env::var("VISUAL")
+        .or_else(|_| std::env::var("EDITOR"))
+        .unwrap_or_else(|_| "vi".into());
+    ratatui::restore();
+    let status = std::process::Command::new(&editor).arg(&app.path).status();
+    *terminal = ratatui::init();
+    terminal.clear()?;
+    app.message = Some(match status {
+        Ok(s) if s.success() => format!("back from {editor}"),
+        Ok(s) => format!("{editor} exited with {s}"),
+        Err(e) => format!("cannot run {editor}: {e} (set $EDITOR)"),
+    });
+    Ok(())
 }
 
 /// Writes the accepted revisions into a copy of the file (`FILE.revised.toml`), never over

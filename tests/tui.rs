@@ -18,7 +18,9 @@ fn spec(name: &str) -> (String, PathBuf) {
 
 /// An app with its first analysis done (synchronously, as the worker would).
 fn opened(name: &str, theme: &str) -> App {
-    let (source, path) = spec(name);
+    let (source, _) = spec(name);
+    // A relative path, so error messages in the frames do not depend on the checkout.
+    let path = PathBuf::from(format!("specs/{name}"));
     let mut app = App::new(
         source,
         path,
@@ -40,7 +42,7 @@ fn settle(app: &mut App) {
 fn press(app: &mut App, key: Key) {
     match app.key(key) {
         Effect::Synthesize => settle(app),
-        Effect::Quit | Effect::Write | Effect::None => {}
+        Effect::Quit | Effect::Write | Effect::Edit | Effect::None => {}
     }
 }
 
@@ -206,4 +208,60 @@ fn highlights_have_their_theme_styles_and_glyphs() {
         }
         assert!(found >= 2, "{name}: highlighted cells on the factory map");
     }
+}
+
+/// A file edit on disk reaches the app through the real watcher and re-synthesizes; a
+/// broken save shows the error with the last good result; a deleted file is survived.
+#[test]
+fn edits_on_disk_are_watched_and_re_synthesized() {
+    let dir = std::env::temp_dir().join(format!("specmend-tui-watch-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("task.toml");
+    let (source, _) = spec("paper_example1.toml");
+    std::fs::write(&file, &source).unwrap();
+    let mut app = App::new(
+        source.clone(),
+        file.clone(),
+        "task.toml".into(),
+        Theme::default_theme(),
+    );
+    app.show_times = false;
+    settle(&mut app);
+    assert!(!app.analysis.as_ref().unwrap().report.realizable);
+    let watch = specmend::tui::watch::watch(&file).unwrap();
+    let changed = |w: &specmend::tui::watch::FileWatch| {
+        w.changes
+            .recv_timeout(std::time::Duration::from_secs(10))
+            .expect("the watcher reports the change");
+        std::thread::sleep(std::time::Duration::from_millis(60));
+        while w.changes.try_recv().is_ok() {}
+    };
+    // Without the sensor guarantee the task is realizable. Saved the way editors do: a new
+    // file renamed over the old one.
+    let relaxed = source.replace("safety = [\"sen' -> !r2'\"]", "safety = []");
+    assert_ne!(
+        relaxed, source,
+        "the example's guarantee is where this test expects it"
+    );
+    std::fs::write(dir.join("task.toml.tmp"), &relaxed).unwrap();
+    std::fs::rename(dir.join("task.toml.tmp"), &file).unwrap();
+    changed(&watch);
+    assert!(app.reload_from_disk());
+    settle(&mut app);
+    assert!(app.analysis.as_ref().unwrap().report.realizable);
+    // A broken save: the error is shown, the last good (realizable) result stays.
+    std::fs::write(&file, relaxed.replace("[sys]", "[sys")).unwrap();
+    changed(&watch);
+    assert!(app.reload_from_disk());
+    settle(&mut app);
+    let e = app.error.clone().expect("the parse error is shown");
+    assert!(e.contains("task.toml:") && e.contains('^'), "{e}");
+    assert!(app.analysis.as_ref().unwrap().report.realizable);
+    // Deleted: survived and said.
+    std::fs::remove_file(&file).unwrap();
+    changed(&watch);
+    assert!(!app.reload_from_disk());
+    let shown = text(&frame(&app, 100, 40));
+    assert!(shown.contains("is gone"), "{shown}");
+    std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -56,7 +56,18 @@ pub struct Analysis {
 /// A parse error (located), the node budget, or a failure writing the revisions in.
 pub fn analyse(source: &str, path: &Path, accepted: &[Revision]) -> Result<Analysis, crate::Error> {
     let started = Instant::now();
-    let text = apply::with_revisions(source, accepted)?;
+    let text = if accepted.is_empty() {
+        source.to_string()
+    } else {
+        match apply::with_revisions(source, accepted) {
+            Ok(t) => t,
+            Err(e) => {
+                // The file itself is broken: the spec parser says where.
+                check::load(source, path)?;
+                return Err(e.into());
+            }
+        }
+    };
     let loaded = check::load(&text, path)?;
     let (mut report, symbolic, solution) = check::solved(&loaded.game, DEFAULT_NODE_BUDGET)?;
     check::complete_report(&mut report, &loaded);

@@ -14,7 +14,7 @@ pub struct Binding {
 }
 
 /// Every binding (the help overlay is generated from this list).
-pub const KEYMAP: [Binding; 11] = [
+pub const KEYMAP: [Binding; 12] = [
     Binding {
         keys: "q, Ctrl-C",
         what: "quit",
@@ -41,7 +41,7 @@ pub const KEYMAP: [Binding; 11] = [
     },
     Binding {
         keys: "g",
-        what: "jump to the deadlock or to the start of the livelock cycle",
+        what: "jump to the deadlock, or to the livelock cycle",
     },
     Binding {
         keys: "0",
@@ -50,6 +50,10 @@ pub const KEYMAP: [Binding; 11] = [
     Binding {
         keys: "w",
         what: "write the accepted revisions to FILE.revised.toml",
+    },
+    Binding {
+        keys: "e",
+        what: "edit the file in $EDITOR, re-synthesize after",
     },
     Binding {
         keys: "t",
@@ -83,6 +87,8 @@ pub enum Effect {
     Synthesize,
     /// Write the revised spec.
     Write,
+    /// Open the file in `$EDITOR`.
+    Edit,
 }
 
 /// An entry of the revisions list: an accepted revision group, or a proposal of this round.
@@ -120,6 +126,12 @@ pub struct App {
     pub round: usize,
     /// Show times in the status bar (off for deterministic snapshots).
     pub show_times: bool,
+    /// The embedded example (no file on disk to watch, edit or write next to).
+    pub embedded: bool,
+    /// The file is being watched.
+    pub watching: bool,
+    /// What the watch last saw of the file (`None`: present and read).
+    pub file_state: Option<String>,
 }
 
 impl App {
@@ -145,6 +157,29 @@ impl App {
             message: None,
             round: 1,
             show_times: true,
+            embedded: false,
+            watching: false,
+            file_state: None,
+        }
+    }
+
+    /// Re-reads the file after a change on disk; `true` when its text changed (then the
+    /// caller re-synthesizes). A missing file is survived: the last text and result stay.
+    pub fn reload_from_disk(&mut self) -> bool {
+        match std::fs::read_to_string(&self.path) {
+            Ok(text) => {
+                self.file_state = None;
+                if text == self.source {
+                    return false;
+                }
+                self.source = text;
+                self.message = Some("file changed: re-synthesizing".into());
+                true
+            }
+            Err(e) => {
+                self.file_state = Some(format!("the file is gone ({e}): last version shown"));
+                false
+            }
         }
     }
 
@@ -252,6 +287,7 @@ impl App {
             }
             Key::Char(' ') => return self.toggle(),
             Key::Char('w') => return Effect::Write,
+            Key::Char('e') => return Effect::Edit,
             Key::Char('r') => return Effect::Synthesize,
             Key::Char('t') => self.next_theme(),
             _ => {}

@@ -73,6 +73,9 @@ fn draw_status(frame: &mut Frame<'_>, app: &App, area: Rect) {
                 (false, _) => ("UNREALIZABLE", t.style("bad")),
             };
             spans.push(Span::styled(format!(" {word} "), style));
+            if let Some(f) = &app.file_state {
+                spans.push(Span::styled(format!(" {f} "), t.style("error")));
+            }
             let mut facts = format!(
                 " {} positions, winning region {} BDD nodes",
                 a.report.positions, a.report.winning_region_nodes
@@ -91,6 +94,9 @@ fn draw_status(frame: &mut Frame<'_>, app: &App, area: Rect) {
             "  the file has an error (last good result shown)",
             t.style("error"),
         ));
+    }
+    if app.file_state.is_none() && app.watching {
+        spans.push(Span::styled("  watching the file", t.style("chrome")));
     }
     if let Some(m) = &app.message {
         spans.push(Span::styled(format!("  {m}"), t.style("chrome")));
