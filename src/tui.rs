@@ -40,6 +40,7 @@ pub fn run(
     // `ratatui::init` enters raw mode and the alternate screen, and restores the terminal on
     // panic; `restore` undoes it on every way out.
     let mut terminal = ratatui::init();
+    restore_on_termination();
     let result = event_loop(&mut terminal, &mut app, &worker);
     ratatui::restore();
     match result {
@@ -49,6 +50,21 @@ pub fn run(
             2
         }
     }
+}
+
+/// SIGTERM, SIGHUP and SIGINT (Ctrl-C outside raw mode) restore the terminal before the
+/// process ends, like a panic does (`ratatui::init`'s hook) and like quitting does.
+fn restore_on_termination() {
+    use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
+    let Ok(mut signals) = signal_hook::iterator::Signals::new([SIGTERM, SIGHUP, SIGINT]) else {
+        return;
+    };
+    std::thread::spawn(move || {
+        if let Some(signal) = signals.forever().next() {
+            ratatui::restore();
+            std::process::exit(128 + signal);
+        }
+    });
 }
 
 /// How long the loop sleeps between looks at the worker and the file watch when nothing

@@ -95,3 +95,84 @@ fn the_binary_runs_in_a_real_terminal_and_restores_it() {
     );
     t(&["kill-session", "-t", &session]);
 }
+
+/// The process running `bin` on exactly `arg` (read from /proc).
+fn process_running(bin: &str, arg: &str) -> Option<String> {
+    for entry in std::fs::read_dir("/proc").ok()?.flatten() {
+        let Ok(cmdline) = std::fs::read(entry.path().join("cmdline")) else {
+            continue;
+        };
+        let args: Vec<&[u8]> = cmdline.split(|&b| b == 0).collect();
+        if args.len() >= 2 && args[0] == bin.as_bytes() && args[1] == arg.as_bytes() {
+            return Some(entry.file_name().to_string_lossy().into_owned());
+        }
+    }
+    None
+}
+
+#[test]
+fn sigterm_restores_the_terminal() {
+    if Command::new("tmux").arg("-V").output().is_err() {
+        assert!(std::env::var_os("CI").is_none(), "tmux is missing on CI");
+        return;
+    }
+    let session = format!("specmend-term-{}", std::process::id());
+    let socket = format!("specmend-term-{}", std::process::id());
+    let bin = env!("CARGO_BIN_EXE_specmend");
+    // A copy with a name of its own, so the process can be found.
+    let dir = std::env::temp_dir().join(format!("specmend-term-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let spec = dir.join("task.toml");
+    std::fs::copy(
+        format!("{}/specs/paper_example1.toml", env!("CARGO_MANIFEST_DIR")),
+        &spec,
+    )
+    .unwrap();
+    let spec = spec.display().to_string();
+    let command = format!("{bin} {spec}; echo EXITED:$?; sleep 30");
+    let t = |args: &[&str]| {
+        let mut full = vec!["-L", socket.as_str()];
+        full.extend_from_slice(args);
+        tmux(&full)
+    };
+    t(&[
+        "new-session",
+        "-d",
+        "-s",
+        &session,
+        "-x",
+        "110",
+        "-y",
+        "32",
+        &command,
+    ]);
+    let start = Instant::now();
+    while !t(&["capture-pane", "-t", &session, "-p"]).contains("UNREALIZABLE") {
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "the UI never drew"
+        );
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    let pid = process_running(bin, &spec).expect("the UI's process");
+    Command::new("kill")
+        .args(["-TERM", &pid])
+        .status()
+        .expect("kill runs");
+    let start = Instant::now();
+    loop {
+        let s = t(&["capture-pane", "-t", &session, "-p"]);
+        if s.contains("EXITED:") {
+            assert!(s.contains("EXITED:143"), "{s}");
+            assert!(!s.contains("workspace"), "the UI is still on screen:\n{s}");
+            break;
+        }
+        assert!(
+            start.elapsed() < Duration::from_secs(30),
+            "not terminated:\n{s}"
+        );
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    t(&["kill-session", "-t", &session]);
+    let _ = std::fs::remove_dir_all(&dir);
+}
