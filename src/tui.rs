@@ -35,13 +35,20 @@ pub fn run(
     let mut app = App::new(source, path, name, theme);
     app.message = message;
     app.embedded = embedded;
-    let worker = worker::Worker::start(|| {});
+    // Every source of change wakes the loop through one channel: terminal input (a thread),
+    // worker results and file changes. The loop sleeps on it: no work when idle.
+    let (wake_tx, wake_rx) = std::sync::mpsc::channel::<Wake>();
+    let worker_wake = wake_tx.clone();
+    let worker = worker::Worker::start(move || {
+        let _ = worker_wake.send(Wake::Other);
+    });
     worker.submit(app.job());
     // `ratatui::init` enters raw mode and the alternate screen, and restores the terminal on
     // panic; `restore` undoes it on every way out.
     let mut terminal = ratatui::init();
     restore_on_termination();
-    let result = event_loop(&mut terminal, &mut app, &worker);
+    let input = Input::start(wake_tx.clone());
+    let result = event_loop(&mut terminal, &mut app, &worker, &input, &wake_rx, wake_tx);
     ratatui::restore();
     match result {
         Ok(()) => 0,
@@ -67,22 +74,74 @@ fn restore_on_termination() {
     });
 }
 
-/// How long the loop sleeps between looks at the worker and the file watch when nothing
-/// happens on the terminal (no redraw unless something changed).
-const TICK: Duration = Duration::from_millis(40);
+/// Why the event loop woke up.
+enum Wake {
+    Terminal(Event),
+    /// A worker result or a file change (read from their own channels).
+    Other,
+}
+
+/// The thread reading the terminal, paused while `$EDITOR` owns it.
+struct Input {
+    paused: std::sync::Arc<std::sync::atomic::AtomicBool>,
+}
+
+impl Input {
+    fn start(tx: std::sync::mpsc::Sender<Wake>) -> Input {
+        let paused = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+        let flag = paused.clone();
+        std::thread::spawn(move || {
+            loop {
+                if flag.load(std::sync::atomic::Ordering::Relaxed) {
+                    std::thread::sleep(Duration::from_millis(20));
+                    continue;
+                }
+                // A bounded wait, so a pause takes effect before the editor starts.
+                match event::poll(Duration::from_millis(250)) {
+                    Ok(true) => match event::read() {
+                        Ok(e) => {
+                            if tx.send(Wake::Terminal(e)).is_err() {
+                                return;
+                            }
+                        }
+                        Err(_) => return,
+                    },
+                    Ok(false) => {}
+                    Err(_) => return,
+                }
+            }
+        });
+        Input { paused }
+    }
+
+    fn pause(&self, on: bool) {
+        self.paused.store(on, std::sync::atomic::Ordering::Relaxed);
+        if on {
+            // Let a poll in progress run out.
+            std::thread::sleep(Duration::from_millis(270));
+        }
+    }
+}
+
 /// Changes to the file closer together than this are one change (an editor's save is often
 /// several events).
-const DEBOUNCE: Duration = Duration::from_millis(60);
+const DEBOUNCE: Duration = Duration::from_millis(30);
 
 fn event_loop(
     terminal: &mut ratatui::DefaultTerminal,
     app: &mut App,
     worker: &worker::Worker,
+    input: &Input,
+    wakes: &std::sync::mpsc::Receiver<Wake>,
+    wake_tx: std::sync::mpsc::Sender<Wake>,
 ) -> std::io::Result<()> {
     let watch = if app.embedded {
         None
     } else {
-        match watch::watch(&app.path) {
+        let tx = wake_tx.clone();
+        match watch::watch_and_wake(&app.path, move || {
+            let _ = tx.send(Wake::Other);
+        }) {
             Ok(w) => Some(w),
             Err(e) => {
                 app.message = Some(e);
@@ -92,15 +151,25 @@ fn event_loop(
     };
     app.watching = watch.is_some();
     let mut reload_at: Option<std::time::Instant> = None;
-    let mut dirty = true;
     loop {
-        if dirty {
-            terminal.draw(|f| view::draw(f, app))?;
-            dirty = false;
-        }
+        terminal.draw(|f| view::draw(f, app))?;
+        // Sleep until something happens (or until a debounced reload is due).
+        let woke = match reload_at {
+            Some(at) => {
+                let wait = at.saturating_duration_since(std::time::Instant::now());
+                match wakes.recv_timeout(wait) {
+                    Ok(w) => Some(w),
+                    Err(std::sync::mpsc::RecvTimeoutError::Timeout) => None,
+                    Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => return Ok(()),
+                }
+            }
+            None => match wakes.recv() {
+                Ok(w) => Some(w),
+                Err(_) => return Ok(()),
+            },
+        };
         while let Ok(done) = worker.results.try_recv() {
             app.finished(done.generation, done.result);
-            dirty = true;
         }
         if let Some(w) = &watch {
             while w.changes.try_recv().is_ok() {
@@ -112,15 +181,11 @@ fn event_loop(
             if app.reload_from_disk() {
                 worker.submit(app.job());
             }
-            dirty = true;
         }
-        if dirty {
+        let Some(Wake::Terminal(event)) = woke else {
             continue;
-        }
-        if !event::poll(TICK)? {
-            continue;
-        }
-        let key = match event::read()? {
+        };
+        let key = match event {
             Event::Key(k) if k.kind != KeyEventKind::Release => match k.code {
                 KeyCode::Char('c') if k.modifiers.contains(KeyModifiers::CONTROL) => Key::CtrlC,
                 KeyCode::Char(c) => Key::Char(c),
@@ -132,19 +197,17 @@ fn event_loop(
                 KeyCode::Esc => Key::Esc,
                 _ => continue,
             },
-            Event::Resize(..) => {
-                dirty = true;
-                continue;
-            }
+            // A resize redraws (at the top of the loop).
             _ => continue,
         };
-        dirty = true;
         match app.key(key) {
             Effect::Quit => return Ok(()),
             Effect::Synthesize => worker.submit(app.job()),
             Effect::Write => write_revised(app),
             Effect::Edit => {
+                input.pause(true);
                 edit(terminal, app)?;
+                input.pause(false);
                 if app.reload_from_disk() {
                     worker.submit(app.job());
                 }

@@ -7,6 +7,9 @@ use super::worker::Job;
 use crate::revision::{Proposal, Revision};
 use std::path::PathBuf;
 
+/// The status message while a changed file is re-synthesized.
+const RELOADING: &str = "file changed: re-synthesizing";
+
 /// One key binding, as the help overlay lists it.
 pub struct Binding {
     pub keys: &'static str,
@@ -173,7 +176,7 @@ impl App {
                     return false;
                 }
                 self.source = text;
-                self.message = Some("file changed: re-synthesizing".into());
+                self.message = Some(RELOADING.into());
                 true
             }
             Err(e) => {
@@ -209,6 +212,9 @@ impl App {
             return;
         }
         self.busy = false;
+        if self.message.as_deref() == Some(RELOADING) {
+            self.message = None;
+        }
         match result {
             Ok(a) => {
                 self.analysis = Some(a);

@@ -19,6 +19,15 @@ pub struct FileWatch {
 /// # Errors
 /// The OS refused the watch (the message says why).
 pub fn watch(file: &Path) -> Result<FileWatch, String> {
+    watch_and_wake(file, || {})
+}
+
+/// [`watch`], calling `wake` after each change is queued (the UI's event loop sleeps until
+/// something wakes it).
+///
+/// # Errors
+/// As [`watch`].
+pub fn watch_and_wake(file: &Path, wake: impl Fn() + Send + 'static) -> Result<FileWatch, String> {
     let file: PathBuf = std::path::absolute(file).map_err(|e| e.to_string())?;
     let dir = file
         .parent()
@@ -33,6 +42,7 @@ pub fn watch(file: &Path) -> Result<FileWatch, String> {
                 .any(|p| p.file_name().map(std::ffi::OsStr::to_os_string) == name)
         {
             let _ = tx.send(());
+            wake();
         }
     })
     .map_err(|e| format!("cannot watch {}: {e}", dir.display()))?;
