@@ -265,3 +265,38 @@ fn edits_on_disk_are_watched_and_re_synthesized() {
     assert!(shown.contains("is gone"), "{shown}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// The first frame of every grid spec in `specs/` (continuous ones take seconds to solve and
+/// are covered by the library's tests).
+#[test]
+fn first_frames_of_the_grid_specs() {
+    for name in ["door_grid.toml", "factory_grid.toml", "patrol_grid.toml"] {
+        let app = opened(name, "dark");
+        insta::assert_snapshot!(name, text(&frame(&app, 110, 36)));
+    }
+}
+
+/// Mid-trace on the livelock of the paper example (its deadlock revision accepted): the path so
+/// far, coloured by the sensor, with the cut cells.
+#[test]
+fn mid_trace_on_the_livelock() {
+    let mut app = opened("paper_example1.toml", "dark");
+    press(&mut app, Key::Char(' '));
+    for _ in 0..6 {
+        press(&mut app, Key::Right);
+    }
+    assert_eq!(app.step, 6);
+    let buffer = frame(&app, 100, 30);
+    // The path drawn so far uses the trace glyph in one of the two trace styles.
+    let t = &app.theme;
+    let trace = t.glyph("trace").to_string();
+    let styled = (1..6)
+        .flat_map(|y| (1..8).map(move |x| (x, y)))
+        .filter(|&(x, y)| buffer[(x, y)].symbol() == trace)
+        .all(|(x, y)| {
+            let fg = buffer[(x, y)].fg;
+            Some(fg) == t.style("trace_on").fg || Some(fg) == t.style("trace_off").fg
+        });
+    assert!(styled);
+    insta::assert_snapshot!(text(&buffer));
+}
