@@ -300,3 +300,27 @@ fn mid_trace_on_the_livelock() {
     assert!(styled);
     insta::assert_snapshot!(text(&buffer));
 }
+
+/// Selecting a cell shows what lives there: region, highlight, visits, revisions.
+#[test]
+fn selecting_a_cell_shows_what_lives_there() {
+    let mut app = opened("paper_example1.toml", "dark");
+    press(&mut app, Key::Char('s'));
+    // The cursor starts on the robot (x5: row 1, column 0), a deadlock-committed cell.
+    assert_eq!(app.cursor, Some((1, 0)));
+    press(&mut app, Key::Up);
+    assert_eq!(app.cursor, Some((0, 0)));
+    let shown = text(&frame(&app, 100, 30));
+    assert!(
+        shown.contains("cell x1 (row 0, column 0): in r1"),
+        "{shown}"
+    );
+    assert!(shown.contains("deadlock-committed"), "{shown}");
+    assert!(
+        shown.contains("revision: When within 2.2 m of r2"),
+        "{shown}"
+    );
+    insta::assert_snapshot!(shown);
+    press(&mut app, Key::Esc);
+    assert_eq!(app.cursor, None);
+}

@@ -17,7 +17,7 @@ pub struct Binding {
 }
 
 /// Every binding (the help overlay is generated from this list).
-pub const KEYMAP: [Binding; 12] = [
+pub const KEYMAP: [Binding; 13] = [
     Binding {
         keys: "q, Ctrl-C",
         what: "quit",
@@ -57,6 +57,10 @@ pub const KEYMAP: [Binding; 12] = [
     Binding {
         keys: "e",
         what: "edit the file in $EDITOR, re-synthesize after",
+    },
+    Binding {
+        keys: "s",
+        what: "select a map cell (arrows move, esc leaves): what lives there",
     },
     Binding {
         keys: "t",
@@ -135,6 +139,8 @@ pub struct App {
     pub watching: bool,
     /// What the watch last saw of the file (`None`: present and read).
     pub file_state: Option<String>,
+    /// The selected map cell `(row, col)` in selection mode.
+    pub cursor: Option<(usize, usize)>,
 }
 
 impl App {
@@ -163,7 +169,33 @@ impl App {
             embedded: false,
             watching: false,
             file_state: None,
+            cursor: None,
         }
+    }
+
+    /// The map's size `(rows, cols)`, when there is a map.
+    pub fn map_size(&self) -> Option<(usize, usize)> {
+        let ws = self.analysis.as_ref()?.workspace.as_ref()?;
+        Some((ws.rows, ws.cols))
+    }
+
+    /// Selection mode: arrows move the cursor, esc or s leaves.
+    fn cursor_key(&mut self, key: Key) -> Option<Effect> {
+        let (row, col) = self.cursor?;
+        let (rows, cols) = self.map_size()?;
+        let moved = match key {
+            Key::Up | Key::Char('k') => (row.saturating_sub(1), col),
+            Key::Down | Key::Char('j') => ((row + 1).min(rows - 1), col),
+            Key::Left | Key::Char('h') => (row, col.saturating_sub(1)),
+            Key::Right | Key::Char('l') => (row, (col + 1).min(cols - 1)),
+            Key::Esc | Key::Char('s') => {
+                self.cursor = None;
+                return Some(Effect::None);
+            }
+            _ => return None,
+        };
+        self.cursor = Some(moved);
+        Some(Effect::None)
     }
 
     /// Re-reads the file after a change on disk; `true` when its text changed (then the
@@ -263,8 +295,22 @@ impl App {
                 }
             };
         }
+        if let Some(effect) = self.cursor_key(key) {
+            return effect;
+        }
         let entries = self.entries().len();
         match key {
+            Key::Char('s') if self.map_size().is_some() => {
+                // Start on the robot's cell, or the top-left corner.
+                let (_, cols) = self.map_size().unwrap_or((1, 1));
+                let at = self
+                    .analysis
+                    .as_ref()
+                    .and_then(|a| a.placed.get(self.step))
+                    .and_then(|p| p.square)
+                    .map_or((0, 0), |k| (k as usize / cols, k as usize % cols));
+                self.cursor = Some(at);
+            }
             Key::Char('q') | Key::CtrlC => return Effect::Quit,
             Key::Char('?') => self.help = true,
             Key::Esc => self.expanded = false,

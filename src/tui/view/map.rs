@@ -77,6 +77,11 @@ fn map_lines<'a>(app: &'a App, a: &'a Analysis) -> Vec<Line<'a>> {
             } else {
                 (ch, t.style("free"))
             };
+            let style = if app.cursor == Some((row, col)) {
+                style.add_modifier(ratatui::style::Modifier::REVERSED)
+            } else {
+                style
+            };
             spans.push(Span::styled(glyph.to_string(), style));
         }
         lines.push(Line::from(spans));

@@ -18,7 +18,11 @@ pub fn draw(frame: &mut Frame<'_>, app: &App, area: Rect) {
     ])
     .areas(area);
     draw_revisions(frame, app, revisions);
-    draw_trace(frame, app, trace);
+    if app.cursor.is_some() {
+        draw_cell(frame, app, trace);
+    } else {
+        draw_trace(frame, app, trace);
+    }
     if let Some(e) = &app.error {
         frame.render_widget(
             Paragraph::new(e.as_str())
@@ -163,6 +167,84 @@ fn draw_trace(frame: &mut Frame<'_>, app: &App, area: Rect) {
                 Block::default()
                     .borders(Borders::ALL)
                     .title(" execution (← → steps) "),
+            )
+            .style(t.style("chrome")),
+        area,
+    );
+}
+
+/// Selection mode: what lives in the selected cell.
+fn draw_cell(frame: &mut Frame<'_>, app: &App, area: Rect) {
+    let t = &app.theme;
+    let mut lines: Vec<Line<'_>> = Vec::new();
+    if let (Some((row, col)), Some(a)) = (app.cursor, &app.analysis)
+        && let Some(ws) = &a.workspace
+    {
+        let k = u32::try_from(row * ws.cols + col).unwrap_or(u32::MAX);
+        let name = format!("x{}", k + 1);
+        let regions: Vec<&str> = ws
+            .regions
+            .iter()
+            .filter(|r| r.cells.binary_search(&k).is_ok())
+            .map(|r| r.name.as_str())
+            .collect();
+        let what = if ws.obstacles.binary_search(&k).is_ok() {
+            "an obstacle".to_string()
+        } else if regions.is_empty() {
+            "free, in no region".to_string()
+        } else {
+            format!("in {}", regions.join(", "))
+        };
+        lines.push(Line::styled(
+            format!("cell {name} (row {row}, column {col}): {what}"),
+            t.style("title"),
+        ));
+        let status = match a.marks.get(&k) {
+            Some(crate::tui::analysis::Mark::Deadlock) => {
+                "a deadlock cell: the environment can leave the robot no safe move here"
+            }
+            Some(crate::tui::analysis::Mark::Committed) => {
+                "deadlock-committed: from here the environment can force a deadlock"
+            }
+            Some(crate::tui::analysis::Mark::Cut) => {
+                "a cut cell: the environment holds the robot back here"
+            }
+            None => "not highlighted",
+        };
+        lines.push(Line::from(status));
+        let visits: Vec<String> = a
+            .placed
+            .iter()
+            .enumerate()
+            .filter(|(_, p)| p.square == Some(k))
+            .map(|(i, _)| i.to_string())
+            .collect();
+        if !visits.is_empty() {
+            lines.push(Line::from(format!(
+                "the execution is here at step {}",
+                visits.join(", ")
+            )));
+        }
+        let mentions: Vec<String> = app
+            .entries()
+            .iter()
+            .filter(|e| e.proposal.cells.contains(&name))
+            .map(|e| e.proposal.explanation.clone())
+            .collect();
+        if mentions.is_empty() {
+            lines.push(Line::from("no revision mentions it"));
+        }
+        for m in mentions {
+            lines.push(Line::from(format!("revision: {m}")));
+        }
+    }
+    frame.render_widget(
+        Paragraph::new(lines)
+            .wrap(Wrap { trim: false })
+            .block(
+                Block::default()
+                    .borders(Borders::ALL)
+                    .title(" cell (arrows move, esc leaves) "),
             )
             .style(t.style("chrome")),
         area,
