@@ -60,7 +60,7 @@ pub const KEYMAP: [Binding; 13] = [
     },
     Binding {
         keys: "s",
-        what: "select a map cell (arrows move, esc leaves): what lives there",
+        what: "select a map cell to see what lives there",
     },
     Binding {
         keys: "t",
