@@ -324,3 +324,38 @@ fn selecting_a_cell_shows_what_lives_there() {
     press(&mut app, Key::Esc);
     assert_eq!(app.cursor, None);
 }
+
+/// Play mode: the user is the robot; a command that breaks a guarantee is refused with the
+/// guarantee named, and a deadlock says "no possible system moves".
+#[test]
+fn playing_the_robot_against_the_counterstrategy() {
+    let mut app = opened("paper_example1.toml", "dark");
+    press(&mut app, Key::Char('p'));
+    let play = app.play.clone().expect("play mode starts");
+    assert_eq!(play.path.len(), 1);
+    let shown = text(&frame(&app, 100, 30));
+    assert!(shown.contains("your commands:"), "{shown}");
+    // Taking the first command each time, the counterstrategy drives the robot into a
+    // deadlock ("no possible system moves"); there every command is refused, with the
+    // guarantee it would break named.
+    let mut saw_deadlock = false;
+    let mut refused = None;
+    for _ in 0..20 {
+        press(&mut app, Key::Char('1'));
+        let said = app.play.as_ref().unwrap().said.clone().unwrap_or_default();
+        saw_deadlock |= said.contains("no possible system moves");
+        if said.starts_with("refused: ") {
+            refused = Some(said);
+            break;
+        }
+    }
+    let refused = refused.expect("a refused command");
+    assert!(
+        saw_deadlock,
+        "the deadlock was announced before the refusal"
+    );
+    assert!(refused.contains("breaking `sen' -> !r2'`"), "{refused}");
+    insta::assert_snapshot!(text(&frame(&app, 100, 30)));
+    press(&mut app, Key::Esc);
+    assert!(app.play.is_none());
+}

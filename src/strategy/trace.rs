@@ -202,6 +202,20 @@ impl<'a> Names<'a> {
 }
 
 /// At a deadlock state: which guarantee each available command breaks, and where.
+/// For state `id`: every command that may lead to a cell breaking a guarantee, with the cell
+/// and the guarantee (what a deadlock, or a refused move in the UI's play mode, shows).
+///
+/// # Errors
+/// The node budget.
+pub fn broken_at(
+    loaded: &Loaded,
+    cs: &CounterStrategy,
+    id: usize,
+    budget: usize,
+) -> Result<Vec<BrokenMove>, crate::Error> {
+    broken_moves(loaded, cs, id, &Names::new(loaded), budget)
+}
+
 fn broken_moves(
     loaded: &Loaded,
     cs: &CounterStrategy,

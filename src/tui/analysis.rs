@@ -3,12 +3,14 @@
 //! cut cells. Computed in the worker ([`super::worker`]), from the spec text and the
 //! revisions the user has accepted so far (the paper's Algorithm 1, one round per change).
 
-use crate::check::{self, CheckReport, DEFAULT_NODE_BUDGET};
+use crate::check::{self, CheckReport, DEFAULT_NODE_BUDGET, Loaded};
 use crate::compile::Geometry;
 use crate::revision::{Proposal, Revision, apply, livelock, propose, zone};
+use crate::strategy::counter::CounterStrategy;
 use crate::strategy::trace::Trace;
 use std::collections::BTreeMap;
 use std::path::Path;
+use std::sync::Arc;
 use std::time::Instant;
 
 /// Largest counterstrategy the UI extracts (continuous models use the symbolic path).
@@ -35,7 +37,7 @@ pub struct PlacedStep {
 }
 
 /// The analysis of one version of the task.
-#[derive(Clone, Debug)]
+#[derive(Clone)]
 pub struct Analysis {
     pub report: CheckReport,
     /// The round's proposals (empty when realizable, or when none is found).
@@ -47,6 +49,8 @@ pub struct Analysis {
     pub note: Option<String>,
     /// The workspace to draw (`None` for slugs files).
     pub workspace: Option<crate::spec::Workspace>,
+    /// The counterstrategy and the game it was read from (grid tasks): the play mode walks it.
+    pub counter: Option<Arc<(Loaded, CounterStrategy)>>,
     pub elapsed_ms: f64,
 }
 
@@ -79,6 +83,7 @@ pub fn analyse(source: &str, path: &Path, accepted: &[Revision]) -> Result<Analy
         marks: BTreeMap::new(),
         note: None,
         workspace: loaded.task.as_ref().map(|(t, _)| t.workspace.clone()),
+        counter: None,
         elapsed_ms: 0.0,
     };
     if analysis.report.realizable {
@@ -143,6 +148,7 @@ pub fn analyse(source: &str, path: &Path, accepted: &[Revision]) -> Result<Analy
                         })
                         .collect();
                 }
+                analysis.counter = Some(Arc::new((loaded, cs)));
             }
             Err(e) => analysis.note = Some(format!("no counterstrategy: {e}")),
         }

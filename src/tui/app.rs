@@ -17,7 +17,7 @@ pub struct Binding {
 }
 
 /// Every binding (the help overlay is generated from this list).
-pub const KEYMAP: [Binding; 13] = [
+pub const KEYMAP: [Binding; 14] = [
     Binding {
         keys: "q, Ctrl-C",
         what: "quit",
@@ -61,6 +61,10 @@ pub const KEYMAP: [Binding; 13] = [
     Binding {
         keys: "s",
         what: "select a map cell to see what lives there",
+    },
+    Binding {
+        keys: "p, 1-9",
+        what: "play the robot against the environment: p starts, digits pick commands",
     },
     Binding {
         keys: "t",
@@ -141,6 +145,17 @@ pub struct App {
     pub file_state: Option<String>,
     /// The selected map cell `(row, col)` in selection mode.
     pub cursor: Option<(usize, usize)>,
+    /// Play mode: the user is the robot, the environment plays its counterstrategy.
+    pub play: Option<Play>,
+}
+
+/// A game of the user (as the robot) against the counterstrategy.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Play {
+    /// Counterstrategy states visited, the current one last.
+    pub path: Vec<usize>,
+    /// What happened at the last key (a refused move and why, a deadlock, a goal).
+    pub said: Option<String>,
 }
 
 impl App {
@@ -170,6 +185,72 @@ impl App {
             watching: false,
             file_state: None,
             cursor: None,
+            play: None,
+        }
+    }
+
+    /// Play mode keys: `1`–`9` take that command, `esc` or `p` leaves.
+    fn play_key(&mut self, key: Key) -> Option<Effect> {
+        let play = self.play.as_mut()?;
+        let counter = self.analysis.as_ref()?.counter.clone()?;
+        let (loaded, cs) = (&counter.0, &counter.1);
+        match key {
+            Key::Esc | Key::Char('p') => {
+                self.play = None;
+                Some(Effect::None)
+            }
+            Key::Char(c @ '1'..='9') => {
+                let Some(&at) = play.path.last() else {
+                    return Some(Effect::None);
+                };
+                let state = &cs.states[at];
+                let index = c as usize - '1' as usize;
+                let Some(m) = state.moves.get(index) else {
+                    play.said = Some(format!("there is no command {c} here"));
+                    return Some(Effect::None);
+                };
+                if m.breaks_safety {
+                    let broken = crate::strategy::trace::broken_at(
+                        loaded,
+                        cs,
+                        at,
+                        crate::check::DEFAULT_NODE_BUDGET,
+                    )
+                    .unwrap_or_default();
+                    let name = command_label(loaded, &m.command);
+                    let why = broken
+                        .iter()
+                        .find(|b| b.command == name)
+                        .map(|b| format!("it may lead to {}, breaking `{}`", b.cell, b.guarantee))
+                        .unwrap_or_else(|| "it breaks a guarantee".into());
+                    play.said = Some(format!("refused: {name}: {why}"));
+                    return Some(Effect::None);
+                }
+                // The abstraction answers as the counterstrategy does.
+                let next = m.outcomes.iter().find_map(|o| match o.kind {
+                    crate::strategy::counter::OutcomeKind::Successor(t) => Some(t),
+                    _ => None,
+                });
+                match next {
+                    Some(t) => {
+                        play.path.push(t);
+                        play.said = if cs.states[t].deadlock {
+                            Some("the environment sets its input: no possible system moves (a deadlock)".into())
+                        } else {
+                            None
+                        };
+                    }
+                    None => {
+                        play.said = Some(
+                            "this move leaves the environment's winning region: the robot escapes"
+                                .into(),
+                        );
+                    }
+                }
+                Some(Effect::None)
+            }
+            Key::Char('q') | Key::CtrlC => None,
+            _ => Some(Effect::None),
         }
     }
 
@@ -249,6 +330,7 @@ impl App {
         }
         match result {
             Ok(a) => {
+                self.play = None;
                 self.analysis = Some(a);
                 self.error = None;
                 self.step = 0;
@@ -298,8 +380,31 @@ impl App {
         if let Some(effect) = self.cursor_key(key) {
             return effect;
         }
+        if let Some(effect) = self.play_key(key) {
+            return effect;
+        }
         let entries = self.entries().len();
         match key {
+            Key::Char('p') => {
+                let start = self.analysis.as_ref().and_then(|a| {
+                    let counter = a.counter.as_ref()?;
+                    counter.1.states.iter().find(|s| s.initial).map(|s| s.id)
+                });
+                match start {
+                    Some(id) => {
+                        self.play = Some(Play {
+                            path: vec![id],
+                            said: None,
+                        });
+                    }
+                    None => {
+                        self.message = Some(
+                            "nothing to play: the task is realizable, or has no explicit counterstrategy"
+                                .into(),
+                        );
+                    }
+                }
+            }
             Key::Char('s') if self.map_size().is_some() => {
                 // Start on the robot's cell, or the top-left corner.
                 let (_, cols) = self.map_size().unwrap_or((1, 1));
@@ -384,5 +489,13 @@ impl App {
             .file_stem()
             .map_or_else(|| "task".into(), |s| s.to_string_lossy().into_owned());
         self.path.with_file_name(format!("{stem}.revised.toml"))
+    }
+}
+
+/// A command's name from the counterstrategy's command values.
+pub fn command_label(loaded: &crate::check::Loaded, command: &[u32]) -> String {
+    match (&loaded.task, command.first()) {
+        (Some((task, layout)), Some(&v)) => layout.command_name(task, v).unwrap_or_default(),
+        _ => format!("{command:?}"),
     }
 }

@@ -41,7 +41,16 @@ fn map_lines<'a>(app: &'a App, a: &'a Analysis) -> Vec<Line<'a>> {
     let Some(ws) = &a.workspace else {
         return Vec::new();
     };
-    let robot = a.placed.get(app.step).and_then(|p| p.square);
+    let robot = match (&app.play, &a.counter) {
+        (Some(play), Some(counter)) => play.path.last().and_then(|&q| {
+            let (loaded, cs) = (&counter.0, &counter.1);
+            loaded
+                .task
+                .as_ref()
+                .map(|(_, l)| cs.states[q].values[l.cell])
+        }),
+        _ => a.placed.get(app.step).and_then(|p| p.square),
+    };
     let mut path: std::collections::BTreeMap<u32, bool> = std::collections::BTreeMap::new();
     for p in a.placed.iter().take(app.step + 1) {
         if let Some(k) = p.square {

@@ -20,6 +20,8 @@ pub fn draw(frame: &mut Frame<'_>, app: &App, area: Rect) {
     draw_revisions(frame, app, revisions);
     if app.cursor.is_some() {
         draw_cell(frame, app, trace);
+    } else if app.play.is_some() {
+        draw_play(frame, app, trace);
     } else {
         draw_trace(frame, app, trace);
     }
@@ -245,6 +247,90 @@ fn draw_cell(frame: &mut Frame<'_>, app: &App, area: Rect) {
                 Block::default()
                     .borders(Borders::ALL)
                     .title(" cell (arrows move, esc leaves) "),
+            )
+            .style(t.style("chrome")),
+        area,
+    );
+}
+
+/// Play mode: where the robot is, what the environment just set, and the commands to pick.
+fn draw_play(frame: &mut Frame<'_>, app: &App, area: Rect) {
+    let t = &app.theme;
+    let mut lines: Vec<Line<'_>> = Vec::new();
+    if let (Some(play), Some(counter)) = (
+        &app.play,
+        app.analysis.as_ref().and_then(|a| a.counter.clone()),
+    ) && let Some(&at) = play.path.last()
+    {
+        let (loaded, cs) = (&counter.0, &counter.1);
+        let state = &cs.states[at];
+        let game = &loaded.game;
+        let inputs = |values: &[u32]| -> String {
+            cs.input_vars
+                .iter()
+                .zip(values)
+                .map(|(&v, &x)| {
+                    let name = &game.variables[v].name;
+                    if x == 1 {
+                        name.clone()
+                    } else {
+                        format!("!{name}")
+                    }
+                })
+                .collect::<Vec<_>>()
+                .join(" ")
+        };
+        let cell = loaded
+            .task
+            .as_ref()
+            .map(|(_, l)| l.cell_name(state.values[l.cell]))
+            .unwrap_or_default();
+        let current: Vec<u32> = cs.input_vars.iter().map(|&v| state.values[v]).collect();
+        lines.push(Line::styled(
+            format!(
+                "you are the robot, move {} at {cell}; inputs {}",
+                play.path.len() - 1,
+                inputs(&current)
+            ),
+            t.style("title"),
+        ));
+        lines.push(Line::from(format!(
+            "the environment sets {} next",
+            inputs(&state.input)
+        )));
+        let moves: Vec<String> = state
+            .moves
+            .iter()
+            .enumerate()
+            .map(|(i, m)| {
+                let mark = if m.breaks_safety {
+                    " (breaks a guarantee)"
+                } else {
+                    ""
+                };
+                format!(
+                    "{} {}{mark}",
+                    i + 1,
+                    crate::tui::app::command_label(loaded, &m.command)
+                )
+            })
+            .collect();
+        if moves.is_empty() {
+            lines.push(Line::styled("no possible system moves", t.style("bad")));
+        } else {
+            lines.push(Line::from(format!("your commands: {}", moves.join(", "))));
+        }
+        if let Some(said) = &play.said {
+            lines.push(Line::styled(said.clone(), t.style("bad")));
+        }
+    }
+    frame.render_widget(
+        Paragraph::new(lines)
+            .wrap(Wrap { trim: false })
+            .block(
+                Block::default()
+                    .borders(Borders::ALL)
+                    .title(" play (1-9 command, esc leaves) "),
             )
             .style(t.style("chrome")),
         area,
