@@ -359,3 +359,14 @@ fn playing_the_robot_against_the_counterstrategy() {
     press(&mut app, Key::Esc);
     assert!(app.play.is_none());
 }
+
+/// While a toggle's re-synthesis runs, the accepted proposal is listed once (as accepted).
+#[test]
+fn an_accepted_proposal_is_listed_once_while_the_next_round_runs() {
+    let mut app = opened("factory_grid.toml", "dark");
+    let before = app.entries().len();
+    assert_eq!(app.key(Key::Char(' ')), Effect::Synthesize);
+    let entries = app.entries();
+    assert_eq!(entries.len(), before, "no entry is duplicated");
+    assert!(entries[0].accepted && !entries[1].accepted);
+}

@@ -351,10 +351,17 @@ impl App {
             })
             .collect();
         if let Some(a) = &self.analysis {
-            out.extend(a.proposals.iter().map(|p| Entry {
-                proposal: p.clone(),
-                accepted: false,
-            }));
+            // While the next round is computed, the shown proposals are the last round's: the
+            // ones just accepted are listed once, as accepted.
+            out.extend(
+                a.proposals
+                    .iter()
+                    .filter(|p| !self.accepted.contains(p))
+                    .map(|p| Entry {
+                        proposal: p.clone(),
+                        accepted: false,
+                    }),
+            );
         }
         out
     }
