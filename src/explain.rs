@@ -129,13 +129,9 @@ pub fn livelock_sentence(
     target: Option<&str>,
     required: &[(String, bool)],
 ) -> String {
-    let from = list(cells, "or");
-    let waits = match target {
-        Some(region) => format!("waits to enter {region} from {from}"),
-        None => format!("waits at {from}"),
-    };
     format!(
-        "Infinitely often, when the robot {waits}, {}.",
+        "Infinitely often, when the robot {}, {}.",
+        waiting(cells, target, "waits"),
         requirement_phrase(required)
     )
 }
@@ -147,15 +143,20 @@ pub fn waiting_sentence(
     target: Option<&str>,
     required: &[(String, bool)],
 ) -> String {
-    let from = list(cells, "or");
-    let waits = match target {
-        Some(region) => format!("keeps waiting to enter {region} from {from}"),
-        None => format!("keeps waiting at {from}"),
-    };
     format!(
-        "If the robot {waits}, {} infinitely often.",
+        "If the robot {}, {} infinitely often.",
+        waiting(cells, target, "keeps waiting"),
         requirement_phrase(required)
     )
+}
+
+/// "waits to enter r2 from x3 or x7", "waits at x7".
+fn waiting(cells: &[String], target: Option<&str>, verb: &str) -> String {
+    let from = list(cells, "or");
+    match target {
+        Some(region) => format!("{verb} to enter {region} from {from}"),
+        None => format!("{verb} at {from}"),
+    }
 }
 
 #[cfg(test)]

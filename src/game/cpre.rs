@@ -52,15 +52,24 @@ impl SymbolicGame {
     /// # Errors
     /// The node budget.
     pub fn pre_env(&self, target: &Bdd) -> Result<Bdd, GameError> {
+        let system = self.system_cannot_avoid(target)?;
+        self.rho_e_parts.and_exists(&system, &self.ops)
+    }
+
+    /// The system's half of [`Self::pre_env`], over `(v, x')`: every available command has
+    /// an outcome that breaks `ρs` or lies in `target`.
+    ///
+    /// # Errors
+    /// The node budget.
+    pub fn system_cannot_avoid(&self, target: &Bdd) -> Result<Bdd, GameError> {
         let ops = &self.ops;
-        let system = match &self.motion {
+        match &self.motion {
             Some(m) => {
                 let reach = ops.and_exists(&m.delta, target, &self.y_next)?;
                 let bad = ops.or(&m.can_break, &reach)?;
-                ops.imp_for_all(&m.avail, &bad, &self.u_next)?
+                ops.imp_for_all(&m.avail, &bad, &self.u_next)
             }
-            None => self.rho_s_parts.imp_for_all(target, ops)?,
-        };
-        self.rho_e_parts.and_exists(&system, ops)
+            None => self.rho_s_parts.imp_for_all(target, ops),
+        }
     }
 }

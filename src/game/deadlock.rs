@@ -8,7 +8,7 @@
 //!   whatever the robot commands (Algorithm 2's backward search, over all positions rather
 //!   than those of one counterstrategy, so it contains every counterstrategy's `Q_commit`);
 //! - `Forcing(v, x')`: the inputs with which it does so from a committed `v` (the `ψ2` of
-//!   eq. envSafety).
+//!   eq. envSafety): `ρe ∧` [`SymbolicGame::system_cannot_avoid`]`(C')`.
 
 use crate::game::GameError;
 use crate::game::symbolic::SymbolicGame;
@@ -28,28 +28,6 @@ pub struct DeadlockRegion {
 }
 
 impl SymbolicGame {
-    /// The inputs `x'` after which every available command has an outcome that breaks `ρs`
-    /// or lies in `target` (over `(v, v')`): `Pre^c` before its `∃x'`.
-    ///
-    /// # Errors
-    /// The node budget.
-    pub fn forcing_inputs(&self, target: &Bdd) -> Result<Bdd, GameError> {
-        let ops = &self.ops;
-        let Some(m) = &self.motion else {
-            let system = self.rho_s_parts.imp_for_all(target, ops)?;
-            return self.rho_e_and(&system);
-        };
-        let reach = ops.and_exists(&m.delta, target, &self.y_next)?;
-        let bad = ops.or(&m.can_break, &reach)?;
-        let system = ops.imp_for_all(&m.avail, &bad, &self.u_next)?;
-        self.rho_e_and(&system)
-    }
-
-    fn rho_e_and(&self, set: &Bdd) -> Result<Bdd, GameError> {
-        let rho_e = self.rho_e()?;
-        self.ops.and(&rho_e, set)
-    }
-
     /// [`DeadlockRegion`] of the losing region `¬win`.
     ///
     /// # Errors
@@ -58,10 +36,15 @@ impl SymbolicGame {
         let ops = &self.ops;
         let losing = ops.and_not(&self.valid, win)?;
         let x_next = &self.x_next;
+        // `ρe` once: the fixpoint below needs `Pre^c` before its `∃x'` at every step.
+        let rho_e = self.rho_e()?;
+        let forcing_inputs = |target: &Bdd| -> Result<Bdd, GameError> {
+            ops.and(&rho_e, &self.system_cannot_avoid(target)?)
+        };
         let (dead, breaking_cells) = match &self.motion {
             Some(m) => {
                 let safe = ops.exists(&m.avail_safe, &self.u_next)?;
-                let stuck = ops.and_not(&self.rho_e()?, &safe)?;
+                let stuck = ops.and_not(&rho_e, &safe)?;
                 let dead = ops.and(&losing, &ops.exists(&stuck, x_next)?)?;
                 // Successor cells of commands from dead positions (after a stuck input)
                 // that break safety.
@@ -80,35 +63,25 @@ impl SymbolicGame {
                 (dead, ops.exists(&broken, &others)?)
             }
             None => {
-                let stuck = ops.and_not(
-                    &self.rho_e()?,
-                    &self
-                        .rho_s_parts
-                        .conjunction(ops, self.enc.set.mk_true())?
-                        .exists(&self.u_next),
-                )?;
+                let rho_s = self.rho_s()?;
+                let stuck = ops.and_not(&rho_e, &ops.exists(&rho_s, &self.u_next)?)?;
                 (
                     ops.and(&losing, &ops.exists(&stuck, x_next)?)?,
                     self.enc.set.mk_false(),
                 )
             }
         };
+        // The inputs forcing into the last iterate are those of the fixpoint when it stops.
         let mut committed = dead.clone();
-        loop {
-            let pre = ops.exists(&self.forcing_inputs(&self.enc.prime(&committed))?, x_next)?;
+        let forcing = loop {
+            let inputs = forcing_inputs(&self.enc.prime(&committed))?;
+            let pre = ops.exists(&inputs, x_next)?;
             let next = ops.or(&committed, &ops.and(&losing, &pre)?)?;
             if next == committed {
-                break;
+                break ops.and(&committed, &inputs)?;
             }
             committed = next;
-        }
-        let forcing = ops.and(
-            &committed,
-            &self.forcing_inputs(&self.enc.prime(&committed))?,
-        )?;
-        // Keep only what speaks about the next inputs and the current position.
-        let forcing = ops.exists(&forcing, &self.u_next)?;
-        let forcing = ops.exists(&forcing, &self.y_next)?;
+        };
         Ok(DeadlockRegion {
             dead,
             committed,

@@ -83,13 +83,7 @@ fn draw_revisions(frame: &mut Frame<'_>, app: &App, area: Rect) {
     } else {
         " revisions (space accepts, enter shows formulas) "
     };
-    frame.render_widget(
-        Paragraph::new(lines)
-            .wrap(Wrap { trim: false })
-            .block(Block::default().borders(Borders::ALL).title(title))
-            .style(t.style("chrome")),
-        area,
-    );
+    panel(frame, app, lines, title, area);
 }
 
 fn draw_trace(frame: &mut Frame<'_>, app: &App, area: Rect) {
@@ -162,17 +156,7 @@ fn draw_trace(frame: &mut Frame<'_>, app: &App, area: Rect) {
             lines.push(Line::styled(ending, t.style("bad")));
         }
     }
-    frame.render_widget(
-        Paragraph::new(lines)
-            .wrap(Wrap { trim: false })
-            .block(
-                Block::default()
-                    .borders(Borders::ALL)
-                    .title(" execution (← → steps) "),
-            )
-            .style(t.style("chrome")),
-        area,
-    );
+    panel(frame, app, lines, " execution (← → steps) ", area);
 }
 
 /// Selection mode: what lives in the selected cell.
@@ -240,17 +224,7 @@ fn draw_cell(frame: &mut Frame<'_>, app: &App, area: Rect) {
             lines.push(Line::from(format!("revision: {m}")));
         }
     }
-    frame.render_widget(
-        Paragraph::new(lines)
-            .wrap(Wrap { trim: false })
-            .block(
-                Block::default()
-                    .borders(Borders::ALL)
-                    .title(" cell (arrows move, esc leaves) "),
-            )
-            .style(t.style("chrome")),
-        area,
-    );
+    panel(frame, app, lines, " cell (arrows move, esc leaves) ", area);
 }
 
 /// Play mode: where the robot is, what the environment just set, and the commands to pick.
@@ -324,15 +298,16 @@ fn draw_play(frame: &mut Frame<'_>, app: &App, area: Rect) {
             lines.push(Line::styled(said.clone(), t.style("bad")));
         }
     }
+    panel(frame, app, lines, " play (1-9 command, esc leaves) ", area);
+}
+
+/// A bordered panel of wrapped lines in the chrome style.
+fn panel(frame: &mut Frame<'_>, app: &App, lines: Vec<Line<'_>>, title: &str, area: Rect) {
     frame.render_widget(
         Paragraph::new(lines)
             .wrap(Wrap { trim: false })
-            .block(
-                Block::default()
-                    .borders(Borders::ALL)
-                    .title(" play (1-9 command, esc leaves) "),
-            )
-            .style(t.style("chrome")),
+            .block(Block::default().borders(Borders::ALL).title(title))
+            .style(app.theme.style("chrome")),
         area,
     );
 }
