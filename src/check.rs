@@ -69,6 +69,15 @@ pub struct Loaded {
     pub abstraction_ms: Option<f64>,
 }
 
+impl Loaded {
+    /// The robot has continuous dynamics (its abstraction is too large to list states of).
+    pub fn is_continuous(&self) -> bool {
+        self.task.as_ref().is_some_and(|(_, layout)| {
+            matches!(layout.geometry, crate::compile::Geometry::Continuous(_))
+        })
+    }
+}
+
 /// Reads a spec file's text into a game; the format is chosen by `path`'s extension
 /// (`.toml` tasks, `.structuredslugs`, `.slugsin`, slugs' `.txt` examples).
 ///
@@ -294,7 +303,30 @@ pub fn counterstrategy(
 ) -> Result<crate::strategy::counter::CounterStrategy, crate::strategy::counter::CounterError> {
     let symbolic = SymbolicGame::new(&loaded.game, node_budget)?;
     let env = symbolic.solve_env()?;
-    crate::strategy::counter::extract(&symbolic, &env, state_budget)
+    crate::strategy::counter::extract(
+        std::sync::Arc::new(symbolic),
+        std::sync::Arc::new(env),
+        state_budget,
+    )
+}
+
+/// The counterstrategy to visit on demand ([`Explorer`](crate::strategy::counter::Explorer)):
+/// the environment's fixpoint is solved, only the initial states are listed.
+///
+/// # Errors
+/// As [`counterstrategy`].
+pub fn explorer(
+    loaded: &Loaded,
+    node_budget: usize,
+    state_budget: usize,
+) -> Result<crate::strategy::counter::Explorer, crate::strategy::counter::CounterError> {
+    let symbolic = SymbolicGame::new(&loaded.game, node_budget)?;
+    let env = symbolic.solve_env()?;
+    crate::strategy::counter::Explorer::new(
+        std::sync::Arc::new(symbolic),
+        std::sync::Arc::new(env),
+        state_budget,
+    )
 }
 
 /// [`counterstrategy`] as JSON, labelled like the controller's.

@@ -10,6 +10,8 @@ pub enum GameError {
     NodeBudget { what: String, budget: usize },
     #[error("the game has {0} BDD variables; at most 65535 are supported")]
     TooManyVariables(usize),
+    #[error("cancelled")]
+    Cancelled,
 }
 
 pub mod counter_solve;

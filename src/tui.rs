@@ -169,7 +169,7 @@ fn event_loop(
             },
         };
         while let Ok(done) = worker.results.try_recv() {
-            app.finished(done.generation, done.result);
+            app.finished(done.generation, done.update);
         }
         if let Some(w) = &watch {
             while w.changes.try_recv().is_ok() {
@@ -203,6 +203,7 @@ fn event_loop(
         match app.key(key) {
             Effect::Quit => return Ok(()),
             Effect::Synthesize => worker.submit(app.job()),
+            Effect::Cancel => worker.cancel(),
             Effect::Write => write_revised(app),
             Effect::Edit => {
                 input.pause(true);

@@ -88,6 +88,24 @@ fn trace_names_the_deadlock_and_the_broken_guarantee() {
     );
 }
 
+/// A continuous model's counterstrategy is too large to list: the trace is walked on demand
+/// and still ends where the environment wins, naming what the robot cannot do there.
+#[test]
+fn trace_of_a_continuous_model_is_explored_on_demand() {
+    let out = specmend(&["trace", "specs/door_double_integrator.toml"]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(1), "{stdout}");
+    assert!(stdout.contains("explored on demand"), "{stdout}");
+    assert!(stdout.contains("deadlock at step"), "{stdout}");
+    let json = specmend(&["trace", "--json", "specs/door_double_integrator.toml"]);
+    let trace: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
+    assert_eq!(trace["explored"], true);
+    assert_eq!(trace["ending"]["kind"], "deadlock");
+    // Continuous cells are named by their centre, with the velocity.
+    let first = trace["steps"][0]["cell"].as_str().unwrap();
+    assert!(first.starts_with("(x ") && first.contains("vx "), "{first}");
+}
+
 #[test]
 fn trace_of_a_realizable_task_says_so() {
     let out = specmend(&["trace", "--json", "specs/patrol_grid.toml"]);

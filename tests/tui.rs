@@ -9,6 +9,7 @@ use specmend::tui::analysis::analyse;
 use specmend::tui::app::{App, Effect, Key};
 use specmend::tui::theme::{self, Theme};
 use specmend::tui::view;
+use specmend::tui::worker::Update;
 use std::path::{Path, PathBuf};
 
 fn spec(name: &str) -> (String, PathBuf) {
@@ -35,14 +36,22 @@ fn opened(name: &str, theme: &str) -> App {
 /// Runs the pending job the way the worker does.
 fn settle(app: &mut App) {
     let job = app.job();
-    let result = analyse(&job.source, &job.path, &job.accepted).map_err(|e| e.to_string());
-    app.finished(job.generation, result);
+    match analyse(&job.source, &job.path, &job.accepted, &|_| {}) {
+        Ok((analysis, deferred)) => {
+            app.finished(job.generation, Update::Analysis(Ok(Box::new(analysis))));
+            if let Some(d) = deferred {
+                let execution = d.execution().map_err(|e| e.to_string());
+                app.finished(job.generation, Update::Execution(execution));
+            }
+        }
+        Err(e) => app.finished(job.generation, Update::Analysis(Err(e.to_string()))),
+    }
 }
 
 fn press(app: &mut App, key: Key) {
     match app.key(key) {
         Effect::Synthesize => settle(app),
-        Effect::Quit | Effect::Write | Effect::Edit | Effect::None => {}
+        Effect::Quit | Effect::Write | Effect::Edit | Effect::Cancel | Effect::None => {}
     }
 }
 
@@ -276,6 +285,68 @@ fn first_frames_of_the_grid_specs() {
     }
 }
 
+/// Continuous models: the first frame of each, and on the unrealizable double-integrator
+/// door an execution walked on demand, the robot drawn as an arrow along its velocity at the
+/// map square holding its cell's centre; playing from a step and letting the abstraction
+/// take another successor moves the robot to another cell of the same command.
+#[test]
+fn continuous_models_show_an_execution_with_the_heading() {
+    let app = opened("door_unicycle.toml", "dark");
+    assert!(app.analysis.as_ref().unwrap().report.realizable);
+    insta::assert_snapshot!("door_unicycle.toml", text(&frame(&app, 110, 36)));
+
+    let mut app = opened("door_double_integrator.toml", "dark");
+    let a = app.analysis.as_ref().unwrap();
+    assert!(!a.report.realizable && !a.pending);
+    let trace = a.trace.as_ref().expect("an execution");
+    assert!(trace.explored, "walked on demand");
+    assert_eq!(a.placed.len(), trace.steps.len());
+    // The robot's square and glyph at every step: an arrow where it moves.
+    let ws = a.workspace.clone().unwrap();
+    for step in 0..trace.steps.len() {
+        app.step = step;
+        let placed = app.analysis.as_ref().unwrap().placed[step].clone();
+        let k = placed.square.expect("on the map") as usize;
+        let buffer = frame(&app, 110, 36);
+        // Below the title bar, inside the map's border, after a space.
+        let (x, y) = (2 + (k % ws.cols) as u16, 2 + (k / ws.cols) as u16);
+        let glyph = buffer[(x, y)].symbol().to_string();
+        match placed.heading {
+            Some(_) => assert!("→↗↑↖←↙↓↘".contains(&glyph), "step {step}: {glyph:?}"),
+            None => assert_eq!(glyph, app.theme.glyph("robot").to_string(), "step {step}"),
+        }
+    }
+    app.step = 0;
+    insta::assert_snapshot!("door_double_integrator.toml", text(&frame(&app, 110, 36)));
+
+    // Play from step 0: take the first safe command, then ask for its other outcomes.
+    press(&mut app, Key::Char('p'));
+    let key = first_safe_command(&app).expect("a safe command at the start");
+    press(&mut app, Key::Char(key));
+    let first = app.play.as_ref().unwrap().path.clone();
+    press(&mut app, Key::Char('o'));
+    let other = app.play.as_ref().unwrap().path.clone();
+    assert_eq!(first.len(), other.len(), "o replaces the last step");
+    let counter = app.analysis.as_ref().unwrap().counter.clone().unwrap();
+    let explorer = counter.explorer.lock().unwrap();
+    let (from, index) = app.play.as_ref().unwrap().moves[0];
+    let outcomes = explorer.strategy().states[from].moves[index]
+        .outcomes
+        .iter()
+        .filter(|o| {
+            matches!(
+                o.kind,
+                specmend::strategy::counter::OutcomeKind::Successor(_)
+            )
+        })
+        .count();
+    if outcomes > 1 {
+        assert_ne!(first.last(), other.last(), "another successor");
+    } else {
+        assert_eq!(first.last(), other.last(), "the only successor");
+    }
+}
+
 /// Mid-trace on the livelock of the paper example (its deadlock revision accepted): the path so
 /// far, coloured by the sensor, with the cut cells.
 #[test]
@@ -325,6 +396,16 @@ fn selecting_a_cell_shows_what_lives_there() {
     assert_eq!(app.cursor, None);
 }
 
+/// The digit of the first command at the play's current state that breaks no guarantee.
+fn first_safe_command(app: &App) -> Option<char> {
+    let play = app.play.as_ref()?;
+    let counter = app.analysis.as_ref()?.counter.clone()?;
+    let explorer = counter.explorer.lock().unwrap();
+    let state = &explorer.strategy().states[*play.path.last()?];
+    let index = state.moves.iter().position(|m| !m.breaks_safety)?;
+    char::from_digit(u32::try_from(index + 1).ok()?, 10)
+}
+
 /// Play mode: the user is the robot; a command that breaks a guarantee is refused with the
 /// guarantee named, and a deadlock says "no possible system moves".
 #[test]
@@ -335,25 +416,33 @@ fn playing_the_robot_against_the_counterstrategy() {
     assert_eq!(play.path.len(), 1);
     let shown = text(&frame(&app, 100, 30));
     assert!(shown.contains("your commands:"), "{shown}");
-    // Taking the first command each time, the counterstrategy drives the robot into a
+    // Taking the first safe command each time, the counterstrategy drives the robot into a
     // deadlock ("no possible system moves"); there every command is refused, with the
     // guarantee it would break named.
-    let mut saw_deadlock = false;
-    let mut refused = None;
+    let said = |app: &App| app.play.as_ref().unwrap().said.clone().unwrap_or_default();
+    let mut saw_deadlock = said(&app).contains("no possible system moves");
     for _ in 0..20 {
-        press(&mut app, Key::Char('1'));
-        let said = app.play.as_ref().unwrap().said.clone().unwrap_or_default();
-        saw_deadlock |= said.contains("no possible system moves");
-        if said.starts_with("refused: ") {
-            refused = Some(said);
+        if saw_deadlock {
             break;
         }
+        let key = first_safe_command(&app).unwrap_or('1');
+        press(&mut app, Key::Char(key));
+        let now = said(&app);
+        assert!(
+            !now.starts_with("refused"),
+            "a safe command was refused: {now}"
+        );
+        saw_deadlock = now.contains("no possible system moves");
     }
-    let refused = refused.expect("a refused command");
-    assert!(
-        saw_deadlock,
-        "the deadlock was announced before the refusal"
+    assert!(saw_deadlock, "the counterstrategy reaches a deadlock");
+    assert_eq!(
+        first_safe_command(&app),
+        None,
+        "a deadlock has no safe command"
     );
+    press(&mut app, Key::Char('1'));
+    let refused = app.play.as_ref().unwrap().said.clone().unwrap_or_default();
+    assert!(refused.starts_with("refused: "), "{refused}");
     assert!(refused.contains("breaking `sen' -> !r2'`"), "{refused}");
     insta::assert_snapshot!(text(&frame(&app, 100, 30)));
     press(&mut app, Key::Esc);

@@ -114,6 +114,19 @@ impl StateGrid {
         indices.map(|i| self.code(&i))
     }
 
+    /// The direction of travel at a cell's centre (radians, counter-clockwise from +x): the
+    /// heading `theta` of a unicycle, the velocity's direction of a double integrator; `None`
+    /// at rest or for a model without either.
+    pub fn heading(&self, code: u32) -> Option<f64> {
+        let centre = self.centre(code);
+        let axis = |name: &str| self.axes.iter().position(|a| a.name == name);
+        if let Some(t) = axis("theta") {
+            return Some(centre[t]);
+        }
+        let (vx, vy) = (centre[axis("vx")?], centre[axis("vy")?]);
+        (vx.hypot(vy) > 1e-9).then(|| vy.atan2(vx))
+    }
+
     /// "(x 1.20, y 0.45, theta 0.30)".
     pub fn label(&self, code: u32) -> String {
         let parts: Vec<String> = self

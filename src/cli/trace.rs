@@ -47,8 +47,21 @@ fn trace(args: &TraceArgs) -> Result<(String, Option<Trace>), crate::Error> {
     if report.realizable {
         return Ok((name, None));
     }
-    let cs = check::counterstrategy(&loaded, args.node_budget, args.state_budget)?;
-    let t = crate::strategy::trace::trace(&loaded, &cs, args.node_budget)?;
+    let mut explorer = check::explorer(&loaded, args.node_budget, args.state_budget)?;
+    // A continuous model's counterstrategy is too large to list: walk it on demand.
+    if !loaded.is_continuous() {
+        match explorer.expand_all() {
+            Ok(()) => {
+                let t =
+                    crate::strategy::trace::trace(&loaded, explorer.strategy(), args.node_budget)?;
+                return Ok((name, t));
+            }
+            Err(crate::strategy::counter::CounterError::StateBudget(_)) => {}
+            Err(e) => return Err(e.into()),
+        }
+    }
+    explorer.set_state_budget(usize::MAX);
+    let t = crate::strategy::trace::explored_trace(&loaded, &mut explorer, args.node_budget)?;
     Ok((name, t))
 }
 
@@ -130,9 +143,25 @@ pub fn render(name: &str, t: &Trace) -> String {
             if broken.is_empty() {
                 out.push_str("  no command is available here\n");
             }
+            // One line per command: the first cell it breaks a guarantee in, and how many more.
+            let mut shown: Vec<(&str, usize)> = Vec::new();
             for b in broken {
+                match shown.iter_mut().find(|(c, _)| *c == b.command) {
+                    Some((_, more)) => *more += 1,
+                    None => shown.push((&b.command, 0)),
+                }
+            }
+            for (command, more) in shown {
+                let Some(b) = broken.iter().find(|b| b.command == command) else {
+                    continue;
+                };
+                let others = match more {
+                    0 => String::new(),
+                    1 => " (or 1 other cell)".into(),
+                    n => format!(" (or {n} other cells)"),
+                };
                 out.push_str(&format!(
-                    "  {} may lead to {}, breaking `{}`\n",
+                    "  {} may lead to {}{others}, breaking `{}`\n",
                     b.command, b.cell, b.guarantee
                 ));
             }
@@ -146,6 +175,11 @@ pub fn render(name: &str, t: &Trace) -> String {
                 "livelock: step {last} returns to step {cycle_start} (↻); going around forever, the robot never fulfils `GF {blocked_goal}` while the environment keeps its assumptions\n"
             ));
         }
+    }
+    if t.explored {
+        out.push_str(
+            "(the counterstrategy is too large to list; this execution was explored on demand, from the initial position nearest the environment's target)\n",
+        );
     }
     out
 }

@@ -1,8 +1,29 @@
 //! BDD operations under a node budget: every result larger than the budget becomes
-//! [`GameError::NodeBudget`] instead of a process that eats all memory.
+//! [`GameError::NodeBudget`] instead of a process that eats all memory. Every operation also
+//! checks a process-wide cancellation flag ([`request_cancel`]), so the terminal UI can stop a
+//! synthesis it no longer needs between two BDD operations.
 
 use crate::game::GameError;
 use biodivine_lib_bdd::{Bdd, BddVariable, op_function};
+use std::sync::atomic::{AtomicBool, Ordering};
+
+static CANCEL: AtomicBool = AtomicBool::new(false);
+
+/// Makes every BDD operation from now on fail with [`GameError::Cancelled`], in every thread,
+/// until [`clear_cancel`].
+pub fn request_cancel() {
+    CANCEL.store(true, Ordering::Relaxed);
+}
+
+/// Lets BDD operations run again.
+pub fn clear_cancel() {
+    CANCEL.store(false, Ordering::Relaxed);
+}
+
+/// A cancellation was requested and not cleared.
+pub fn cancel_requested() -> bool {
+    CANCEL.load(Ordering::Relaxed)
+}
 
 /// The node budget and the label of the computation it guards (for the error message).
 #[derive(Clone, Debug)]
@@ -33,7 +54,9 @@ impl Ops {
     }
 
     fn check(&self, bdd: Bdd) -> Result<Bdd, GameError> {
-        if bdd.size() > self.budget {
+        if cancel_requested() {
+            Err(GameError::Cancelled)
+        } else if bdd.size() > self.budget {
             Err(self.over())
         } else {
             Ok(bdd)
@@ -41,6 +64,9 @@ impl Ops {
     }
 
     fn apply(&self, a: &Bdd, b: &Bdd, op: OpFn) -> Result<Bdd, GameError> {
+        if cancel_requested() {
+            return Err(GameError::Cancelled);
+        }
         Bdd::binary_op_with_limit(self.budget, a, b, op).ok_or_else(|| self.over())
     }
 

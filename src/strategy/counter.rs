@@ -28,7 +28,8 @@ use crate::strategy::json as json_labels;
 use crate::strategy::valuations::{assignments, decode, point, restrict_current};
 use biodivine_lib_bdd::{Bdd, BddVariable};
 use serde_json::{Value, json};
-use std::collections::{HashMap, VecDeque};
+use std::collections::HashMap;
+use std::sync::Arc;
 
 /// At most this many valuations are listed in [`CounterState::winning_inputs`].
 pub const WINNING_INPUTS_LIMIT: usize = 4096;
@@ -64,6 +65,10 @@ pub struct CounterState {
     /// The `μW1` level of the position ([`EnvSolution::level_of`]): it never grows along a
     /// transition, and while it stays `blocked_goal` stays and is not fulfilled.
     pub level: usize,
+    /// The least `n ≥ 1` with the position in `L^n` of `layers[blocked_goal][pursued_assumption]`
+    /// at its level: the environment's distance to its target (a deadlock input at 1).
+    #[serde(skip)]
+    pub layer: usize,
     /// The environment's next input `x'`, over [`CounterStrategy::input_vars`].
     pub input: Vec<u32>,
     /// After `input` the system has no safe move; `moves` say why and nothing is followed.
@@ -78,6 +83,10 @@ pub struct CounterState {
     /// Some legal input is not in `M_X(q)`: after it the system has a move into its winning
     /// region (the paper's `Q_cut`). Exact even when `winning_inputs` is `None`.
     pub cut: bool,
+    /// `input`, `deadlock`, `moves`, `winning_inputs` and `cut` are computed (an
+    /// [`Explorer`] computes them when a state is first visited).
+    #[serde(skip)]
+    pub expanded: bool,
 }
 
 /// One system command at a state, after the state's input.
@@ -147,9 +156,9 @@ pub enum CounterError {
 }
 
 /// The BDD facts of the game the extraction needs at every state.
-struct Ctx<'a> {
-    g: &'a SymbolicGame,
-    env: &'a EnvSolution,
+struct Ctx {
+    g: Arc<SymbolicGame>,
+    env: Arc<EnvSolution>,
     ops: Ops,
     rho_e: Bdd,
     rho_s: Bdd,
@@ -170,7 +179,25 @@ struct Rank {
     layer: usize,
 }
 
-/// Builds the explicit counterstrategy reachable from the losing initial positions.
+/// Builds the explicit counterstrategy reachable from the losing initial positions: an
+/// [`Explorer`] that visits every state, breadth first.
+///
+/// # Errors
+/// Realizable, no initial position, the state budget, or the node budget.
+pub fn extract(
+    g: Arc<SymbolicGame>,
+    env: Arc<EnvSolution>,
+    state_budget: usize,
+) -> Result<CounterStrategy, CounterError> {
+    let mut explorer = Explorer::new(g, env, state_budget)?;
+    explorer.expand_all()?;
+    Ok(explorer.strategy)
+}
+
+/// The counterstrategy, computed state by state on demand: a state is listed when it is first
+/// reached and expanded (its input, moves and outcomes) when it is visited. What a state
+/// holds does not depend on the order of visits, so a walk through a task too large to
+/// extract whole (a continuous model) shows the same states [`extract`] would.
 ///
 /// Initial states: every initial position not in `Win` (robotics rule), or for slugs' rule
 /// every valuation allowed by env init ∧ sys init whose input valuation has no winning output
@@ -183,82 +210,114 @@ struct Rank {
 /// rings). Outcomes in `T_{i,j}(L^{n-1})` of safe commands are followed. A successor keeps `i`
 /// while it is in `W2_i` of its own level (always, when the level did not drop) and otherwise
 /// takes the least goal blocked there; `j` advances when the transition fulfils `Je_j`.
-///
-/// # Errors
-/// Realizable, no initial position, the state budget, or the node budget.
-pub fn extract(
-    g: &SymbolicGame,
-    env: &EnvSolution,
+pub struct Explorer {
+    ctx: Ctx,
+    strategy: CounterStrategy,
+    index: HashMap<(Vec<u32>, usize, usize), usize>,
     state_budget: usize,
-) -> Result<CounterStrategy, CounterError> {
-    let ops = Ops {
-        what: "the counterstrategy",
-        ..g.ops.clone()
-    };
-    let owned = |o: Owner| -> Vec<VarId> {
-        (0..g.enc.vars.len())
-            .filter(|&i| g.enc.vars[i].owner == o)
-            .collect()
-    };
-    let mut ctx = Ctx {
-        g,
-        env,
-        rho_e: g.rho_e()?,
-        rho_s: g.rho_s()?,
-        lose_next: g.enc.prime(&env.lose),
-        ops,
-        env_vars: owned(Owner::Env),
-        sys_vars: owned(Owner::Sys),
-        abs_vars: owned(Owner::Abstraction),
-        targets: HashMap::new(),
-    };
-    let (initial, unstartable_inputs) = initial_positions(g, env)?;
-    let n_env = g.env_live.len();
+}
 
-    let mut states: Vec<CounterState> = Vec::new();
-    let mut index: HashMap<(Vec<u32>, usize, usize), usize> = HashMap::new();
-    let mut queue = VecDeque::new();
-    let mut intern = |values: Vec<u32>,
-                      rank: Rank,
-                      assumption: usize,
-                      initial: bool,
-                      states: &mut Vec<CounterState>,
-                      queue: &mut VecDeque<usize>|
-     -> Result<usize, CounterError> {
-        let key = (values, rank.goal, assumption);
-        if let Some(&id) = index.get(&key) {
-            return Ok(id);
+impl Explorer {
+    /// Lists the initial states (none expanded yet).
+    ///
+    /// # Errors
+    /// Realizable, no initial position, the state budget, or the node budget.
+    pub fn new(
+        g: Arc<SymbolicGame>,
+        env: Arc<EnvSolution>,
+        state_budget: usize,
+    ) -> Result<Explorer, CounterError> {
+        let ops = Ops {
+            what: "the counterstrategy",
+            ..g.ops.clone()
+        };
+        let owned = |o: Owner| -> Vec<VarId> {
+            (0..g.enc.vars.len())
+                .filter(|&i| g.enc.vars[i].owner == o)
+                .collect()
+        };
+        let (initial, unstartable_inputs) = initial_positions(&g, &env)?;
+        let ctx = Ctx {
+            rho_e: g.rho_e()?,
+            rho_s: g.rho_s()?,
+            lose_next: g.enc.prime(&env.lose),
+            ops,
+            env_vars: owned(Owner::Env),
+            sys_vars: owned(Owner::Sys),
+            abs_vars: owned(Owner::Abstraction),
+            targets: HashMap::new(),
+            g,
+            env,
+        };
+        let mut explorer = Explorer {
+            strategy: CounterStrategy {
+                input_vars: ctx.env_vars.clone(),
+                command_vars: ctx.sys_vars.clone(),
+                config_vars: ctx.abs_vars.clone(),
+                states: Vec::new(),
+                unstartable_inputs,
+            },
+            ctx,
+            index: HashMap::new(),
+            state_budget,
+        };
+        for values in initial {
+            let rank = explorer.ctx.rank(&values, 0, 0)?;
+            explorer.intern(values, rank, 0, true)?;
         }
-        let id = states.len();
-        if id >= state_budget {
-            return Err(CounterError::StateBudget(state_budget));
-        }
-        states.push(CounterState {
-            id,
-            values: key.0.clone(),
-            initial,
-            blocked_goal: rank.goal,
-            pursued_assumption: assumption,
-            level: rank.level,
-            input: vec![],
-            deadlock: false,
-            moves: vec![],
-            winning_inputs: None,
-            cut: false,
-        });
-        index.insert(key, id);
-        queue.push_back(id);
-        Ok(id)
-    };
-    for values in initial {
-        let rank = ctx.rank(&values, 0, 0)?;
-        intern(values, rank, 0, true, &mut states, &mut queue)?;
+        Ok(explorer)
     }
-    while let Some(id) = queue.pop_front() {
-        let values = states[id].values.clone();
-        let j = states[id].pursued_assumption;
-        let rank = ctx.rank(&values, states[id].blocked_goal, j)?;
-        let step = ctx.step(&values, rank, j)?;
+
+    /// Expands every state reachable from the initial ones, breadth first. On the state
+    /// budget the explorer stays usable: what was expanded stays, and a larger budget
+    /// ([`Explorer::set_state_budget`]) lets a walk go on.
+    ///
+    /// # Errors
+    /// As [`Explorer::expand`].
+    pub fn expand_all(&mut self) -> Result<(), CounterError> {
+        let mut next = 0;
+        while next < self.strategy.states.len() {
+            self.expand(next)?;
+            next += 1;
+        }
+        Ok(())
+    }
+
+    /// Allows up to `states` listed states from now on.
+    pub fn set_state_budget(&mut self, states: usize) {
+        self.state_budget = states;
+    }
+
+    /// Every reachable state is expanded.
+    pub fn complete(&self) -> bool {
+        self.strategy.states.iter().all(|s| s.expanded)
+    }
+
+    /// The game the counterstrategy plays.
+    pub fn game(&self) -> Arc<SymbolicGame> {
+        Arc::clone(&self.ctx.g)
+    }
+
+    /// The states listed so far (expanded or not).
+    pub fn strategy(&self) -> &CounterStrategy {
+        &self.strategy
+    }
+
+    /// Expands state `id` (once; later calls return it as it is) and lists its successors.
+    ///
+    /// # Errors
+    /// The state budget, the node budget, or an inconsistency (a bug).
+    pub fn expand(&mut self, id: usize) -> Result<&CounterState, CounterError> {
+        if self.strategy.states[id].expanded {
+            return Ok(&self.strategy.states[id]);
+        }
+        let n_env = self.ctx.g.env_live.len();
+        let values = self.strategy.states[id].values.clone();
+        let j = self.strategy.states[id].pursued_assumption;
+        let rank = self
+            .ctx
+            .rank(&values, self.strategy.states[id].blocked_goal, j)?;
+        let step = self.ctx.step(&values, rank, j)?;
         let mut moves = Vec::with_capacity(step.moves.len());
         for (command, outcomes) in step.moves {
             let breaks_safety = outcomes.iter().any(|o| matches!(o, Pending::Breaks(_)));
@@ -273,8 +332,8 @@ pub fn extract(
                         fulfils,
                     } => {
                         let j2 = if fulfils { (j + 1) % n_env } else { j };
-                        let r2 = ctx.rank(&next, rank.goal, j2)?;
-                        let s = intern(next, r2, j2, false, &mut states, &mut queue)?;
+                        let r2 = self.ctx.rank(&next, rank.goal, j2)?;
+                        let s = self.intern(next, r2, j2, false)?;
                         (config, OutcomeKind::Successor(s))
                     }
                 };
@@ -286,20 +345,50 @@ pub fn extract(
                 outcomes: done,
             });
         }
-        let s = &mut states[id];
+        let s = &mut self.strategy.states[id];
         s.input = step.input;
         s.deadlock = step.deadlock;
         s.moves = moves;
         s.winning_inputs = step.winning_inputs;
         s.cut = step.cut;
+        s.expanded = true;
+        Ok(&self.strategy.states[id])
     }
-    Ok(CounterStrategy {
-        input_vars: ctx.env_vars,
-        command_vars: ctx.sys_vars,
-        config_vars: ctx.abs_vars,
-        states,
-        unstartable_inputs,
-    })
+
+    fn intern(
+        &mut self,
+        values: Vec<u32>,
+        rank: Rank,
+        assumption: usize,
+        initial: bool,
+    ) -> Result<usize, CounterError> {
+        let key = (values, rank.goal, assumption);
+        if let Some(&id) = self.index.get(&key) {
+            return Ok(id);
+        }
+        let states = &mut self.strategy.states;
+        let id = states.len();
+        if id >= self.state_budget {
+            return Err(CounterError::StateBudget(self.state_budget));
+        }
+        states.push(CounterState {
+            id,
+            values: key.0.clone(),
+            initial,
+            blocked_goal: rank.goal,
+            pursued_assumption: assumption,
+            level: rank.level,
+            layer: rank.layer,
+            input: vec![],
+            deadlock: false,
+            moves: vec![],
+            winning_inputs: None,
+            cut: false,
+            expanded: false,
+        });
+        self.index.insert(key, id);
+        Ok(id)
+    }
 }
 
 /// An outcome before its successor state is known.
@@ -331,7 +420,7 @@ struct Here {
     motion: Option<(Bdd, Bdd, Bdd)>,
 }
 
-impl Ctx<'_> {
+impl Ctx {
     /// The rank of a position, keeping `goal` if the position is in its `W2` at its level.
     fn rank(&self, values: &[u32], goal: usize, assumption: usize) -> Result<Rank, CounterError> {
         let here = point(&self.g.enc, values, None);
@@ -364,7 +453,7 @@ impl Ctx<'_> {
         if let Some(t) = self.targets.get(&key) {
             return Ok(t.clone());
         }
-        let t = self.env.levels[rank.level].target(self.g, rank.goal, j, k)?;
+        let t = self.env.levels[rank.level].target(&self.g, rank.goal, j, k)?;
         self.targets.insert(key, t.clone());
         Ok(t)
     }
@@ -372,7 +461,7 @@ impl Ctx<'_> {
     /// `∀u'. avail → ∃y' ∈ δa. ¬ρs ∨ t` (slugs: `∀u'. ρs → t`) at the fixed position: the
     /// inputs after which the environment can answer every command inside `t`.
     fn forces(&self, here: &Here, t: &Bdd) -> Result<Bdd, GameError> {
-        let (ops, g) = (&self.ops, self.g);
+        let (ops, g) = (&self.ops, &*self.g);
         match &here.motion {
             Some((avail, can_break, delta)) => {
                 let reach = ops.and_exists(delta, t, &g.y_next)?;
@@ -384,7 +473,8 @@ impl Ctx<'_> {
     }
 
     fn step(&mut self, values: &[u32], rank: Rank, j: usize) -> Result<Step, CounterError> {
-        let g = self.g;
+        let game = Arc::clone(&self.g);
+        let g = &*game;
         let enc = &g.enc;
         let ops = self.ops.clone();
         let here = Here {

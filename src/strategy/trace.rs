@@ -5,7 +5,8 @@ use crate::check::Loaded;
 use crate::game::SymbolicGame;
 use crate::game::formula::FormulaCompiler;
 use crate::logic::Game;
-use crate::strategy::counter::CounterStrategy;
+use crate::strategy::counter::{CounterError, CounterStrategy, Explorer, OutcomeKind};
+use crate::strategy::guide::Guide;
 use crate::strategy::valuations;
 use std::collections::{HashMap, VecDeque};
 
@@ -58,6 +59,8 @@ pub struct Step {
 pub struct Trace {
     pub steps: Vec<Step>,
     pub ending: Ending,
+    /// Found by [`explored_trace`]: a short execution, not necessarily the shortest.
+    pub explored: bool,
 }
 
 /// The shortest execution from an initial state to a deadlock; when no deadlock is reachable,
@@ -71,10 +74,117 @@ pub fn trace(
     cs: &CounterStrategy,
     budget: usize,
 ) -> Result<Option<Trace>, crate::Error> {
-    let path = path_to_deadlock(cs).or_else(|| lasso(cs));
-    let Some((ids, cycle_start)) = path else {
+    match path_to_deadlock(cs).or_else(|| lasso(cs)) {
+        Some(path) => label(loaded, cs, path, budget).map(Some),
+        None => Ok(None),
+    }
+}
+
+/// The states of an execution and, for a lasso, the step its cycle starts at.
+type Path = (Vec<usize>, Option<usize>);
+
+/// Longest walk [`explored_trace`] takes before it gives up finding a deadlock or a repeat.
+pub const WALK_LIMIT: usize = 2_000;
+
+/// An execution of a counterstrategy too large to extract whole, visiting states on demand:
+/// from the initial state nearest the environment's target (least level, then layer), each
+/// step follows the successor nearest it, so a deadlock is reached in as few steps as the
+/// levels allow; a walk that repeats a state is a lasso around a livelock cycle. `None` when
+/// neither happens within [`WALK_LIMIT`] steps.
+///
+/// # Errors
+/// The state or node budget while visiting.
+pub fn explored_trace(
+    loaded: &Loaded,
+    explorer: &mut Explorer,
+    budget: usize,
+) -> Result<Option<Trace>, crate::Error> {
+    let Some(path) = walk(explorer).map_err(counter_error)? else {
         return Ok(None);
     };
+    let mut trace = label(loaded, explorer.strategy(), path, budget)?;
+    trace.explored = true;
+    Ok(Some(trace))
+}
+
+fn counter_error(e: CounterError) -> crate::Error {
+    match e {
+        CounterError::Game(g) => g.into(),
+        other => crate::Error::Counter(other),
+    }
+}
+
+/// The walk of [`explored_trace`]: at each state the robot takes the safe command whose
+/// successors come nearest its blocked goal ([`Guide`]), and of that command's successors the
+/// counterstrategy's abstraction takes the one nearest the environment's target.
+fn walk(explorer: &mut Explorer) -> Result<Option<Path>, CounterError> {
+    let rank = |cs: &CounterStrategy, id: usize| (cs.states[id].level, cs.states[id].layer, id);
+    // Without the guide (a game too large for `T`), the robot takes the first command.
+    let mut guide = Guide::new(explorer.game()).ok();
+    let cs = explorer.strategy();
+    let Some(mut at) = cs
+        .states
+        .iter()
+        .filter(|s| s.initial)
+        .map(|s| s.id)
+        .min_by_key(|&id| rank(cs, id))
+    else {
+        return Ok(None);
+    };
+    let mut seen: HashMap<usize, usize> = HashMap::new();
+    let mut path = Vec::new();
+    while path.len() < WALK_LIMIT {
+        if let Some(&index) = seen.get(&at) {
+            path.push(at);
+            return Ok(Some((path, Some(index))));
+        }
+        seen.insert(at, path.len());
+        path.push(at);
+        let state = explorer.expand(at)?.clone();
+        if state.deadlock {
+            return Ok(Some((path, None)));
+        }
+        let cs = explorer.strategy();
+        let mut best: Option<((usize, usize), usize)> = None;
+        for m in state.moves.iter().filter(|m| !m.breaks_safety) {
+            let followed: Vec<usize> = m
+                .outcomes
+                .iter()
+                .filter_map(|o| match o.kind {
+                    OutcomeKind::Successor(s) => Some(s),
+                    _ => None,
+                })
+                .collect();
+            let Some(&taken) = followed.iter().min_by_key(|&&id| rank(cs, id)) else {
+                continue;
+            };
+            let mut nearest = usize::MAX;
+            if let Some(guide) = guide.as_mut() {
+                for &s in &followed {
+                    let d = guide.distance(state.blocked_goal, &cs.states[s].values)?;
+                    nearest = nearest.min(d.unwrap_or(usize::MAX));
+                }
+            }
+            let score = (nearest, taken);
+            if best.is_none_or(|(b, _)| score < b) {
+                best = Some((score, taken));
+            }
+        }
+        match best {
+            Some((_, next)) => at = next,
+            None => return Ok(None),
+        }
+    }
+    Ok(None)
+}
+
+/// Names the steps of a path and its ending.
+fn label(
+    loaded: &Loaded,
+    cs: &CounterStrategy,
+    (ids, cycle_start): (Vec<usize>, Option<usize>),
+    budget: usize,
+) -> Result<Trace, crate::Error> {
     let names = Names::new(loaded);
     let steps: Vec<Step> = ids.iter().map(|&id| names.step(cs, id)).collect();
     let last = &cs.states[*ids.last().unwrap_or(&0)];
@@ -87,7 +197,11 @@ pub fn trace(
             blocked_goal: names.goal(last.blocked_goal),
         },
     };
-    Ok(Some(Trace { steps, ending }))
+    Ok(Trace {
+        steps,
+        ending,
+        explored: false,
+    })
 }
 
 /// BFS from the initial states to the nearest deadlock state.

@@ -2,18 +2,23 @@
 //! revisions, a counterstrategy execution, and which map squares are deadlock, committed or
 //! cut cells. Computed in the worker ([`super::worker`]), from the spec text and the
 //! revisions the user has accepted so far (the paper's Algorithm 1, one round per change).
+//!
+//! A continuous model's analysis comes in two parts: the verdict and the deadlock zones
+//! first ([`analyse`]), then the execution ([`Deferred::execution`]), whose environment
+//! fixpoint takes longer than the check itself on the factory unicycle.
 
 use crate::check::{self, CheckReport, DEFAULT_NODE_BUDGET, Loaded};
 use crate::compile::Geometry;
+use crate::game::SymbolicGame;
 use crate::revision::{Proposal, Revision, apply, livelock, propose, zone};
-use crate::strategy::counter::CounterStrategy;
-use crate::strategy::trace::Trace;
+use crate::strategy::counter::{CounterError, Explorer};
+use crate::strategy::trace::{self, Trace};
 use std::collections::BTreeMap;
 use std::path::Path;
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
-/// Largest counterstrategy the UI extracts (continuous models use the symbolic path).
+/// Largest counterstrategy the UI extracts whole; beyond it, executions are walked on demand.
 const STATE_BUDGET: usize = 200_000;
 
 /// A highlight of one map square, in increasing priority.
@@ -34,6 +39,26 @@ pub struct PlacedStep {
     pub square: Option<u32>,
     /// Whether any input is on at this step (the paper's red; green when all are off).
     pub inputs_on: bool,
+    /// The robot's direction of travel (continuous models), radians from +x.
+    pub heading: Option<f64>,
+}
+
+/// The counterstrategy and the game it was read from: the play mode walks it, expanding the
+/// states it reaches.
+pub struct Counter {
+    pub loaded: Loaded,
+    pub explorer: Mutex<Explorer>,
+}
+
+impl Counter {
+    /// Where counterstrategy state `id` puts the robot on the map.
+    pub fn place(&self, id: usize) -> PlacedStep {
+        let explorer = self
+            .explorer
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        place(&self.loaded, explorer.strategy(), id)
+    }
 }
 
 /// The analysis of one version of the task.
@@ -49,16 +74,38 @@ pub struct Analysis {
     pub note: Option<String>,
     /// The workspace to draw (`None` for slugs files).
     pub workspace: Option<crate::spec::Workspace>,
-    /// The counterstrategy and the game it was read from (grid tasks): the play mode walks it.
-    pub counter: Option<Arc<(Loaded, CounterStrategy)>>,
+    pub counter: Option<Arc<Counter>>,
+    /// The execution is still being computed ([`Deferred`]).
+    pub pending: bool,
     pub elapsed_ms: f64,
 }
 
-/// Analyses `source` (the file's text) with `accepted` revisions added.
+/// The second part of a continuous model's analysis.
+pub struct Deferred {
+    loaded: Loaded,
+    symbolic: SymbolicGame,
+}
+
+/// The execution computed by [`Deferred::execution`].
+pub struct Execution {
+    pub trace: Option<Trace>,
+    pub placed: Vec<PlacedStep>,
+    pub counter: Option<Arc<Counter>>,
+    pub note: Option<String>,
+}
+
+/// Analyses `source` (the file's text) with `accepted` revisions added. `stage` hears what is
+/// being computed (the abstraction's progress included).
 ///
 /// # Errors
-/// A parse error (located), the node budget, or a failure writing the revisions in.
-pub fn analyse(source: &str, path: &Path, accepted: &[Revision]) -> Result<Analysis, crate::Error> {
+/// A parse error (located), the node budget, cancellation, or a failure writing the
+/// revisions in.
+pub fn analyse(
+    source: &str,
+    path: &Path,
+    accepted: &[Revision],
+    stage: &dyn Fn(String),
+) -> Result<(Analysis, Option<Deferred>), crate::Error> {
     let started = Instant::now();
     let text = if accepted.is_empty() {
         source.to_string()
@@ -72,7 +119,11 @@ pub fn analyse(source: &str, path: &Path, accepted: &[Revision]) -> Result<Analy
             }
         }
     };
-    let loaded = check::load(&text, path)?;
+    let loaded = check::load_with_progress(&text, path, &mut |done, total| {
+        stage(format!("abstraction: {done} of {total} commands"));
+        !crate::game::ops::cancel_requested()
+    })?;
+    stage("solving the game".into());
     let (mut report, symbolic, solution) = check::solved(&loaded.game, DEFAULT_NODE_BUDGET)?;
     check::complete_report(&mut report, &loaded);
     let mut analysis = Analysis {
@@ -84,77 +135,196 @@ pub fn analyse(source: &str, path: &Path, accepted: &[Revision]) -> Result<Analy
         note: None,
         workspace: loaded.task.as_ref().map(|(t, _)| t.workspace.clone()),
         counter: None,
+        pending: false,
         elapsed_ms: 0.0,
     };
-    if analysis.report.realizable {
-        analysis.elapsed_ms = started.elapsed().as_secs_f64() * 1000.0;
-        return Ok(analysis);
-    }
-    let continuous = loaded
-        .task
-        .as_ref()
-        .is_some_and(|(_, l)| matches!(l.geometry, Geometry::Continuous(_)));
-    if continuous {
-        let (proposals, _) = zone::zone_proposals(&text, &loaded, &symbolic, &solution.win)?;
-        for p in &proposals {
-            for cell in &p.cells {
-                if let Some(k) = square_of_name(cell) {
-                    analysis.marks.insert(k, Mark::Committed);
+    let mut deferred = None;
+    if !analysis.report.realizable {
+        stage("finding revisions".into());
+        if loaded.is_continuous() {
+            let (proposals, _) = zone::zone_proposals(&text, &loaded, &symbolic, &solution.win)?;
+            for p in &proposals {
+                for cell in &p.cells {
+                    if let Some(k) = square_of_name(cell) {
+                        analysis.marks.insert(k, Mark::Committed);
+                    }
                 }
             }
-        }
-        analysis.proposals = proposals;
-        analysis.note = Some(
-            "continuous model: the deadlock zones are shown; explicit executions are too large to list"
-                .into(),
-        );
-    } else {
-        drop((symbolic, solution));
-        match check::counterstrategy(&loaded, DEFAULT_NODE_BUDGET, STATE_BUDGET) {
-            Ok(cs) => {
-                let deadlocks = propose::deadlock_proposals(&text, &loaded, &cs)?;
-                if let Some((_, layout)) = &loaded.task {
-                    for s in cs.states.iter().filter(|s| s.deadlock) {
-                        analysis.marks.insert(s.values[layout.cell], Mark::Deadlock);
-                    }
-                    for c in propose::committed_cells(&loaded, &cs) {
-                        analysis.marks.entry(c).or_insert(Mark::Committed);
-                    }
-                    if deadlocks.is_empty() {
-                        let cuts = livelock::paper_cuts(&loaded, &cs)?;
-                        for q in livelock::cut_states(&cuts) {
-                            analysis
-                                .marks
-                                .entry(cs.states[q].values[layout.cell])
-                                .or_insert(Mark::Cut);
-                        }
-                    }
-                }
-                analysis.proposals = if deadlocks.is_empty() {
-                    propose::livelock_proposal(&text, &loaded, &cs, &[])?
-                        .into_iter()
-                        .collect()
-                } else {
-                    deadlocks
-                };
-                analysis.trace = crate::strategy::trace::trace(&loaded, &cs, DEFAULT_NODE_BUDGET)?;
-                if let (Some(t), Some((_, layout))) = (&analysis.trace, &loaded.task) {
-                    analysis.placed = t
-                        .steps
-                        .iter()
-                        .map(|step| PlacedStep {
-                            square: Some(cs.states[step.state].values[layout.cell]),
-                            inputs_on: step.inputs.iter().any(|(_, v)| *v),
-                        })
-                        .collect();
-                }
-                analysis.counter = Some(Arc::new((loaded, cs)));
-            }
-            Err(e) => analysis.note = Some(format!("no counterstrategy: {e}")),
+            analysis.proposals = proposals;
+            analysis.pending = true;
+            deferred = Some(Deferred { loaded, symbolic });
+        } else {
+            drop(solution);
+            grid_counterstrategy(&mut analysis, &text, loaded, symbolic)?;
         }
     }
     analysis.elapsed_ms = started.elapsed().as_secs_f64() * 1000.0;
-    Ok(analysis)
+    Ok((analysis, deferred))
+}
+
+/// A grid task's counterstrategy, extracted whole: its deadlock, committed and cut cells, the
+/// round's proposals and the shortest execution to show.
+fn grid_counterstrategy(
+    analysis: &mut Analysis,
+    text: &str,
+    loaded: Loaded,
+    symbolic: SymbolicGame,
+) -> Result<(), crate::Error> {
+    let env = symbolic.solve_env()?;
+    let mut explorer = match Explorer::new(Arc::new(symbolic), Arc::new(env), STATE_BUDGET) {
+        Ok(e) => e,
+        Err(CounterError::Game(g)) => return Err(g.into()),
+        Err(e) => {
+            analysis.note = Some(format!("no counterstrategy: {e}"));
+            return Ok(());
+        }
+    };
+    match explorer.expand_all() {
+        Ok(()) => {}
+        Err(CounterError::StateBudget(n)) => {
+            // Too large to list: show one execution walked on demand, and no revisions.
+            explorer.set_state_budget(usize::MAX);
+            analysis.trace = trace::explored_trace(&loaded, &mut explorer, DEFAULT_NODE_BUDGET)?;
+            analysis.note = Some(format!(
+                "the counterstrategy has more than {n} states: revisions are not searched here (specmend revise does)"
+            ));
+            finish(analysis, loaded, explorer);
+            return Ok(());
+        }
+        Err(e) => return Err(e.into()),
+    }
+    let cs = explorer.strategy();
+    let deadlocks = propose::deadlock_proposals(text, &loaded, cs)?;
+    if let Some((_, layout)) = &loaded.task {
+        for s in cs.states.iter().filter(|s| s.deadlock) {
+            analysis.marks.insert(s.values[layout.cell], Mark::Deadlock);
+        }
+        for c in propose::committed_cells(&loaded, cs) {
+            analysis.marks.entry(c).or_insert(Mark::Committed);
+        }
+        if deadlocks.is_empty() {
+            let cuts = livelock::paper_cuts(&loaded, cs)?;
+            for q in livelock::cut_states(&cuts) {
+                analysis
+                    .marks
+                    .entry(cs.states[q].values[layout.cell])
+                    .or_insert(Mark::Cut);
+            }
+        }
+    }
+    analysis.proposals = if deadlocks.is_empty() {
+        propose::livelock_proposal(text, &loaded, cs, &[])?
+            .into_iter()
+            .collect()
+    } else {
+        deadlocks
+    };
+    analysis.trace = trace::trace(&loaded, cs, DEFAULT_NODE_BUDGET)?;
+    finish(analysis, loaded, explorer);
+    Ok(())
+}
+
+/// Places the trace on the map and keeps the counterstrategy for the play mode.
+fn finish(analysis: &mut Analysis, loaded: Loaded, explorer: Explorer) {
+    let (placed, counter) = placed_and_kept(analysis.trace.as_ref(), loaded, explorer);
+    analysis.placed = placed;
+    analysis.counter = Some(counter);
+}
+
+fn placed_and_kept(
+    trace: Option<&Trace>,
+    loaded: Loaded,
+    explorer: Explorer,
+) -> (Vec<PlacedStep>, Arc<Counter>) {
+    let placed = trace.map_or_else(Vec::new, |t| {
+        t.steps
+            .iter()
+            .map(|step| place(&loaded, explorer.strategy(), step.state))
+            .collect()
+    });
+    let counter = Arc::new(Counter {
+        loaded,
+        explorer: Mutex::new(explorer),
+    });
+    (placed, counter)
+}
+
+impl Deferred {
+    /// The environment's fixpoint, then one execution walked on demand (a continuous model's
+    /// counterstrategy is far too large to list).
+    ///
+    /// # Errors
+    /// The node budget, or cancellation.
+    pub fn execution(self) -> Result<Execution, crate::Error> {
+        let env = self.symbolic.solve_env()?;
+        let mut explorer = match Explorer::new(Arc::new(self.symbolic), Arc::new(env), usize::MAX) {
+            Ok(e) => e,
+            Err(CounterError::Game(g)) => return Err(g.into()),
+            Err(e) => {
+                return Ok(Execution {
+                    trace: None,
+                    placed: Vec::new(),
+                    counter: None,
+                    note: Some(format!("no counterstrategy: {e}")),
+                });
+            }
+        };
+        let trace = trace::explored_trace(&self.loaded, &mut explorer, DEFAULT_NODE_BUDGET)?;
+        let note = trace
+            .is_none()
+            .then(|| "no execution found within the walk's limit".to_string());
+        let (placed, counter) = placed_and_kept(trace.as_ref(), self.loaded, explorer);
+        Ok(Execution {
+            trace,
+            placed,
+            counter: Some(counter),
+            note,
+        })
+    }
+}
+
+impl Analysis {
+    /// Adds the second part of a continuous model's analysis.
+    pub fn add(&mut self, execution: Execution) {
+        self.trace = execution.trace;
+        self.placed = execution.placed;
+        self.counter = execution.counter;
+        self.note = execution.note;
+        self.pending = false;
+    }
+}
+
+/// Where counterstrategy state `id` puts the robot on the map.
+fn place(loaded: &Loaded, cs: &crate::strategy::counter::CounterStrategy, id: usize) -> PlacedStep {
+    let state = &cs.states[id];
+    let inputs_on = cs.input_vars.iter().any(|&v| state.values[v] != 0);
+    let Some((task, layout)) = &loaded.task else {
+        return PlacedStep {
+            square: None,
+            inputs_on,
+            heading: None,
+        };
+    };
+    let cell = state.values[layout.cell];
+    match &layout.geometry {
+        Geometry::Continuous(grid) => {
+            let centre = grid.centre(cell);
+            PlacedStep {
+                square: crate::abstraction::continuous::StateGrid::map_square(
+                    &task.workspace,
+                    centre[0],
+                    centre[1],
+                ),
+                inputs_on,
+                heading: grid.heading(cell),
+            }
+        }
+        Geometry::Grid => PlacedStep {
+            square: Some(cell),
+            inputs_on,
+            heading: None,
+        },
+    }
 }
 
 /// `x12` → square 11.

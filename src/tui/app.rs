@@ -3,7 +3,7 @@
 
 use super::analysis::Analysis;
 use super::theme::Theme;
-use super::worker::Job;
+use super::worker::{Job, Update};
 use crate::revision::{Proposal, Revision};
 use std::path::PathBuf;
 
@@ -17,7 +17,7 @@ pub struct Binding {
 }
 
 /// Every binding (the help overlay is generated from this list).
-pub const KEYMAP: [Binding; 14] = [
+pub const KEYMAP: [Binding; 16] = [
     Binding {
         keys: "q, Ctrl-C",
         what: "quit",
@@ -64,7 +64,11 @@ pub const KEYMAP: [Binding; 14] = [
     },
     Binding {
         keys: "p, 1-9",
-        what: "play the robot against the environment: p starts, digits pick commands",
+        what: "play the robot from this step: digits pick commands",
+    },
+    Binding {
+        keys: "o",
+        what: "in play: another successor of the last command",
     },
     Binding {
         keys: "t",
@@ -73,6 +77,10 @@ pub const KEYMAP: [Binding; 14] = [
     Binding {
         keys: "r",
         what: "re-synthesize",
+    },
+    Binding {
+        keys: "c",
+        what: "cancel the running synthesis (the last result stays)",
     },
 ];
 
@@ -100,6 +108,8 @@ pub enum Effect {
     Write,
     /// Open the file in `$EDITOR`.
     Edit,
+    /// Stop the running synthesis.
+    Cancel,
 }
 
 /// An entry of the revisions list: an accepted revision group, or a proposal of this round.
@@ -147,6 +157,10 @@ pub struct App {
     pub cursor: Option<(usize, usize)>,
     /// Play mode: the user is the robot, the environment plays its counterstrategy.
     pub play: Option<Play>,
+    /// What the running job is computing.
+    pub stage: Option<String>,
+    /// The accepted proposals of the analysis on screen (a cancel goes back to them).
+    pub shown_accepted: Vec<Proposal>,
 }
 
 /// A game of the user (as the robot) against the counterstrategy.
@@ -154,6 +168,8 @@ pub struct App {
 pub struct Play {
     /// Counterstrategy states visited, the current one last.
     pub path: Vec<usize>,
+    /// The commands taken: `(state, index of the move)`, one per step after the first.
+    pub moves: Vec<(usize, usize)>,
     /// What happened at the last key (a refused move and why, a deadlock, a goal).
     pub said: Option<String>,
 }
@@ -186,33 +202,59 @@ impl App {
             file_state: None,
             cursor: None,
             play: None,
+            stage: None,
+            shown_accepted: Vec::new(),
         }
     }
 
-    /// Play mode keys: `1`–`9` take that command, `esc` or `p` leaves.
+    /// Play mode keys: `1`–`9` take that command, `o` lets the abstraction take the robot to
+    /// another successor of the last command, `esc` or `p` leaves.
     fn play_key(&mut self, key: Key) -> Option<Effect> {
         let play = self.play.as_mut()?;
         let counter = self.analysis.as_ref()?.counter.clone()?;
-        let (loaded, cs) = (&counter.0, &counter.1);
+        let mut explorer = counter
+            .explorer
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
         match key {
             Key::Esc | Key::Char('p') => {
                 self.play = None;
                 Some(Effect::None)
             }
-            Key::Char(c @ '1'..='9') => {
-                let Some(&at) = play.path.last() else {
+            Key::Char('o') => {
+                let (Some(&(from, index)), Some(&now)) = (play.moves.last(), play.path.last())
+                else {
+                    play.said = Some("no command taken yet: nothing to choose".into());
                     return Some(Effect::None);
                 };
-                let state = &cs.states[at];
+                let followed = successors_of(&explorer.strategy().states[from].moves[index]);
+                let at = followed.iter().position(|&s| s == now).unwrap_or(0);
+                let next = followed[(at + 1) % followed.len()];
+                if let Err(e) = explorer.expand(next) {
+                    play.said = Some(format!("cannot follow: {e}"));
+                    return Some(Effect::None);
+                }
+                *play.path.last_mut()? = next;
+                play.said = Some(format!(
+                    "the abstraction takes the robot to outcome {} of {} of that command",
+                    (at + 1) % followed.len() + 1,
+                    followed.len()
+                ));
+                Some(Effect::None)
+            }
+            Key::Char(c @ '1'..='9') => {
+                let at = *play.path.last()?;
+                let state = explorer.strategy().states[at].clone();
                 let index = c as usize - '1' as usize;
                 let Some(m) = state.moves.get(index) else {
                     play.said = Some(format!("there is no command {c} here"));
                     return Some(Effect::None);
                 };
+                let loaded = &counter.loaded;
                 if m.breaks_safety {
                     let broken = crate::strategy::trace::broken_at(
                         loaded,
-                        cs,
+                        explorer.strategy(),
                         at,
                         crate::check::DEFAULT_NODE_BUDGET,
                     )
@@ -226,26 +268,25 @@ impl App {
                     play.said = Some(format!("refused: {name}: {why}"));
                     return Some(Effect::None);
                 }
-                // The abstraction answers as the counterstrategy does.
-                let next = m.outcomes.iter().find_map(|o| match o.kind {
-                    crate::strategy::counter::OutcomeKind::Successor(t) => Some(t),
-                    _ => None,
-                });
-                match next {
-                    Some(t) => {
-                        play.path.push(t);
-                        play.said = if cs.states[t].deadlock {
-                            Some("the environment sets its input: no possible system moves (a deadlock)".into())
-                        } else {
-                            None
-                        };
+                // The abstraction answers as the counterstrategy does (`o` picks another).
+                let Some(&next) = successors_of(m).first() else {
+                    play.said = Some(
+                        "this move leaves the environment's winning region: the robot escapes"
+                            .into(),
+                    );
+                    return Some(Effect::None);
+                };
+                match explorer.expand(next) {
+                    Ok(s) => {
+                        let deadlock = s.deadlock;
+                        play.path.push(next);
+                        play.moves.push((at, index));
+                        play.said = deadlock.then(|| {
+                            "the environment sets its input: no possible system moves (a deadlock)"
+                                .into()
+                        });
                     }
-                    None => {
-                        play.said = Some(
-                            "this move leaves the environment's winning region: the robot escapes"
-                                .into(),
-                        );
-                    }
+                    Err(e) => play.said = Some(format!("cannot follow: {e}")),
                 }
                 Some(Effect::None)
             }
@@ -319,25 +360,68 @@ impl App {
         }
     }
 
-    /// A worker result: shown when it answers the latest job.
-    pub fn finished(&mut self, generation: u64, result: Result<Analysis, String>) {
+    /// A worker update: shown when it answers the latest job.
+    pub fn finished(&mut self, generation: u64, update: Update) {
         if generation != self.generation {
             return;
         }
-        self.busy = false;
-        if self.message.as_deref() == Some(RELOADING) {
-            self.message = None;
-        }
-        match result {
-            Ok(a) => {
-                self.play = None;
-                self.analysis = Some(a);
-                self.error = None;
-                self.step = 0;
-                self.selected = self.selected.min(self.entries().len().saturating_sub(1));
+        match update {
+            Update::Stage(what) => self.stage = Some(what),
+            Update::Analysis(result) => {
+                self.busy = false;
+                self.stage = None;
+                if self.message.as_deref() == Some(RELOADING) {
+                    self.message = None;
+                }
+                match result {
+                    Ok(a) => {
+                        self.play = None;
+                        self.analysis = Some(*a);
+                        self.error = None;
+                        self.step = 0;
+                        self.shown_accepted = self.accepted.clone();
+                        self.selected = self.selected.min(self.entries().len().saturating_sub(1));
+                    }
+                    Err(e) => self.error = Some(e),
+                }
             }
-            Err(e) => self.error = Some(e),
+            Update::Execution(result) => {
+                self.stage = None;
+                if let Some(a) = self.analysis.as_mut().filter(|a| a.pending) {
+                    match result {
+                        Ok(e) => a.add(e),
+                        Err(e) => {
+                            a.pending = false;
+                            a.note = Some(format!("no execution: {e}"));
+                        }
+                    }
+                }
+            }
         }
+    }
+
+    /// Stops the running job: the last result stays, and a toggle that started the job is
+    /// undone (the accepted revisions go back to those of the result on screen).
+    fn cancel(&mut self) -> Effect {
+        let pending = self.analysis.as_ref().is_some_and(|a| a.pending);
+        if !self.busy && !pending {
+            self.message = Some("nothing to cancel".into());
+            return Effect::None;
+        }
+        // Updates of the cancelled job are dropped from now on.
+        self.generation += 1;
+        self.busy = false;
+        self.stage = None;
+        if self.accepted != self.shown_accepted {
+            self.accepted = self.shown_accepted.clone();
+            self.round = self.round.saturating_sub(1).max(1);
+        }
+        if let Some(a) = self.analysis.as_mut().filter(|a| a.pending) {
+            a.pending = false;
+            a.note = Some("cancelled: press r to compute it again".into());
+        }
+        self.message = Some("cancelled: the last result is shown".into());
+        Effect::Cancel
     }
 
     /// The revisions list: accepted groups first, then this round's proposals.
@@ -393,15 +477,26 @@ impl App {
         let entries = self.entries().len();
         match key {
             Key::Char('p') => {
+                // From the execution's current step (or the first initial state).
                 let start = self.analysis.as_ref().and_then(|a| {
                     let counter = a.counter.as_ref()?;
-                    counter.1.states.iter().find(|s| s.initial).map(|s| s.id)
+                    let mut explorer = counter.explorer.lock().ok()?;
+                    let id = match a.trace.as_ref().and_then(|t| t.steps.get(self.step)) {
+                        Some(step) => step.state,
+                        None => explorer.strategy().states.iter().find(|s| s.initial)?.id,
+                    };
+                    let deadlock = explorer.expand(id).ok()?.deadlock;
+                    Some((id, deadlock))
                 });
                 match start {
-                    Some(id) => {
+                    Some((id, deadlock)) => {
                         self.play = Some(Play {
                             path: vec![id],
-                            said: None,
+                            moves: Vec::new(),
+                            said: deadlock.then(|| {
+                                "the environment sets its input: no possible system moves (a deadlock)"
+                                    .into()
+                            }),
                         });
                     }
                     None => {
@@ -453,6 +548,7 @@ impl App {
             Key::Char('w') => return Effect::Write,
             Key::Char('e') => return Effect::Edit,
             Key::Char('r') => return Effect::Synthesize,
+            Key::Char('c') => return self.cancel(),
             Key::Char('t') => self.next_theme(),
             _ => {}
         }
@@ -505,4 +601,15 @@ pub fn command_label(loaded: &crate::check::Loaded, command: &[u32]) -> String {
         (Some((task, layout)), Some(&v)) => layout.command_name(task, v).unwrap_or_default(),
         _ => format!("{command:?}"),
     }
+}
+
+/// The followed successors of a counterstrategy move.
+fn successors_of(m: &crate::strategy::counter::CounterMove) -> Vec<usize> {
+    m.outcomes
+        .iter()
+        .filter_map(|o| match o.kind {
+            crate::strategy::counter::OutcomeKind::Successor(t) => Some(t),
+            _ => None,
+        })
+        .collect()
 }

@@ -65,7 +65,10 @@ fn draw_status(frame: &mut Frame<'_>, app: &App, area: Rect) {
     let t = &app.theme;
     let mut spans = Vec::new();
     match &app.analysis {
-        None => spans.push(Span::styled(" synthesizing…", t.style("chrome"))),
+        None => spans.push(Span::styled(
+            format!(" synthesizing…{}", stage_text(app)),
+            t.style("chrome"),
+        )),
         Some(a) => {
             let (word, style) = match (a.report.realizable, a.report.vacuous) {
                 (true, false) => ("REALIZABLE", t.style("good")),
@@ -87,7 +90,10 @@ fn draw_status(frame: &mut Frame<'_>, app: &App, area: Rect) {
         }
     }
     if app.busy && app.analysis.is_some() {
-        spans.push(Span::styled("  re-synthesizing…", t.style("chrome")));
+        spans.push(Span::styled(
+            format!("  re-synthesizing…{} (c cancels)", stage_text(app)),
+            t.style("chrome"),
+        ));
     }
     if app.error.is_some() {
         spans.push(Span::styled(
@@ -102,6 +108,13 @@ fn draw_status(frame: &mut Frame<'_>, app: &App, area: Rect) {
         spans.push(Span::styled(format!("  {m}"), t.style("chrome")));
     }
     frame.render_widget(Paragraph::new(Line::from(spans)), area);
+}
+
+/// " (solving the game)": what the worker is computing, when it said.
+fn stage_text(app: &App) -> String {
+    app.stage
+        .as_ref()
+        .map_or_else(String::new, |s| format!(" ({s})"))
 }
 
 fn draw_help(frame: &mut Frame<'_>, app: &App, area: Rect) {

@@ -1,8 +1,13 @@
-//! The background synthesis worker: the UI sends jobs and keeps drawing; results come back
-//! tagged with the job's generation, and a result for an older job than the latest is
+//! The background synthesis worker: the UI sends jobs and keeps drawing; updates come back
+//! tagged with the job's generation, and an update for an older job than the latest is
 //! dropped (a newer edit or toggle supersedes it: the user never sees a stale verdict).
+//!
+//! A job sends what it is doing ([`Update::Stage`]), then its analysis, then (continuous
+//! models) the execution. A newer job waiting before the execution starts replaces it, and
+//! [`Worker::cancel`] stops the running job at its next BDD operation.
 
-use super::analysis::{Analysis, analyse};
+use super::analysis::{Analysis, Execution, analyse};
+use crate::game::ops;
 use crate::revision::Revision;
 use std::path::PathBuf;
 use std::sync::mpsc::{Receiver, Sender, channel};
@@ -16,10 +21,20 @@ pub struct Job {
     pub accepted: Vec<Revision>,
 }
 
-/// What came back: the analysis, or the error as the user should read it.
+/// What a job reports.
+pub enum Update {
+    /// What is being computed.
+    Stage(String),
+    /// The verdict and revisions, or the error as the user should read it.
+    Analysis(Result<Box<Analysis>, String>),
+    /// The execution of a continuous model (after its analysis).
+    Execution(Result<Execution, String>),
+}
+
+/// An update of job `generation`.
 pub struct Done {
     pub generation: u64,
-    pub result: Result<Analysis, String>,
+    pub update: Update,
 }
 
 /// The worker thread and its channels.
@@ -30,29 +45,46 @@ pub struct Worker {
 }
 
 impl Worker {
-    /// Starts the thread. `wake` is called after each result (the UI uses it to stop
+    /// Starts the thread. `wake` is called after each update (the UI uses it to stop
     /// waiting for input).
     pub fn start(wake: impl Fn() + Send + 'static) -> Worker {
         let (job_tx, job_rx) = channel::<Job>();
         let (done_tx, done_rx) = channel::<Done>();
         let handle = std::thread::spawn(move || {
-            while let Ok(mut job) = job_rx.recv() {
+            let send = |generation: u64, update: Update| {
+                let sent = done_tx.send(Done { generation, update }).is_ok();
+                wake();
+                sent
+            };
+            let mut waiting: Option<Job> = None;
+            while let Some(mut job) = waiting.take().or_else(|| job_rx.recv().ok()) {
                 // Only the newest pending job matters.
                 while let Ok(newer) = job_rx.try_recv() {
                     job = newer;
                 }
-                let result =
-                    analyse(&job.source, &job.path, &job.accepted).map_err(|e| e.to_string());
-                if done_tx
-                    .send(Done {
-                        generation: job.generation,
-                        result,
-                    })
-                    .is_err()
-                {
+                ops::clear_cancel();
+                let generation = job.generation;
+                let stage = |what: String| {
+                    send(generation, Update::Stage(what));
+                };
+                let (analysis, deferred) =
+                    match analyse(&job.source, &job.path, &job.accepted, &stage) {
+                        Ok((a, d)) => (Ok(Box::new(a)), d),
+                        Err(e) => (Err(e.to_string()), None),
+                    };
+                if !send(generation, Update::Analysis(analysis)) {
                     break;
                 }
-                wake();
+                let Some(deferred) = deferred else { continue };
+                if let Ok(newer) = job_rx.try_recv() {
+                    waiting = Some(newer);
+                    continue;
+                }
+                stage("walking the counterstrategy".into());
+                let execution = deferred.execution().map_err(|e| e.to_string());
+                if !send(generation, Update::Execution(execution)) {
+                    break;
+                }
             }
         });
         Worker {
@@ -68,13 +100,19 @@ impl Worker {
             let _ = tx.send(job);
         }
     }
+
+    /// Stops the running job at its next BDD operation (it reports "cancelled", which the UI
+    /// drops: it has moved on to a newer generation).
+    pub fn cancel(&self) {
+        ops::request_cancel();
+    }
 }
 
 impl Drop for Worker {
     fn drop(&mut self) {
         self.jobs = None;
-        // A running synthesis cannot be interrupted inside a BDD operation; the thread ends
-        // after it, and the process may exit before that.
+        // A running job stops at its next BDD operation; the process may exit before that.
+        ops::request_cancel();
         let _ = self.handle.take();
     }
 }

@@ -42,15 +42,14 @@ fn map_lines<'a>(app: &'a App, a: &'a Analysis) -> Vec<Line<'a>> {
         return Vec::new();
     };
     let robot = match (&app.play, &a.counter) {
-        (Some(play), Some(counter)) => play.path.last().and_then(|&q| {
-            let (loaded, cs) = (&counter.0, &counter.1);
-            loaded
-                .task
-                .as_ref()
-                .map(|(_, l)| cs.states[q].values[l.cell])
-        }),
-        _ => a.placed.get(app.step).and_then(|p| p.square),
+        (Some(play), Some(counter)) => play.path.last().map(|&q| counter.place(q)),
+        _ => a.placed.get(app.step).cloned(),
     };
+    let robot_glyph = robot
+        .as_ref()
+        .and_then(|p| p.heading)
+        .map_or_else(|| t.glyph("robot"), arrow);
+    let robot = robot.and_then(|p| p.square);
     let mut path: std::collections::BTreeMap<u32, bool> = std::collections::BTreeMap::new();
     for p in a.placed.iter().take(app.step + 1) {
         if let Some(k) = p.square {
@@ -69,7 +68,7 @@ fn map_lines<'a>(app: &'a App, a: &'a Analysis) -> Vec<Line<'a>> {
             let k = u32::try_from(row * ws.cols + col).unwrap_or(u32::MAX);
             let ch = ws.map[row][col];
             let (glyph, style): (char, Style) = if Some(k) == robot {
-                (t.glyph("robot"), t.style("robot"))
+                (robot_glyph, t.style("robot"))
             } else if let Some(mark) = a.marks.get(&k) {
                 match mark {
                     Mark::Deadlock => (t.glyph("deadlock"), t.style("deadlock")),
@@ -111,11 +110,27 @@ fn map_lines<'a>(app: &'a App, a: &'a Analysis) -> Vec<Line<'a>> {
         ("committed", "committed", "deadlock-committed"),
         ("cut", "cut", "cut (livelock)"),
     ];
+    let heading = a.placed.iter().any(|p| p.heading.is_some());
     for (glyph, role, what) in legend {
+        let (shown, what) = if heading && glyph == "robot" {
+            ('→', "robot and its heading")
+        } else {
+            (t.glyph(glyph), what)
+        };
         lines.push(Line::from(vec![
-            Span::styled(format!(" {} ", t.glyph(glyph)), t.style(role)),
+            Span::styled(format!(" {shown} "), t.style(role)),
             Span::styled(what, t.style("chrome")),
         ]));
     }
     lines
+}
+
+/// The arrow nearest a heading (radians counter-clockwise from +x; the map has y up).
+fn arrow(heading: f64) -> char {
+    const ARROWS: [char; 8] = ['→', '↗', '↑', '↖', '←', '↙', '↓', '↘'];
+    let eighth = (heading / std::f64::consts::FRAC_PI_4).round();
+    // rem_euclid keeps the index in 0..8 for any heading, negative ones included.
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    let index = (eighth.rem_euclid(8.0)) as usize;
+    ARROWS[index % 8]
 }

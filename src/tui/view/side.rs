@@ -92,11 +92,17 @@ fn draw_trace(frame: &mut Frame<'_>, app: &App, area: Rect) {
     let trace = app.analysis.as_ref().and_then(|a| a.trace.as_ref());
     match trace {
         None => {
-            let note = app
-                .analysis
-                .as_ref()
-                .and_then(|a| a.note.clone())
-                .unwrap_or_else(|| "no execution to show".into());
+            let note = match &app.analysis {
+                Some(a) if a.pending => format!(
+                    "computing an execution ({}; c cancels)…",
+                    app.stage.as_deref().unwrap_or("the environment's fixpoint")
+                ),
+                Some(a) => a
+                    .note
+                    .clone()
+                    .unwrap_or_else(|| "no execution to show".into()),
+                None => "no execution to show".into(),
+            };
             lines.push(Line::styled(note, t.style("chrome")));
         }
         Some(tr) => {
@@ -236,7 +242,12 @@ fn draw_play(frame: &mut Frame<'_>, app: &App, area: Rect) {
         app.analysis.as_ref().and_then(|a| a.counter.clone()),
     ) && let Some(&at) = play.path.last()
     {
-        let (loaded, cs) = (&counter.0, &counter.1);
+        let loaded = &counter.loaded;
+        let explorer = counter
+            .explorer
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        let cs = explorer.strategy();
         let state = &cs.states[at];
         let game = &loaded.game;
         let inputs = |values: &[u32]| -> String {
@@ -298,7 +309,13 @@ fn draw_play(frame: &mut Frame<'_>, app: &App, area: Rect) {
             lines.push(Line::styled(said.clone(), t.style("bad")));
         }
     }
-    panel(frame, app, lines, " play (1-9 command, esc leaves) ", area);
+    panel(
+        frame,
+        app,
+        lines,
+        " play (1-9 command, o other outcome, esc leaves) ",
+        area,
+    );
 }
 
 /// A bordered panel of wrapped lines in the chrome style.

@@ -1,0 +1,66 @@
+//! Cancelling the UI's background synthesis, with the real worker thread. In a test binary of
+//! its own: cancellation is process-wide (every BDD operation checks one flag), and other
+//! tests in the same process would see it.
+
+use specmend::tui::worker::{Job, Update, Worker};
+use std::path::PathBuf;
+
+fn job(generation: u64, name: &str) -> Job {
+    let path = PathBuf::from(format!("{}/specs/{name}", env!("CARGO_MANIFEST_DIR")));
+    Job {
+        generation,
+        source: std::fs::read_to_string(&path).unwrap(),
+        path,
+        accepted: Vec::new(),
+    }
+}
+
+/// The factory unicycle takes minutes in a debug build: a cancel after its first progress
+/// report ends it with "cancelled" instead of a verdict, and the next job runs normally.
+#[test]
+fn a_cancelled_synthesis_stops_and_the_next_one_runs() {
+    let worker = Worker::start(|| {});
+    worker.submit(job(1, "factory_unicycle.toml"));
+    let first = worker.results.recv().unwrap();
+    assert_eq!(first.generation, 1);
+    assert!(
+        matches!(first.update, Update::Stage(_)),
+        "a progress report first"
+    );
+    worker.cancel();
+    let verdict = loop {
+        let done = worker.results.recv().unwrap();
+        match done.update {
+            Update::Stage(_) => {}
+            Update::Analysis(result) => break result,
+            Update::Execution(_) => panic!("no execution before the analysis"),
+        }
+    };
+    let error = verdict.err().expect("the cancelled job has no verdict");
+    assert!(error.contains("cancelled"), "{error}");
+
+    worker.submit(job(2, "door_grid.toml"));
+    let verdict = loop {
+        let done = worker.results.recv().unwrap();
+        if let (2, Update::Analysis(result)) = (done.generation, done.update) {
+            break result;
+        }
+    };
+    let analysis = verdict.expect("the next job is not cancelled");
+    assert!(!analysis.report.realizable);
+
+    // Past the abstraction, the fixpoint itself stops: every BDD operation checks the flag.
+    let (source, path) = (
+        job(3, "door_grid.toml").source,
+        PathBuf::from("door_grid.toml"),
+    );
+    let loaded = specmend::check::load(&source, &path).unwrap();
+    specmend::game::ops::request_cancel();
+    let cancelled = specmend::check::solved(&loaded.game, specmend::check::DEFAULT_NODE_BUDGET);
+    specmend::game::ops::clear_cancel();
+    assert!(
+        matches!(cancelled, Err(specmend::game::GameError::Cancelled)),
+        "the solve is cancelled"
+    );
+    assert!(specmend::check::solved(&loaded.game, specmend::check::DEFAULT_NODE_BUDGET).is_ok());
+}
