@@ -52,8 +52,7 @@ fn trace(args: &TraceArgs) -> Result<(String, Option<Trace>), crate::Error> {
     if !loaded.is_continuous() {
         match explorer.expand_all() {
             Ok(()) => {
-                let t =
-                    crate::strategy::trace::trace(&loaded, explorer.strategy(), args.node_budget)?;
+                let t = crate::strategy::trace::trace(&loaded, &mut explorer, args.node_budget)?;
                 return Ok((name, t));
             }
             Err(crate::strategy::counter::CounterError::StateBudget(_)) => {}

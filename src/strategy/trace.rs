@@ -63,19 +63,25 @@ pub struct Trace {
     pub explored: bool,
 }
 
-/// The shortest execution from an initial state to a deadlock; when no deadlock is reachable,
-/// the shortest lasso (prefix, then one cycle). Deterministic: the first initial state that
-/// reaches a deadlock, successors in id order.
+/// The shortest execution from an initial state to a deadlock of a counterstrategy extracted
+/// whole; when no deadlock is reachable, a lasso around a livelock cycle walked as
+/// [`explored_trace`] walks (the robot heading for its blocked goal, so the cycle shows the
+/// environment holding it back rather than the robot idling). Deterministic: the first
+/// initial state that reaches a deadlock, successors in id order.
 ///
 /// # Errors
 /// The node budget while naming broken guarantees.
 pub fn trace(
     loaded: &Loaded,
-    cs: &CounterStrategy,
+    explorer: &mut Explorer,
     budget: usize,
 ) -> Result<Option<Trace>, crate::Error> {
-    match path_to_deadlock(cs).or_else(|| lasso(cs)) {
-        Some(path) => label(loaded, cs, path, budget).map(Some),
+    let path = match path_to_deadlock(explorer.strategy()) {
+        Some(path) => Some(path),
+        None => walk(explorer).map_err(counter_error)?,
+    };
+    match path {
+        Some(path) => label(loaded, explorer.strategy(), path, budget).map(Some),
         None => Ok(None),
     }
 }
@@ -231,22 +237,6 @@ fn path_to_deadlock(cs: &CounterStrategy) -> Option<(Vec<usize>, Option<usize>)>
         }
     }
     None
-}
-
-/// Follows the first successor from the first initial state until a state repeats.
-fn lasso(cs: &CounterStrategy) -> Option<(Vec<usize>, Option<usize>)> {
-    let mut at = cs.states.iter().find(|s| s.initial)?.id;
-    let mut seen: HashMap<usize, usize> = HashMap::new();
-    let mut path = Vec::new();
-    loop {
-        if let Some(&index) = seen.get(&at) {
-            path.push(at);
-            return Some((path, Some(index)));
-        }
-        seen.insert(at, path.len());
-        path.push(at);
-        at = *cs.states[at].successors().first()?;
-    }
 }
 
 /// Task names for labels.

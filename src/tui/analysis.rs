@@ -193,6 +193,7 @@ fn grid_counterstrategy(
         }
         Err(e) => return Err(e.into()),
     }
+    analysis.trace = trace::trace(&loaded, &mut explorer, DEFAULT_NODE_BUDGET)?;
     let cs = explorer.strategy();
     let deadlocks = propose::deadlock_proposals(text, &loaded, cs)?;
     if let Some((_, layout)) = &loaded.task {
@@ -219,7 +220,6 @@ fn grid_counterstrategy(
     } else {
         deadlocks
     };
-    analysis.trace = trace::trace(&loaded, cs, DEFAULT_NODE_BUDGET)?;
     finish(analysis, loaded, explorer);
     Ok(())
 }
@@ -286,6 +286,13 @@ impl Deferred {
 impl Analysis {
     /// Adds the second part of a continuous model's analysis.
     pub fn add(&mut self, execution: Execution) {
+        // Where the execution's deadlock happens (the zones mark only where it is forced).
+        if let Some(trace) = &execution.trace
+            && matches!(trace.ending, trace::Ending::Deadlock { .. })
+            && let Some(square) = execution.placed.last().and_then(|p| p.square)
+        {
+            self.marks.insert(square, Mark::Deadlock);
+        }
         self.trace = execution.trace;
         self.placed = execution.placed;
         self.counter = execution.counter;
