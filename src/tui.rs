@@ -15,7 +15,9 @@ pub mod watch;
 pub mod worker;
 
 use app::{App, Effect, Key};
-use crossterm::event::{self, Event, KeyCode, KeyEventKind, KeyModifiers};
+use crossterm::event::{
+    self, Event, KeyCode, KeyEventKind, KeyModifiers, MouseButton, MouseEventKind,
+};
 use std::path::PathBuf;
 use std::time::Duration;
 
@@ -43,13 +45,13 @@ pub fn run(
         let _ = worker_wake.send(Wake::Other);
     });
     worker.submit(app.job());
-    // `ratatui::init` enters raw mode and the alternate screen, and restores the terminal on
-    // panic; `restore` undoes it on every way out.
-    let mut terminal = ratatui::init();
+    // `init` enters raw mode, the alternate screen and mouse reporting, and restores the
+    // terminal on panic; `restore` undoes it on every way out.
+    let mut terminal = init();
     restore_on_termination();
     let input = Input::start(wake_tx.clone());
     let result = event_loop(&mut terminal, &mut app, &worker, &input, &wake_rx, wake_tx);
-    ratatui::restore();
+    restore();
     match result {
         Ok(()) => 0,
         Err(e) => {
@@ -57,6 +59,25 @@ pub fn run(
             2
         }
     }
+}
+
+/// `ratatui::init` (raw mode, alternate screen, a panic hook that restores them) with mouse
+/// reporting on; the panic hook turns mouse reporting off too.
+fn init() -> ratatui::DefaultTerminal {
+    let terminal = ratatui::init();
+    let _ = crossterm::execute!(std::io::stdout(), crossterm::event::EnableMouseCapture);
+    let ratatui_hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        let _ = crossterm::execute!(std::io::stdout(), crossterm::event::DisableMouseCapture);
+        ratatui_hook(info);
+    }));
+    terminal
+}
+
+/// Undoes [`init`].
+fn restore() {
+    let _ = crossterm::execute!(std::io::stdout(), crossterm::event::DisableMouseCapture);
+    ratatui::restore();
 }
 
 /// SIGTERM, SIGHUP and SIGINT (Ctrl-C outside raw mode) restore the terminal before the
@@ -68,7 +89,7 @@ fn restore_on_termination() {
     };
     std::thread::spawn(move || {
         if let Some(signal) = signals.forever().next() {
-            ratatui::restore();
+            restore();
             std::process::exit(128 + signal);
         }
     });
@@ -197,6 +218,19 @@ fn event_loop(
                 KeyCode::Esc => Key::Esc,
                 _ => continue,
             },
+            Event::Mouse(m) => match m.kind {
+                MouseEventKind::Down(MouseButton::Left) => {
+                    let size = terminal.size()?;
+                    let area = ratatui::layout::Rect::new(0, 0, size.width, size.height);
+                    if let Some((row, col)) = view::map_cell_at(app, area, m.column, m.row) {
+                        app.click_cell(row, col);
+                    }
+                    continue;
+                }
+                MouseEventKind::ScrollUp => Key::Up,
+                MouseEventKind::ScrollDown => Key::Down,
+                _ => continue,
+            },
             // A resize redraws (at the top of the loop).
             _ => continue,
         };
@@ -230,9 +264,9 @@ fn edit(terminal: &mut ratatui::DefaultTerminal, app: &mut App) -> std::io::Resu
     let editor = std::env::var("VISUAL")
         .or_else(|_| std::env::var("EDITOR"))
         .unwrap_or_else(|_| "vi".into());
-    ratatui::restore();
+    restore();
     let status = std::process::Command::new(&editor).arg(&app.path).status();
-    *terminal = ratatui::init();
+    *terminal = init();
     terminal.clear()?;
     app.message = Some(match status {
         Ok(s) if s.success() => format!("back from {editor}"),
@@ -243,7 +277,8 @@ fn edit(terminal: &mut ratatui::DefaultTerminal, app: &mut App) -> std::io::Resu
 }
 
 /// Writes the accepted revisions into a copy of the file (`FILE.revised.toml`), never over
-/// the user's file.
+/// the user's file. A copy that exists with other contents, not written in this session, is
+/// only replaced after a second `w` (it may hold the user's own edits).
 pub fn write_revised(app: &mut App) {
     let target = app.revised_path();
     let text = match crate::revision::apply::with_revisions(&app.source, &app.accepted_revisions())
@@ -254,8 +289,25 @@ pub fn write_revised(app: &mut App) {
             return;
         }
     };
+    let ours = app.written.as_ref() == Some(&target);
+    if let Ok(existing) = std::fs::read_to_string(&target)
+        && existing != text
+        && !ours
+        && !app.overwrite_armed
+    {
+        app.overwrite_armed = true;
+        app.message = Some(format!(
+            "{} exists and was not written by this session: press w again to replace it",
+            target.display()
+        ));
+        return;
+    }
+    app.overwrite_armed = false;
     app.message = Some(match std::fs::write(&target, text) {
-        Ok(()) => format!("written to {}", target.display()),
+        Ok(()) => {
+            app.written = Some(target.clone());
+            format!("written to {}", target.display())
+        }
         Err(e) => format!("not written to {}: {e}", target.display()),
     });
 }

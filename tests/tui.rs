@@ -5,6 +5,7 @@
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
 use specmend::tui::analysis::analyse;
 use specmend::tui::app::{App, Effect, Key};
 use specmend::tui::theme::{self, Theme};
@@ -404,6 +405,138 @@ fn first_safe_command(app: &App) -> Option<char> {
     let state = &explorer.strategy().states[*play.path.last()?];
     let index = state.moves.iter().position(|m| !m.breaks_safety)?;
     char::from_digit(u32::try_from(index + 1).ok()?, 10)
+}
+
+/// A click lands on the map cell drawn under it, and nowhere else: every cell of the paper
+/// example's map maps back to itself; the border, the title and the side panels select
+/// nothing; a click opens the cell panel.
+#[test]
+fn a_click_selects_the_map_cell_under_it() {
+    let mut app = opened("paper_example1.toml", "dark");
+    let area = ratatui::layout::Rect::new(0, 0, 100, 30);
+    let buffer = frame(&app, 100, 30);
+    let ws = app.analysis.as_ref().unwrap().workspace.clone().unwrap();
+    for row in 0..ws.rows {
+        for col in 0..ws.cols {
+            let (x, y) = (2 + col as u16, 2 + row as u16);
+            assert_eq!(view::map_cell_at(&app, area, x, y), Some((row, col)));
+            // What is drawn there is that cell's map character, or a highlight of it.
+            let drawn = buffer[(x, y)].symbol().chars().next().unwrap();
+            let own = ws.map[row][col];
+            assert!(
+                drawn == own || "@*X!%#".contains(drawn),
+                "({row}, {col}): {drawn:?} over {own:?}"
+            );
+        }
+    }
+    for (x, y) in [
+        (0, 0),
+        (0, 2),
+        (1, 2),
+        (2, 1),
+        (2 + ws.cols as u16, 2),
+        (60, 5),
+    ] {
+        assert_eq!(view::map_cell_at(&app, area, x, y), None, "({x}, {y})");
+    }
+    assert_eq!(
+        view::map_cell_at(&app, Rect::new(0, 0, 60, 20), 2, 2),
+        None,
+        "too small"
+    );
+    app.click_cell(1, 2);
+    assert_eq!(app.cursor, Some((1, 2)));
+    let shown = text(&frame(&app, 100, 30));
+    assert!(shown.contains("cell x7 (row 1, column 2)"), "{shown}");
+}
+
+/// A long revisions list scrolls to keep the selected entry in view (here at 80×24, with
+/// twelve accepted entries above this round's proposal).
+#[test]
+fn the_revisions_list_scrolls_to_the_selected_entry() {
+    let mut app = opened("paper_example1.toml", "dark");
+    let proposal = app.analysis.as_ref().unwrap().proposals[0].clone();
+    for k in 0..12 {
+        let mut p = proposal.clone();
+        p.explanation = format!("entry number {k}");
+        app.accepted.push(p);
+    }
+    let top = text(&frame(&app, 80, 24));
+    assert!(
+        top.contains("entry number 0") && !top.contains("↑ more above"),
+        "{top}"
+    );
+    for _ in 0..12 {
+        press(&mut app, Key::Down);
+    }
+    assert_eq!(app.selected, 12);
+    let bottom = text(&frame(&app, 80, 24));
+    assert!(bottom.contains("When within 2.2 m of r2"), "{bottom}");
+    assert!(
+        bottom.contains("↑ more above") && !bottom.contains("entry number 0"),
+        "{bottom}"
+    );
+    // Expanded, the selected entry shows from its first line.
+    press(&mut app, Key::Enter);
+    let expanded = text(&frame(&app, 80, 24));
+    assert!(
+        expanded.contains("[ ] deadlock: When within 2.2 m of r2"),
+        "{expanded}"
+    );
+    assert!(expanded.contains("[env] safety  x1 -> !sen'"), "{expanded}");
+}
+
+/// `w` writes the accepted revisions to `FILE.revised.toml`, never over the file itself; a
+/// revised copy that holds something else (the user's own edits) is replaced only after a
+/// second `w`, and any other key in between takes the question back.
+#[test]
+fn writing_the_revised_copy_never_loses_the_users_text() {
+    let dir = std::env::temp_dir().join(format!("specmend-w-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("task.toml");
+    let (source, _) = spec("paper_example1.toml");
+    std::fs::write(&file, &source).unwrap();
+    let copy = dir.join("task.revised.toml");
+    std::fs::write(&copy, "# my own notes\n").unwrap();
+
+    let mut app = App::new(
+        source.clone(),
+        file.clone(),
+        "task".into(),
+        Theme::named("dark").unwrap(),
+    );
+    settle(&mut app);
+    press(&mut app, Key::Char(' '));
+    assert_eq!(app.key(Key::Char('w')), Effect::Write);
+    specmend::tui::write_revised(&mut app);
+    assert_eq!(std::fs::read_to_string(&copy).unwrap(), "# my own notes\n");
+    assert!(app.message.as_deref().unwrap().contains("press w again"));
+    // Another key takes the question back.
+    press(&mut app, Key::Right);
+    assert_eq!(app.key(Key::Char('w')), Effect::Write);
+    specmend::tui::write_revised(&mut app);
+    assert_eq!(std::fs::read_to_string(&copy).unwrap(), "# my own notes\n");
+    // Twice in a row: replaced, with the accepted revision in it.
+    assert_eq!(app.key(Key::Char('w')), Effect::Write);
+    specmend::tui::write_revised(&mut app);
+    let written = std::fs::read_to_string(&copy).unwrap();
+    assert!(written.contains("x1 -> !sen'"), "{written}");
+    assert_eq!(
+        std::fs::read_to_string(&file).unwrap(),
+        source,
+        "the file itself is untouched"
+    );
+    // What this session wrote, it may write again at once.
+    press(&mut app, Key::Down);
+    press(&mut app, Key::Char(' '));
+    assert_eq!(app.key(Key::Char('w')), Effect::Write);
+    specmend::tui::write_revised(&mut app);
+    assert_ne!(
+        std::fs::read_to_string(&copy).unwrap(),
+        written,
+        "rewritten with both rounds"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// Play mode: the user is the robot; a command that breaks a guarantee is refused with the

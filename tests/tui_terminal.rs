@@ -55,6 +55,28 @@ impl Terminal {
         self.tmux(&["send-keys", "-t", &self.session, keys]);
     }
 
+    /// A left click at zero-based cell `(x, y)`, as the terminal reports it (SGR encoding).
+    fn click(&self, x: u16, y: u16) {
+        let press = format!("\x1b[<0;{};{}M", x + 1, y + 1);
+        let release = format!("\x1b[<0;{};{}m", x + 1, y + 1);
+        for bytes in [press, release] {
+            self.tmux(&["send-keys", "-t", &self.session, "-l", &bytes]);
+        }
+    }
+
+    /// Whether the program in the pane has mouse reporting on.
+    fn mouse_on(&self) -> bool {
+        self.tmux(&[
+            "display-message",
+            "-p",
+            "-t",
+            &self.session,
+            "#{mouse_any_flag}",
+        ])
+        .trim()
+            == "1"
+    }
+
     fn screen(&self) -> String {
         self.tmux(&["capture-pane", "-t", &self.session, "-p"])
     }
@@ -109,6 +131,14 @@ fn the_binary_runs_in_a_real_terminal_and_restores_it() {
         first.contains("When within 2.2 m of r2, never set sen to true."),
         "{first}"
     );
+    // A click on the map's top-left cell (below the title, inside the border, after a
+    // space) selects it; esc leaves the selection.
+    assert!(t.mouse_on(), "the UI asks for mouse reports");
+    t.click(2, 2);
+    let selected = t.wait_for("cell (arrows move, esc leaves)");
+    assert!(selected.contains("cell x1 (row 0, column 0)"), "{selected}");
+    t.keys("Escape");
+    t.wait("the selection to close", |s| !s.contains("esc leaves"));
     t.keys(" ");
     t.wait_for("[ ] livelock:");
     t.keys("j");
@@ -124,6 +154,7 @@ fn the_binary_runs_in_a_real_terminal_and_restores_it() {
     t.keys("q");
     let after = t.wait_for("EXITED:");
     assert!(after.contains("EXITED:0"), "{after}");
+    assert!(!t.mouse_on(), "mouse reporting is off after quitting");
     assert!(
         !after.contains("workspace") && !after.contains("revisions"),
         "the UI's frame is still on screen after quitting:\n{after}"

@@ -59,7 +59,7 @@ pub const KEYMAP: [Binding; 16] = [
         what: "edit the file in $EDITOR, re-synthesize after",
     },
     Binding {
-        keys: "s",
+        keys: "s, click",
         what: "select a map cell to see what lives there",
     },
     Binding {
@@ -161,6 +161,10 @@ pub struct App {
     pub stage: Option<String>,
     /// The accepted proposals of the analysis on screen (a cancel goes back to them).
     pub shown_accepted: Vec<Proposal>,
+    /// The revised copy this session wrote (it may be replaced without asking).
+    pub written: Option<PathBuf>,
+    /// The next `w` replaces a revised copy this session did not write.
+    pub overwrite_armed: bool,
 }
 
 /// A game of the user (as the robot) against the counterstrategy.
@@ -204,6 +208,8 @@ impl App {
             play: None,
             stage: None,
             shown_accepted: Vec::new(),
+            written: None,
+            overwrite_armed: false,
         }
     }
 
@@ -299,6 +305,15 @@ impl App {
     pub fn map_size(&self) -> Option<(usize, usize)> {
         let ws = self.analysis.as_ref()?.workspace.as_ref()?;
         Some((ws.rows, ws.cols))
+    }
+
+    /// A click on map cell `(row, col)`: selection mode on that cell (play mode stays on,
+    /// help closes).
+    pub fn click_cell(&mut self, row: usize, col: usize) {
+        self.help = false;
+        if self.map_size().is_some() {
+            self.cursor = Some((row, col));
+        }
     }
 
     /// Selection mode: arrows move the cursor, esc or s leaves.
@@ -459,6 +474,9 @@ impl App {
 
     /// Handles one key.
     pub fn key(&mut self, key: Key) -> Effect {
+        if key != Key::Char('w') {
+            self.overwrite_armed = false;
+        }
         if self.help {
             return match key {
                 Key::Char('q') | Key::CtrlC => Effect::Quit,

@@ -30,22 +30,56 @@ pub fn draw(frame: &mut Frame<'_>, app: &App) {
         );
         return;
     }
-    let [title, body, status] = Layout::vertical([
-        Constraint::Length(1),
-        Constraint::Min(10),
-        Constraint::Length(1),
-    ])
-    .areas(area);
+    let Areas {
+        title,
+        map: left,
+        side: right,
+        status,
+    } = areas(app, area);
     draw_title(frame, app, title);
-    let map_width = map::width(app).clamp(30, body.width / 2);
-    let [left, right] =
-        Layout::horizontal([Constraint::Length(map_width), Constraint::Min(40)]).areas(body);
     map::draw(frame, app, left);
     side::draw(frame, app, right);
     draw_status(frame, app, status);
     if app.help {
         draw_help(frame, app, area);
     }
+}
+
+/// Where the panels go in a terminal of size `area`.
+struct Areas {
+    title: Rect,
+    map: Rect,
+    side: Rect,
+    status: Rect,
+}
+
+fn areas(app: &App, area: Rect) -> Areas {
+    let [title, body, status] = Layout::vertical([
+        Constraint::Length(1),
+        Constraint::Min(10),
+        Constraint::Length(1),
+    ])
+    .areas(area);
+    let map_width = map::width(app).clamp(30, body.width / 2);
+    let [map, side] =
+        Layout::horizontal([Constraint::Length(map_width), Constraint::Min(40)]).areas(body);
+    Areas {
+        title,
+        map,
+        side,
+        status,
+    }
+}
+
+/// The map cell `(row, column)` drawn at terminal position `(x, y)` in a terminal of size
+/// `area`, if there is one (a mouse click selects it).
+pub fn map_cell_at(app: &App, area: Rect, x: u16, y: u16) -> Option<(usize, usize)> {
+    if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
+        return None;
+    }
+    let (rows, cols) = app.map_size()?;
+    let (row, col) = map::cell_at(areas(app, area).map, x, y)?;
+    (row < rows && col < cols).then_some((row, col))
 }
 
 fn draw_title(frame: &mut Frame<'_>, app: &App, area: Rect) {

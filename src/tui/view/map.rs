@@ -21,6 +21,15 @@ pub fn width(app: &App) -> u16 {
     u16::try_from(cols + 4).unwrap_or(u16::MAX)
 }
 
+/// The map cell under terminal position `(x, y)` when the map panel is `area`: the rows
+/// start inside the border, the columns after the border and one space.
+pub fn cell_at(area: Rect, x: u16, y: u16) -> Option<(usize, usize)> {
+    let col = x.checked_sub(area.x + 2)?;
+    let row = y.checked_sub(area.y + 1)?;
+    (x < area.x + area.width - 1 && y < area.y + area.height - 1)
+        .then_some((usize::from(row), usize::from(col)))
+}
+
 pub fn draw(frame: &mut Frame<'_>, app: &App, area: Rect) {
     let block = Block::default()
         .borders(Borders::ALL)

@@ -50,7 +50,19 @@ fn draw_revisions(frame: &mut Frame<'_>, app: &App, area: Rect) {
         };
         lines.push(Line::styled(text, t.style("chrome")));
     }
+    // The rows (of the wrapped text) where the selected entry starts and ends, to scroll it
+    // into view (ratatui's own count of wrapped lines).
+    let inner_width = area.width.saturating_sub(2).max(1);
+    let rows_of = |lines: &[Line<'_>]| -> usize {
+        Paragraph::new(lines.to_vec())
+            .wrap(Wrap { trim: false })
+            .line_count(inner_width)
+    };
+    let mut selected_rows = (0, 0);
     for (i, e) in entries.iter().enumerate() {
+        if i == app.selected {
+            selected_rows.0 = rows_of(&lines);
+        }
         let mark = if e.accepted { "[x]" } else { "[ ]" };
         let cause = match e.proposal.cause {
             crate::revision::Cause::Deadlock => "deadlock",
@@ -77,13 +89,30 @@ fn draw_revisions(frame: &mut Frame<'_>, app: &App, area: Rect) {
                 ));
             }
         }
+        if i == app.selected {
+            selected_rows.1 = rows_of(&lines);
+        }
     }
+    let visible = usize::from(area.height.saturating_sub(2));
+    let scroll = selected_rows.1.saturating_sub(visible).min(selected_rows.0);
     let title = if app.busy {
         " revisions (re-synthesizing…) "
     } else {
         " revisions (space accepts, enter shows formulas) "
     };
-    panel(frame, app, lines, title, area);
+    let title = if scroll > 0 && !app.busy {
+        " revisions (↑ more above; space accepts) "
+    } else {
+        title
+    };
+    frame.render_widget(
+        Paragraph::new(lines)
+            .wrap(Wrap { trim: false })
+            .scroll((u16::try_from(scroll).unwrap_or(u16::MAX), 0))
+            .block(Block::default().borders(Borders::ALL).title(title))
+            .style(app.theme.style("chrome")),
+        area,
+    );
 }
 
 fn draw_trace(frame: &mut Frame<'_>, app: &App, area: Rect) {
