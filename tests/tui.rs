@@ -278,24 +278,109 @@ fn edits_on_disk_are_watched_and_re_synthesized() {
 
 /// The first frame of every grid spec in `specs/` (continuous ones take seconds to solve and
 /// are covered by the library's tests).
+/// Every spec in `specs/`, debugged to realizable by keyboard as a new user would: the
+/// first frame; `g` (the deadlock, or the start of the livelock cycle); then round after
+/// round, `space` on the first proposal not yet accepted, until the task is realizable and
+/// not vacuous. A frame of each round is a snapshot. Later rounds of continuous models skip
+/// the execution (the worker computes it after the verdict; here it would only add time).
 #[test]
-fn first_frames_of_the_grid_specs() {
-    for name in ["door_grid.toml", "factory_grid.toml", "patrol_grid.toml"] {
-        let app = opened(name, "dark");
-        insta::assert_snapshot!(name, text(&frame(&app, 110, 36)));
+fn every_spec_is_debugged_to_realizable_by_keyboard() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("specs");
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".toml"))
+        .collect();
+    names.sort();
+    assert!(names.len() >= 7, "{names:?}");
+    for name in &names {
+        let mut app = opened(name, "dark");
+        insta::assert_snapshot!(format!("{name}-first"), text(&frame(&app, 110, 36)));
+        if app.analysis.as_ref().unwrap().trace.is_some() {
+            press(&mut app, Key::Char('g'));
+            insta::assert_snapshot!(format!("{name}-jump"), text(&frame(&app, 110, 36)));
+        }
+        let mut round = 1;
+        while !app.analysis.as_ref().unwrap().report.realizable {
+            assert!(
+                round <= 4,
+                "{name}: still unrealizable after {round} rounds"
+            );
+            let entries = app.entries();
+            let next = entries
+                .iter()
+                .position(|e| !e.accepted)
+                .unwrap_or_else(|| panic!("{name}: round {round} proposes nothing"));
+            while app.selected < next {
+                press(&mut app, Key::Down);
+            }
+            while app.selected > next {
+                press(&mut app, Key::Up);
+            }
+            assert_eq!(app.key(Key::Char(' ')), Effect::Synthesize);
+            settle_verdict(&mut app);
+            round += 1;
+            insta::assert_snapshot!(format!("{name}-round{round}"), text(&frame(&app, 110, 36)));
+        }
+        assert!(!app.analysis.as_ref().unwrap().report.vacuous, "{name}");
     }
 }
 
-/// Continuous models: the first frame of each, and on the unrealizable double-integrator
-/// door an execution walked on demand, the robot drawn as an arrow along its velocity at the
+/// Runs the pending job up to its verdict and revisions (not a continuous model's execution).
+fn settle_verdict(app: &mut App) {
+    let job = app.job();
+    let result = analyse(&job.source, &job.path, &job.accepted, &|_| {})
+        .map(|(a, _)| Box::new(a))
+        .map_err(|e| e.to_string());
+    app.finished(job.generation, Update::Analysis(result));
+}
+
+/// Each theme's full frame with its styles (foreground, background, modifiers of every
+/// cell), mid-trace on the paper example so the path, the robot and the highlights show.
+#[test]
+fn each_theme_styles_the_whole_frame() {
+    for (theme_name, _) in theme::BUILT_IN {
+        let mut app = opened("paper_example1.toml", theme_name);
+        press(&mut app, Key::Char(' '));
+        press(&mut app, Key::Right);
+        press(&mut app, Key::Right);
+        insta::assert_snapshot!(format!("theme-{theme_name}"), styled(&frame(&app, 80, 24)));
+    }
+}
+
+/// The frame's text, then per row the runs of cells with a non-default style:
+/// `columns fg/bg modifiers`.
+fn styled(buffer: &Buffer) -> String {
+    let mut out = text(buffer);
+    out.push_str("--- styles ---\n");
+    let area = buffer.area;
+    for y in 0..area.height {
+        let mut runs: Vec<(u16, u16, String)> = Vec::new();
+        for x in 0..area.width {
+            let cell = &buffer[(x, y)];
+            let style = format!("{:?}/{:?} {:?}", cell.fg, cell.bg, cell.modifier);
+            match runs.last_mut() {
+                Some((_, end, s)) if *s == style && *end + 1 == x => *end = x,
+                _ => runs.push((x, x, style)),
+            }
+        }
+        let shown: Vec<String> = runs
+            .into_iter()
+            .filter(|(_, _, s)| s != "Reset/Reset NONE")
+            .map(|(a, b, s)| format!("{a}-{b} {s}"))
+            .collect();
+        if !shown.is_empty() {
+            out.push_str(&format!("{y}: {}\n", shown.join(", ")));
+        }
+    }
+    out
+}
+
+/// Continuous models: on the unrealizable double-integrator door an execution walked on demand, the robot drawn as an arrow along its velocity at the
 /// map square holding its cell's centre; playing from a step and letting the abstraction
 /// take another successor moves the robot to another cell of the same command.
 #[test]
 fn continuous_models_show_an_execution_with_the_heading() {
-    let app = opened("door_unicycle.toml", "dark");
-    assert!(app.analysis.as_ref().unwrap().report.realizable);
-    insta::assert_snapshot!("door_unicycle.toml", text(&frame(&app, 110, 36)));
-
     let mut app = opened("door_double_integrator.toml", "dark");
     let a = app.analysis.as_ref().unwrap();
     assert!(!a.report.realizable && !a.pending);
@@ -318,7 +403,6 @@ fn continuous_models_show_an_execution_with_the_heading() {
         }
     }
     app.step = 0;
-    insta::assert_snapshot!("door_double_integrator.toml", text(&frame(&app, 110, 36)));
 
     // Play from step 0: take the first safe command, then ask for its other outcomes.
     press(&mut app, Key::Char('p'));
