@@ -48,7 +48,14 @@ fn opened(name: &str) -> App {
     let (text, path) = source(name);
     let mut app = App::new(text, path, name.into(), Theme::named("dark").unwrap());
     let job = app.job();
-    let (analysis, deferred) = analyse(&job.source, &job.path, &job.accepted, &|_| {}).unwrap();
+    let (analysis, deferred) = analyse(
+        &job.source,
+        &job.path,
+        &job.accepted,
+        job.node_budget,
+        &|_| {},
+    )
+    .unwrap();
     app.finished(job.generation, Update::Analysis(Ok(Box::new(analysis))));
     if let Some(d) = deferred {
         let execution = d.execution().map_err(|e| e.to_string());
@@ -81,6 +88,13 @@ fn frame(bencher: divan::Bencher, name: &str) {
 #[divan::bench(args = GRID_SPECS, sample_count = 20)]
 fn reanalyse(name: &str) -> bool {
     let (text, path) = source(name);
-    let (analysis, _) = analyse(&text, &path, &[], &|_| {}).unwrap();
+    let (analysis, _) = analyse(
+        &text,
+        &path,
+        &[],
+        specmend::check::DEFAULT_NODE_BUDGET,
+        &|_| {},
+    )
+    .unwrap();
     analysis.report.realizable
 }

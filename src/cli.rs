@@ -29,6 +29,10 @@ struct Args {
     /// The UI's theme: dark, light, high-contrast, or a theme file.
     #[arg(long)]
     theme: Option<String>,
+    /// The UI's largest BDD (in nodes) in any step of a synthesis; beyond it the step stops
+    /// with a message instead of eating the machine's memory.
+    #[arg(long, default_value_t = crate::check::DEFAULT_NODE_BUDGET)]
+    node_budget: usize,
 }
 
 #[derive(Subcommand, Debug)]
@@ -62,13 +66,13 @@ pub fn run() -> i32 {
         Some(Command::Trace(a)) => trace::run(&a),
         Some(Command::Revise(a)) => revise::run(&a),
         Some(Command::Simulate(a)) => simulate::run(&a),
-        None => open_ui(args.file.as_ref(), args.theme.as_deref()),
+        None => open_ui(args.file.as_ref(), args.theme.as_deref(), args.node_budget),
     }
 }
 
 /// `specmend [FILE]`: the terminal UI on a terminal; without one (a pipe, a script) the
 /// check of the same file, so scripts keep working.
-fn open_ui(file: Option<&PathBuf>, theme: Option<&str>) -> i32 {
+fn open_ui(file: Option<&PathBuf>, theme: Option<&str>, node_budget: usize) -> i32 {
     use std::io::IsTerminal;
     if !(std::io::stdin().is_terminal() && std::io::stdout().is_terminal()) {
         return match file {
@@ -77,7 +81,9 @@ fn open_ui(file: Option<&PathBuf>, theme: Option<&str>) -> i32 {
         };
     }
     match source_of(file) {
-        Ok((source, path, name)) => crate::tui::run(source, path, name, file.is_none(), theme),
+        Ok((source, path, name)) => {
+            crate::tui::run(source, path, name, file.is_none(), theme, node_budget)
+        }
         Err(e) => {
             eprintln!("{e}");
             2

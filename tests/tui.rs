@@ -37,7 +37,13 @@ fn opened(name: &str, theme: &str) -> App {
 /// Runs the pending job the way the worker does.
 fn settle(app: &mut App) {
     let job = app.job();
-    match analyse(&job.source, &job.path, &job.accepted, &|_| {}) {
+    match analyse(
+        &job.source,
+        &job.path,
+        &job.accepted,
+        job.node_budget,
+        &|_| {},
+    ) {
         Ok((analysis, deferred)) => {
             app.finished(job.generation, Update::Analysis(Ok(Box::new(analysis))));
             if let Some(d) = deferred {
@@ -175,6 +181,34 @@ fn a_parse_error_keeps_the_last_good_result_on_screen() {
     let shown = text(&frame(&app, 100, 40));
     assert!(shown.contains("error"), "{shown}");
     insta::assert_snapshot!(shown);
+}
+
+/// A task too large for the node budget is an error in its panel (the engine's message), not
+/// a frozen UI; with the last good result on screen when there is one.
+#[test]
+fn the_node_budget_message_is_shown() {
+    let (source, _) = spec("factory_grid.toml");
+    let mut app = App::new(
+        source,
+        PathBuf::from("specs/factory_grid.toml"),
+        "factory".into(),
+        Theme::named("dark").unwrap(),
+    );
+    app.show_times = false;
+    settle(&mut app);
+    assert!(app.analysis.is_some());
+    app.node_budget = 10;
+    press(&mut app, Key::Char('r'));
+    let shown = text(&frame(&app, 110, 36));
+    assert!(shown.contains("node budget of 10 nodes"), "{shown}");
+    assert!(
+        shown.contains("error below: the last good result is shown"),
+        "{shown}"
+    );
+    assert!(
+        shown.contains("When within"),
+        "the last good revisions stay: {shown}"
+    );
 }
 
 #[test]
@@ -329,9 +363,15 @@ fn every_spec_is_debugged_to_realizable_by_keyboard() {
 /// Runs the pending job up to its verdict and revisions (not a continuous model's execution).
 fn settle_verdict(app: &mut App) {
     let job = app.job();
-    let result = analyse(&job.source, &job.path, &job.accepted, &|_| {})
-        .map(|(a, _)| Box::new(a))
-        .map_err(|e| e.to_string());
+    let result = analyse(
+        &job.source,
+        &job.path,
+        &job.accepted,
+        job.node_budget,
+        &|_| {},
+    )
+    .map(|(a, _)| Box::new(a))
+    .map_err(|e| e.to_string());
     app.finished(job.generation, Update::Analysis(result));
 }
 
@@ -464,6 +504,28 @@ fn selecting_a_cell_shows_what_lives_there() {
     press(&mut app, Key::Char('s'));
     // The cursor starts on the robot (x5: row 1, column 0), a deadlock-committed cell.
     assert_eq!(app.cursor, Some((1, 0)));
+    // The panel counts the counterstrategy states at x5 (value 4 of the cell variable), the
+    // deadlock the execution starts in among them.
+    let (states, deadlocks) = {
+        let counter = app.analysis.as_ref().unwrap().counter.clone().unwrap();
+        let cell = counter.loaded.task.as_ref().unwrap().1.cell;
+        let explorer = counter.explorer.lock().unwrap();
+        let here: Vec<_> = explorer
+            .strategy()
+            .states
+            .iter()
+            .filter(|s| s.values[cell] == 4)
+            .collect();
+        (here.len(), here.iter().filter(|s| s.deadlock).count())
+    };
+    assert!(deadlocks >= 1);
+    let shown = text(&frame(&app, 100, 30));
+    assert!(
+        shown.contains(&format!(
+            "{states} counterstrategy states ({deadlocks} deadlock"
+        )),
+        "{shown}"
+    );
     press(&mut app, Key::Up);
     assert_eq!(app.cursor, Some((0, 0)));
     let shown = text(&frame(&app, 100, 30));

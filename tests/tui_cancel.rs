@@ -12,6 +12,7 @@ fn job(generation: u64, name: &str) -> Job {
         source: std::fs::read_to_string(&path).unwrap(),
         path,
         accepted: Vec::new(),
+        node_budget: specmend::check::DEFAULT_NODE_BUDGET,
     }
 }
 

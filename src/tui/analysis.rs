@@ -7,7 +7,7 @@
 //! first ([`analyse`]), then the execution ([`Deferred::execution`]), whose environment
 //! fixpoint takes longer than the check itself on the factory unicycle.
 
-use crate::check::{self, CheckReport, DEFAULT_NODE_BUDGET, Loaded};
+use crate::check::{self, CheckReport, Loaded};
 use crate::compile::Geometry;
 use crate::game::SymbolicGame;
 use crate::revision::{Proposal, Revision, apply, livelock, propose, zone};
@@ -50,6 +50,20 @@ pub struct Counter {
     pub explorer: Mutex<Explorer>,
 }
 
+/// What lives in one map square (the cell panel).
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct SquareFacts {
+    /// Abstraction cells whose centre lies in the square (continuous models; a grid cell is
+    /// its square).
+    pub abstract_cells: Option<usize>,
+    /// Counterstrategy states at the square: all listed, and of the expanded ones the
+    /// deadlocks and the cut states.
+    pub states: usize,
+    pub expanded: usize,
+    pub deadlocks: usize,
+    pub cuts: usize,
+}
+
 impl Counter {
     /// Where counterstrategy state `id` puts the robot on the map.
     pub fn place(&self, id: usize) -> PlacedStep {
@@ -58,6 +72,35 @@ impl Counter {
             .lock()
             .unwrap_or_else(std::sync::PoisonError::into_inner);
         place(&self.loaded, explorer.strategy(), id)
+    }
+
+    /// The abstraction cells and counterstrategy states in map square `square`.
+    pub fn square_facts(&self, square: u32) -> SquareFacts {
+        let explorer = self
+            .explorer
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        let cs = explorer.strategy();
+        let mut facts = SquareFacts::default();
+        if let Some((task, layout)) = &self.loaded.task
+            && let Geometry::Continuous(grid) = &layout.geometry
+        {
+            facts.abstract_cells = Some(
+                crate::abstraction::continuous::square_cells(&task.workspace, grid, square).len(),
+            );
+        }
+        for s in &cs.states {
+            if place(&self.loaded, cs, s.id).square != Some(square) {
+                continue;
+            }
+            facts.states += 1;
+            if s.expanded {
+                facts.expanded += 1;
+                facts.deadlocks += usize::from(s.deadlock);
+                facts.cuts += usize::from(s.cut);
+            }
+        }
+        facts
     }
 }
 
@@ -84,6 +127,7 @@ pub struct Analysis {
 pub struct Deferred {
     loaded: Loaded,
     symbolic: SymbolicGame,
+    node_budget: usize,
 }
 
 /// The execution computed by [`Deferred::execution`].
@@ -104,6 +148,7 @@ pub fn analyse(
     source: &str,
     path: &Path,
     accepted: &[Revision],
+    node_budget: usize,
     stage: &dyn Fn(String),
 ) -> Result<(Analysis, Option<Deferred>), crate::Error> {
     let started = Instant::now();
@@ -124,7 +169,7 @@ pub fn analyse(
         !crate::game::ops::cancel_requested()
     })?;
     stage("solving the game".into());
-    let (mut report, symbolic, solution) = check::solved(&loaded.game, DEFAULT_NODE_BUDGET)?;
+    let (mut report, symbolic, solution) = check::solved(&loaded.game, node_budget)?;
     check::complete_report(&mut report, &loaded);
     let mut analysis = Analysis {
         report,
@@ -152,10 +197,14 @@ pub fn analyse(
             }
             analysis.proposals = proposals;
             analysis.pending = true;
-            deferred = Some(Deferred { loaded, symbolic });
+            deferred = Some(Deferred {
+                loaded,
+                symbolic,
+                node_budget,
+            });
         } else {
             drop(solution);
-            grid_counterstrategy(&mut analysis, &text, loaded, symbolic)?;
+            grid_counterstrategy(&mut analysis, &text, loaded, symbolic, node_budget)?;
         }
     }
     analysis.elapsed_ms = started.elapsed().as_secs_f64() * 1000.0;
@@ -169,6 +218,7 @@ fn grid_counterstrategy(
     text: &str,
     loaded: Loaded,
     symbolic: SymbolicGame,
+    node_budget: usize,
 ) -> Result<(), crate::Error> {
     let env = symbolic.solve_env()?;
     let mut explorer = match Explorer::new(Arc::new(symbolic), Arc::new(env), STATE_BUDGET) {
@@ -184,7 +234,7 @@ fn grid_counterstrategy(
         Err(CounterError::StateBudget(n)) => {
             // Too large to list: show one execution walked on demand, and no revisions.
             explorer.set_state_budget(usize::MAX);
-            analysis.trace = trace::explored_trace(&loaded, &mut explorer, DEFAULT_NODE_BUDGET)?;
+            analysis.trace = trace::explored_trace(&loaded, &mut explorer, node_budget)?;
             analysis.note = Some(format!(
                 "the counterstrategy has more than {n} states: revisions are not searched here (specmend revise does)"
             ));
@@ -193,7 +243,7 @@ fn grid_counterstrategy(
         }
         Err(e) => return Err(e.into()),
     }
-    analysis.trace = trace::trace(&loaded, &mut explorer, DEFAULT_NODE_BUDGET)?;
+    analysis.trace = trace::trace(&loaded, &mut explorer, node_budget)?;
     let cs = explorer.strategy();
     let deadlocks = propose::deadlock_proposals(text, &loaded, cs)?;
     if let Some((_, layout)) = &loaded.task {
@@ -269,7 +319,7 @@ impl Deferred {
                 });
             }
         };
-        let trace = trace::explored_trace(&self.loaded, &mut explorer, DEFAULT_NODE_BUDGET)?;
+        let trace = trace::explored_trace(&self.loaded, &mut explorer, self.node_budget)?;
         let note = trace
             .is_none()
             .then(|| "no execution found within the walk's limit".to_string());

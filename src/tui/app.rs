@@ -165,6 +165,8 @@ pub struct App {
     pub written: Option<PathBuf>,
     /// The next `w` replaces a revised copy this session did not write.
     pub overwrite_armed: bool,
+    /// Largest BDD a synthesis may build (`--node-budget`).
+    pub node_budget: usize,
 }
 
 /// A game of the user (as the robot) against the counterstrategy.
@@ -210,6 +212,7 @@ impl App {
             shown_accepted: Vec::new(),
             written: None,
             overwrite_armed: false,
+            node_budget: crate::check::DEFAULT_NODE_BUDGET,
         }
     }
 
@@ -262,7 +265,7 @@ impl App {
                         loaded,
                         explorer.strategy(),
                         at,
-                        crate::check::DEFAULT_NODE_BUDGET,
+                        self.node_budget,
                     )
                     .unwrap_or_default();
                     let name = command_label(loaded, &m.command);
@@ -372,6 +375,7 @@ impl App {
             source: self.source.clone(),
             path: self.path.clone(),
             accepted: self.accepted_revisions(),
+            node_budget: self.node_budget,
         }
     }
 

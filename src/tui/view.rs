@@ -131,7 +131,7 @@ fn draw_status(frame: &mut Frame<'_>, app: &App, area: Rect) {
     }
     if app.error.is_some() {
         spans.push(Span::styled(
-            "  the file has an error (last good result shown)",
+            "  error below: the last good result is shown",
             t.style("error"),
         ));
     }

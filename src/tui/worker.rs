@@ -19,6 +19,8 @@ pub struct Job {
     pub source: String,
     pub path: PathBuf,
     pub accepted: Vec<Revision>,
+    /// Largest BDD the synthesis may build.
+    pub node_budget: usize,
 }
 
 /// What a job reports.
@@ -67,11 +69,16 @@ impl Worker {
                 let stage = |what: String| {
                     send(generation, Update::Stage(what));
                 };
-                let (analysis, deferred) =
-                    match analyse(&job.source, &job.path, &job.accepted, &stage) {
-                        Ok((a, d)) => (Ok(Box::new(a)), d),
-                        Err(e) => (Err(e.to_string()), None),
-                    };
+                let (analysis, deferred) = match analyse(
+                    &job.source,
+                    &job.path,
+                    &job.accepted,
+                    job.node_budget,
+                    &stage,
+                ) {
+                    Ok((a, d)) => (Ok(Box::new(a)), d),
+                    Err(e) => (Err(e.to_string()), None),
+                };
                 if !send(generation, Update::Analysis(analysis)) {
                     break;
                 }

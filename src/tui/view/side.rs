@@ -233,6 +233,9 @@ fn draw_cell(frame: &mut Frame<'_>, app: &App, area: Rect) {
             None => "not highlighted",
         };
         lines.push(Line::from(status));
+        if let Some(counter) = &a.counter {
+            lines.push(Line::from(square_facts(&counter.square_facts(k))));
+        }
         let visits: Vec<String> = a
             .placed
             .iter()
@@ -260,6 +263,20 @@ fn draw_cell(frame: &mut Frame<'_>, app: &App, area: Rect) {
         }
     }
     panel(frame, app, lines, " cell (arrows move, esc leaves) ", area);
+}
+
+/// "2,304 abstraction cells; 12 counterstrategy states (5 explored: 1 deadlock, 0 cut)".
+fn square_facts(f: &crate::tui::analysis::SquareFacts) -> String {
+    let mut said = match f.abstract_cells {
+        Some(n) => format!("{n} abstraction cells; "),
+        None => String::new(),
+    };
+    said.push_str(&format!("{} counterstrategy states (", f.states));
+    if f.expanded < f.states {
+        said.push_str(&format!("{} explored: ", f.expanded));
+    }
+    said.push_str(&format!("{} deadlock, {} cut)", f.deadlocks, f.cuts));
+    said
 }
 
 /// Play mode: where the robot is, what the environment just set, and the commands to pick.
