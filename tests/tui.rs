@@ -444,10 +444,35 @@ fn continuous_models_show_an_execution_with_the_heading() {
     }
     app.step = 0;
 
-    // Play from step 0: take the first safe command, then ask for its other outcomes.
+    // Play from step 0: → to the first safe command (there are more than nine, so digits
+    // cannot reach them all), enter takes it; then ask for its other outcomes.
     press(&mut app, Key::Char('p'));
-    let key = first_safe_command(&app).expect("a safe command at the start");
-    press(&mut app, Key::Char(key));
+    let safe = {
+        let counter = app.analysis.as_ref().unwrap().counter.clone().unwrap();
+        let explorer = counter.explorer.lock().unwrap();
+        let at = *app.play.as_ref().unwrap().path.last().unwrap();
+        explorer.strategy().states[at]
+            .moves
+            .iter()
+            .position(|m| !m.breaks_safety)
+            .expect("a safe command at the start")
+    };
+    for _ in 0..safe {
+        press(&mut app, Key::Right);
+    }
+    assert_eq!(app.play.as_ref().unwrap().choice, safe);
+    let shown = text(&frame(&app, 110, 36));
+    assert!(
+        shown.contains(&format!("command {} of", safe + 1)),
+        "{shown}"
+    );
+    press(&mut app, Key::Enter);
+    assert_eq!(
+        app.play.as_ref().unwrap().path.len(),
+        2,
+        "enter took the command"
+    );
+    assert_eq!(app.play.as_ref().unwrap().moves[0].1, safe);
     let first = app.play.as_ref().unwrap().path.clone();
     press(&mut app, Key::Char('o'));
     let other = app.play.as_ref().unwrap().path.clone();
@@ -694,7 +719,10 @@ fn playing_the_robot_against_the_counterstrategy() {
     let play = app.play.clone().expect("play mode starts");
     assert_eq!(play.path.len(), 1);
     let shown = text(&frame(&app, 100, 30));
-    assert!(shown.contains("your commands:"), "{shown}");
+    assert!(
+        shown.contains("command 1 of 1: S (breaks a guarantee)"),
+        "{shown}"
+    );
     // Taking the first safe command each time, the counterstrategy drives the robot into a
     // deadlock ("no possible system moves"); there every command is refused, with the
     // guarantee it would break named.

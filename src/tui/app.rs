@@ -63,8 +63,8 @@ pub const KEYMAP: [Binding; 16] = [
         what: "select a map cell to see what lives there",
     },
     Binding {
-        keys: "p, 1-9",
-        what: "play the robot from this step: digits pick commands",
+        keys: "p",
+        what: "play the robot from this step: ← → pick, enter or 1-9 take",
     },
     Binding {
         keys: "o",
@@ -176,6 +176,8 @@ pub struct Play {
     pub path: Vec<usize>,
     /// The commands taken: `(state, index of the move)`, one per step after the first.
     pub moves: Vec<(usize, usize)>,
+    /// The command `enter` takes (index into the current state's moves; `← →` choose).
+    pub choice: usize,
     /// What happened at the last key (a refused move and why, a deadlock, a goal).
     pub said: Option<String>,
 }
@@ -251,12 +253,25 @@ impl App {
                 ));
                 Some(Effect::None)
             }
-            Key::Char(c @ '1'..='9') => {
+            Key::Left | Key::Right | Key::Char('h' | 'l') => {
+                let at = *play.path.last()?;
+                let n = explorer.strategy().states[at].moves.len().max(1);
+                play.choice = if matches!(key, Key::Left | Key::Char('h')) {
+                    (play.choice + n - 1) % n
+                } else {
+                    (play.choice + 1) % n
+                };
+                Some(Effect::None)
+            }
+            Key::Enter | Key::Char('1'..='9') => {
                 let at = *play.path.last()?;
                 let state = explorer.strategy().states[at].clone();
-                let index = c as usize - '1' as usize;
+                let index = match key {
+                    Key::Char(c) => c as usize - '1' as usize,
+                    _ => play.choice,
+                };
                 let Some(m) = state.moves.get(index) else {
-                    play.said = Some(format!("there is no command {c} here"));
+                    play.said = Some(format!("there is no command {} here", index + 1));
                     return Some(Effect::None);
                 };
                 let loaded = &counter.loaded;
@@ -268,7 +283,7 @@ impl App {
                         self.node_budget,
                     )
                     .unwrap_or_default();
-                    let name = command_label(loaded, &m.command);
+                    let name = command_label(loaded, &explorer.strategy().command_vars, &m.command);
                     let why = broken
                         .iter()
                         .find(|b| b.command == name)
@@ -290,6 +305,7 @@ impl App {
                         let deadlock = s.deadlock;
                         play.path.push(next);
                         play.moves.push((at, index));
+                        play.choice = 0;
                         play.said = deadlock.then(|| {
                             "the environment sets its input: no possible system moves (a deadlock)"
                                 .into()
@@ -515,6 +531,7 @@ impl App {
                         self.play = Some(Play {
                             path: vec![id],
                             moves: Vec::new(),
+                            choice: 0,
                             said: deadlock.then(|| {
                                 "the environment sets its input: no possible system moves (a deadlock)"
                                     .into()
@@ -618,10 +635,33 @@ impl App {
 }
 
 /// A command's name from the counterstrategy's command values.
-pub fn command_label(loaded: &crate::check::Loaded, command: &[u32]) -> String {
-    match (&loaded.task, command.first()) {
-        (Some((task, layout)), Some(&v)) => layout.command_name(task, v).unwrap_or_default(),
-        _ => format!("{command:?}"),
+/// A command's name from the counterstrategy's command values: the task's command name, or
+/// for a slugs file the outputs that are set (`up counter=2`, or `all off`).
+pub fn command_label(
+    loaded: &crate::check::Loaded,
+    vars: &[crate::logic::VarId],
+    command: &[u32],
+) -> String {
+    if let (Some((task, layout)), Some(&v)) = (&loaded.task, command.first()) {
+        return layout.command_name(task, v).unwrap_or_default();
+    }
+    let set: Vec<String> = vars
+        .iter()
+        .zip(command)
+        .filter(|(_, x)| **x != 0)
+        .map(|(&v, &x)| {
+            let name = &loaded.game.variables[v].name;
+            if loaded.game.variables[v].domain == 2 {
+                name.clone()
+            } else {
+                format!("{name}={x}")
+            }
+        })
+        .collect();
+    if set.is_empty() {
+        "all off".into()
+    } else {
+        set.join(" ")
     }
 }
 

@@ -311,11 +311,14 @@ fn draw_play(frame: &mut Frame<'_>, app: &App, area: Rect) {
                 .collect::<Vec<_>>()
                 .join(" ")
         };
-        let cell = loaded
-            .task
-            .as_ref()
-            .map(|(_, l)| l.cell_name(state.values[l.cell]))
-            .unwrap_or_default();
+        let cell = loaded.task.as_ref().map_or_else(
+            || {
+                let outputs: Vec<u32> = cs.command_vars.iter().map(|&v| state.values[v]).collect();
+                let set = crate::tui::app::command_label(loaded, &cs.command_vars, &outputs);
+                format!("outputs {set}")
+            },
+            |(_, l)| l.cell_name(state.values[l.cell]),
+        );
         let current: Vec<u32> = cs.input_vars.iter().map(|&v| state.values[v]).collect();
         lines.push(Line::styled(
             format!(
@@ -329,27 +332,36 @@ fn draw_play(frame: &mut Frame<'_>, app: &App, area: Rect) {
             "the environment sets {} next",
             inputs(&state.input)
         )));
-        let moves: Vec<String> = state
-            .moves
-            .iter()
-            .enumerate()
-            .map(|(i, m)| {
-                let mark = if m.breaks_safety {
-                    " (breaks a guarantee)"
+        let name = |m: &crate::strategy::counter::CounterMove| {
+            crate::tui::app::command_label(loaded, &cs.command_vars, &m.command)
+        };
+        match state.moves.get(play.choice) {
+            None => lines.push(Line::styled("no possible system moves", t.style("bad"))),
+            Some(m) => {
+                let verdict = if m.breaks_safety {
+                    "breaks a guarantee"
                 } else {
-                    ""
+                    "safe"
                 };
-                format!(
-                    "{} {}{mark}",
-                    i + 1,
-                    crate::tui::app::command_label(loaded, &m.command)
-                )
-            })
-            .collect();
-        if moves.is_empty() {
-            lines.push(Line::styled("no possible system moves", t.style("bad")));
-        } else {
-            lines.push(Line::from(format!("your commands: {}", moves.join(", "))));
+                lines.push(Line::from(format!(
+                    "command {} of {}: {} ({verdict}); enter takes it",
+                    play.choice + 1,
+                    state.moves.len(),
+                    name(m)
+                )));
+                let safe: Vec<String> = state
+                    .moves
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, m)| !m.breaks_safety)
+                    .map(|(i, m)| format!("{} {}", i + 1, name(m)))
+                    .collect();
+                lines.push(Line::from(if safe.is_empty() {
+                    "every command breaks a guarantee".to_string()
+                } else {
+                    format!("safe: {}", safe.join(", "))
+                }));
+            }
         }
         if let Some(said) = &play.said {
             lines.push(Line::styled(said.clone(), t.style("bad")));
@@ -359,7 +371,7 @@ fn draw_play(frame: &mut Frame<'_>, app: &App, area: Rect) {
         frame,
         app,
         lines,
-        " play (1-9 command, o other outcome, esc leaves) ",
+        " play (← → command, enter/1-9 take, o other outcome, esc) ",
         area,
     );
 }
