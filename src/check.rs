@@ -291,8 +291,8 @@ pub fn read(path: &Path) -> Result<String, crate::Error> {
 }
 
 /// The explicit counterstrategy of an unrealizable loaded game (SEMANTICS.md "The
-/// environment's side"): the environment's fixpoint, then the extraction of
-/// [`crate::strategy::counter::extract`].
+/// environment's side"): the environment's fixpoint, then every reachable state expanded
+/// ([`crate::strategy::counter::Explorer::expand_all`]).
 ///
 /// # Errors
 /// The node or state budget, a realizable game, or a game without initial positions.
@@ -301,13 +301,9 @@ pub fn counterstrategy(
     node_budget: usize,
     state_budget: usize,
 ) -> Result<crate::strategy::counter::CounterStrategy, crate::strategy::counter::CounterError> {
-    let symbolic = SymbolicGame::new(&loaded.game, node_budget)?;
-    let env = symbolic.solve_env()?;
-    crate::strategy::counter::extract(
-        std::sync::Arc::new(symbolic),
-        std::sync::Arc::new(env),
-        state_budget,
-    )
+    let mut explorer = explorer(loaded, node_budget, state_budget)?;
+    explorer.expand_all()?;
+    Ok(explorer.into_strategy())
 }
 
 /// The counterstrategy to visit on demand ([`Explorer`](crate::strategy::counter::Explorer)):

@@ -179,25 +179,10 @@ struct Rank {
     layer: usize,
 }
 
-/// Builds the explicit counterstrategy reachable from the losing initial positions: an
-/// [`Explorer`] that visits every state, breadth first.
-///
-/// # Errors
-/// Realizable, no initial position, the state budget, or the node budget.
-pub fn extract(
-    g: Arc<SymbolicGame>,
-    env: Arc<EnvSolution>,
-    state_budget: usize,
-) -> Result<CounterStrategy, CounterError> {
-    let mut explorer = Explorer::new(g, env, state_budget)?;
-    explorer.expand_all()?;
-    Ok(explorer.strategy)
-}
-
 /// The counterstrategy, computed state by state on demand: a state is listed when it is first
 /// reached and expanded (its input, moves and outcomes) when it is visited. What a state
 /// holds does not depend on the order of visits, so a walk through a task too large to
-/// extract whole (a continuous model) shows the same states [`extract`] would.
+/// extract whole (a continuous model) shows the same states [`Explorer::expand_all`] lists.
 ///
 /// Initial states: every initial position not in `Win` (robotics rule), or for slugs' rule
 /// every valuation allowed by env init ∧ sys init whose input valuation has no winning output
@@ -296,6 +281,11 @@ impl Explorer {
     /// The game the counterstrategy plays.
     pub fn game(&self) -> Arc<SymbolicGame> {
         Arc::clone(&self.ctx.g)
+    }
+
+    /// The counterstrategy as listed (complete after [`Explorer::expand_all`]).
+    pub fn into_strategy(self) -> CounterStrategy {
+        self.strategy
     }
 
     /// The states listed so far (expanded or not).
@@ -638,7 +628,7 @@ fn decode_vars(enc: &Encoding, which: &[usize], row: &[bool]) -> Vec<u32> {
         .collect()
 }
 
-/// The losing initial positions (see [`extract`]) and the number of unstartable inputs.
+/// The losing initial positions (see [`Explorer`]) and the number of unstartable inputs.
 fn initial_positions(
     g: &SymbolicGame,
     env: &EnvSolution,
