@@ -50,6 +50,25 @@ fn a_cancelled_synthesis_stops_and_the_next_one_runs() {
     let analysis = verdict.expect("the next job is not cancelled");
     assert!(!analysis.report.realizable);
 
+    // A newer job supersedes the running one: the factory unicycle is stopped, not finished,
+    // and the newer job's verdict follows.
+    worker.submit(job(4, "factory_unicycle.toml"));
+    let started = worker.results.recv().unwrap();
+    assert_eq!(started.generation, 4);
+    worker.submit(job(5, "paper_example1.toml"));
+    let mut superseded = None;
+    let newer = loop {
+        let done = worker.results.recv().unwrap();
+        match (done.generation, done.update) {
+            (4, Update::Analysis(result)) => superseded = Some(result),
+            (5, Update::Analysis(result)) => break result,
+            _ => {}
+        }
+    };
+    let superseded = superseded.expect("the superseded job reports").err();
+    assert!(superseded.is_some_and(|e| e.contains("cancelled")));
+    assert!(!newer.expect("the newer job runs").report.realizable);
+
     // Past the abstraction, the fixpoint itself stops: every BDD operation checks the flag.
     let (source, path) = (
         job(3, "door_grid.toml").source,

@@ -3,8 +3,9 @@
 //! dropped (a newer edit or toggle supersedes it: the user never sees a stale verdict).
 //!
 //! A job sends what it is doing ([`Update::Stage`]), then its analysis, then (continuous
-//! models) the execution. A newer job waiting before the execution starts replaces it, and
-//! [`Worker::cancel`] stops the running job at its next BDD operation.
+//! models) the execution. A newer job stops the running one at its next BDD operation (the
+//! user never waits for a result they have already superseded), and so does
+//! [`Worker::cancel`].
 
 use super::analysis::{Analysis, Execution, analyse};
 use crate::game::ops;
@@ -101,8 +102,10 @@ impl Worker {
         }
     }
 
-    /// Queues a job (a newer one replaces any not yet started).
+    /// Queues a job: it replaces any not yet started and stops the running one (the worker
+    /// clears the cancellation when it starts the new job).
     pub fn submit(&self, job: Job) {
+        ops::request_cancel();
         if let Some(tx) = &self.jobs {
             let _ = tx.send(job);
         }
