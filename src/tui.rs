@@ -9,6 +9,7 @@
 
 pub mod analysis;
 pub mod app;
+pub mod keymap;
 pub mod theme;
 pub mod view;
 pub mod watch;

@@ -1,6 +1,11 @@
 //! The UI's state and what each key does. No terminal here: [`App::key`] takes a key and
 //! returns what the event loop must do, so scripted sessions drive it headlessly.
 
+mod play;
+
+pub use super::keymap::{Binding, KEYMAP, Key};
+pub use play::{Play, command_label};
+
 use super::analysis::Analysis;
 use super::theme::Theme;
 use super::worker::{Job, Update};
@@ -9,93 +14,6 @@ use std::path::PathBuf;
 
 /// The status message while a changed file is re-synthesized.
 const RELOADING: &str = "file changed: re-synthesizing";
-
-/// One key binding, as the help overlay lists it.
-pub struct Binding {
-    pub keys: &'static str,
-    pub what: &'static str,
-}
-
-/// Every binding (the help overlay is generated from this list).
-pub const KEYMAP: [Binding; 16] = [
-    Binding {
-        keys: "q, Ctrl-C",
-        what: "quit",
-    },
-    Binding {
-        keys: "?",
-        what: "show or hide this help",
-    },
-    Binding {
-        keys: "↑ ↓ / k j",
-        what: "select a revision",
-    },
-    Binding {
-        keys: "space",
-        what: "accept or reject the selected revision (re-synthesizes)",
-    },
-    Binding {
-        keys: "enter",
-        what: "show or hide the selected revision's formulas",
-    },
-    Binding {
-        keys: "→ ← / l h",
-        what: "next / previous step of the execution",
-    },
-    Binding {
-        keys: "g",
-        what: "jump to the deadlock, or to the livelock cycle",
-    },
-    Binding {
-        keys: "0",
-        what: "back to the first step",
-    },
-    Binding {
-        keys: "w",
-        what: "write the accepted revisions to FILE.revised.toml",
-    },
-    Binding {
-        keys: "e",
-        what: "edit the file in $EDITOR, re-synthesize after",
-    },
-    Binding {
-        keys: "s, click",
-        what: "select a map cell to see what lives there",
-    },
-    Binding {
-        keys: "p",
-        what: "play the robot from this step: ← → pick, enter or 1-9 take",
-    },
-    Binding {
-        keys: "o",
-        what: "in play: another successor of the last command",
-    },
-    Binding {
-        keys: "t",
-        what: "next theme",
-    },
-    Binding {
-        keys: "r",
-        what: "re-synthesize",
-    },
-    Binding {
-        keys: "c",
-        what: "cancel the running synthesis (the last result stays)",
-    },
-];
-
-/// A key, as the UI understands it (independent of the terminal library).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Key {
-    Char(char),
-    Up,
-    Down,
-    Left,
-    Right,
-    Enter,
-    CtrlC,
-    Esc,
-}
 
 /// What the event loop does after a key.
 #[derive(Debug, PartialEq, Eq)]
@@ -169,19 +87,6 @@ pub struct App {
     pub node_budget: usize,
 }
 
-/// A game of the user (as the robot) against the counterstrategy.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Play {
-    /// Counterstrategy states visited, the current one last.
-    pub path: Vec<usize>,
-    /// The commands taken: `(state, index of the move)`, one per step after the first.
-    pub moves: Vec<(usize, usize)>,
-    /// The command `enter` takes (index into the current state's moves; `← →` choose).
-    pub choice: usize,
-    /// What happened at the last key (a refused move and why, a deadlock, a goal).
-    pub said: Option<String>,
-}
-
 impl App {
     pub fn new(source: String, path: PathBuf, name: String, theme: Theme) -> App {
         App {
@@ -215,108 +120,6 @@ impl App {
             written: None,
             overwrite_armed: false,
             node_budget: crate::check::DEFAULT_NODE_BUDGET,
-        }
-    }
-
-    /// Play mode keys: `1`–`9` take that command, `o` lets the abstraction take the robot to
-    /// another successor of the last command, `esc` or `p` leaves.
-    fn play_key(&mut self, key: Key) -> Option<Effect> {
-        let play = self.play.as_mut()?;
-        let counter = self.analysis.as_ref()?.counter.clone()?;
-        let mut explorer = counter
-            .explorer
-            .lock()
-            .unwrap_or_else(std::sync::PoisonError::into_inner);
-        match key {
-            Key::Esc | Key::Char('p') => {
-                self.play = None;
-                Some(Effect::None)
-            }
-            Key::Char('o') => {
-                let (Some(&(from, index)), Some(&now)) = (play.moves.last(), play.path.last())
-                else {
-                    play.said = Some("no command taken yet: nothing to choose".into());
-                    return Some(Effect::None);
-                };
-                let followed = successors_of(&explorer.strategy().states[from].moves[index]);
-                let at = followed.iter().position(|&s| s == now).unwrap_or(0);
-                let next = followed[(at + 1) % followed.len()];
-                if let Err(e) = explorer.expand(next) {
-                    play.said = Some(format!("cannot follow: {e}"));
-                    return Some(Effect::None);
-                }
-                *play.path.last_mut()? = next;
-                play.said = Some(format!(
-                    "the abstraction takes the robot to outcome {} of {} of that command",
-                    (at + 1) % followed.len() + 1,
-                    followed.len()
-                ));
-                Some(Effect::None)
-            }
-            Key::Left | Key::Right | Key::Char('h' | 'l') => {
-                let at = *play.path.last()?;
-                let n = explorer.strategy().states[at].moves.len().max(1);
-                play.choice = if matches!(key, Key::Left | Key::Char('h')) {
-                    (play.choice + n - 1) % n
-                } else {
-                    (play.choice + 1) % n
-                };
-                Some(Effect::None)
-            }
-            Key::Enter | Key::Char('1'..='9') => {
-                let at = *play.path.last()?;
-                let state = explorer.strategy().states[at].clone();
-                let index = match key {
-                    Key::Char(c) => c as usize - '1' as usize,
-                    _ => play.choice,
-                };
-                let Some(m) = state.moves.get(index) else {
-                    play.said = Some(format!("there is no command {} here", index + 1));
-                    return Some(Effect::None);
-                };
-                let loaded = &counter.loaded;
-                if m.breaks_safety {
-                    let broken = crate::strategy::trace::broken_at(
-                        loaded,
-                        explorer.strategy(),
-                        at,
-                        self.node_budget,
-                    )
-                    .unwrap_or_default();
-                    let name = command_label(loaded, &explorer.strategy().command_vars, &m.command);
-                    let why = broken
-                        .iter()
-                        .find(|b| b.command == name)
-                        .map(|b| format!("it may lead to {}, breaking `{}`", b.cell, b.guarantee))
-                        .unwrap_or_else(|| "it breaks a guarantee".into());
-                    play.said = Some(format!("refused: {name}: {why}"));
-                    return Some(Effect::None);
-                }
-                // The abstraction answers as the counterstrategy does (`o` picks another).
-                let Some(&next) = successors_of(m).first() else {
-                    play.said = Some(
-                        "this move leaves the environment's winning region: the robot escapes"
-                            .into(),
-                    );
-                    return Some(Effect::None);
-                };
-                match explorer.expand(next) {
-                    Ok(s) => {
-                        let deadlock = s.deadlock;
-                        play.path.push(next);
-                        play.moves.push((at, index));
-                        play.choice = 0;
-                        play.said = deadlock.then(|| {
-                            "the environment sets its input: no possible system moves (a deadlock)"
-                                .into()
-                        });
-                    }
-                    Err(e) => play.said = Some(format!("cannot follow: {e}")),
-                }
-                Some(Effect::None)
-            }
-            Key::Char('q') | Key::CtrlC => None,
-            _ => Some(Effect::None),
         }
     }
 
@@ -514,38 +317,7 @@ impl App {
         }
         let entries = self.entries().len();
         match key {
-            Key::Char('p') => {
-                // From the execution's current step (or the first initial state).
-                let start = self.analysis.as_ref().and_then(|a| {
-                    let counter = a.counter.as_ref()?;
-                    let mut explorer = counter.explorer.lock().ok()?;
-                    let id = match a.trace.as_ref().and_then(|t| t.steps.get(self.step)) {
-                        Some(step) => step.state,
-                        None => explorer.strategy().states.iter().find(|s| s.initial)?.id,
-                    };
-                    let deadlock = explorer.expand(id).ok()?.deadlock;
-                    Some((id, deadlock))
-                });
-                match start {
-                    Some((id, deadlock)) => {
-                        self.play = Some(Play {
-                            path: vec![id],
-                            moves: Vec::new(),
-                            choice: 0,
-                            said: deadlock.then(|| {
-                                "the environment sets its input: no possible system moves (a deadlock)"
-                                    .into()
-                            }),
-                        });
-                    }
-                    None => {
-                        self.message = Some(
-                            "nothing to play: the task is realizable, or has no explicit counterstrategy"
-                                .into(),
-                        );
-                    }
-                }
-            }
+            Key::Char('p') => self.start_play(),
             Key::Char('s') if self.map_size().is_some() => {
                 // Start on the robot's cell, or the top-left corner.
                 let (_, cols) = self.map_size().unwrap_or((1, 1));
@@ -632,46 +404,4 @@ impl App {
             .map_or_else(|| "task".into(), |s| s.to_string_lossy().into_owned());
         self.path.with_file_name(format!("{stem}.revised.toml"))
     }
-}
-
-/// A command's name from the counterstrategy's command values.
-/// A command's name from the counterstrategy's command values: the task's command name, or
-/// for a slugs file the outputs that are set (`up counter=2`, or `all off`).
-pub fn command_label(
-    loaded: &crate::check::Loaded,
-    vars: &[crate::logic::VarId],
-    command: &[u32],
-) -> String {
-    if let (Some((task, layout)), Some(&v)) = (&loaded.task, command.first()) {
-        return layout.command_name(task, v).unwrap_or_default();
-    }
-    let set: Vec<String> = vars
-        .iter()
-        .zip(command)
-        .filter(|(_, x)| **x != 0)
-        .map(|(&v, &x)| {
-            let name = &loaded.game.variables[v].name;
-            if loaded.game.variables[v].domain == 2 {
-                name.clone()
-            } else {
-                format!("{name}={x}")
-            }
-        })
-        .collect();
-    if set.is_empty() {
-        "all off".into()
-    } else {
-        set.join(" ")
-    }
-}
-
-/// The followed successors of a counterstrategy move.
-fn successors_of(m: &crate::strategy::counter::CounterMove) -> Vec<usize> {
-    m.outcomes
-        .iter()
-        .filter_map(|o| match o.kind {
-            crate::strategy::counter::OutcomeKind::Successor(t) => Some(t),
-            _ => None,
-        })
-        .collect()
 }
