@@ -39,6 +39,16 @@ fn a_cancelled_synthesis_stops_and_the_next_one_runs() {
     };
     let error = verdict.err().expect("the cancelled job has no verdict");
     assert!(error.contains("cancelled"), "{error}");
+    // The cancel ends with its job: the UI thread's own BDD work (play mode) runs again.
+    let mut cleared = false;
+    for _ in 0..1000 {
+        if !specmend::game::ops::cancel_requested() {
+            cleared = true;
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    assert!(cleared, "the cancel outlived its job");
 
     worker.submit(job(2, "door_grid.toml"));
     let verdict = loop {

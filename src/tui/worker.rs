@@ -66,32 +66,13 @@ impl Worker {
                     job = newer;
                 }
                 ops::clear_cancel();
-                let generation = job.generation;
-                let stage = |what: String| {
-                    send(generation, Update::Stage(what));
-                };
-                let (analysis, deferred) = match analyse(
-                    &job.source,
-                    &job.path,
-                    &job.accepted,
-                    job.node_budget,
-                    &stage,
-                ) {
-                    Ok((a, d)) => (Ok(Box::new(a)), d),
-                    Err(e) => (Err(e.to_string()), None),
-                };
-                if !send(generation, Update::Analysis(analysis)) {
-                    break;
-                }
-                let Some(deferred) = deferred else { continue };
-                if let Ok(newer) = job_rx.try_recv() {
-                    waiting = Some(newer);
-                    continue;
-                }
-                stage("walking the counterstrategy".into());
-                let execution = deferred.execution().map_err(|e| e.to_string());
-                if !send(generation, Update::Execution(execution)) {
-                    break;
+                let flow = run_job(&job, &send, &job_rx);
+                // A cancel was meant for this job only: left set, it would also stop the UI
+                // thread's own BDD work (the play mode's expansions) until the next job.
+                ops::clear_cancel();
+                match flow {
+                    Flow::Next(newer) => waiting = newer,
+                    Flow::Stop => break,
                 }
             }
         });
@@ -115,6 +96,49 @@ impl Worker {
     /// drops: it has moved on to a newer generation).
     pub fn cancel(&self) {
         ops::request_cancel();
+    }
+}
+
+/// What the worker does after a job.
+enum Flow {
+    /// Take the next job (one that arrived before the execution phase, if any).
+    Next(Option<Job>),
+    /// The UI is gone.
+    Stop,
+}
+
+/// Runs one job: its analysis, then (continuous models, unless a newer job is waiting) its
+/// execution, sending each update.
+fn run_job(job: &Job, send: &dyn Fn(u64, Update) -> bool, jobs: &Receiver<Job>) -> Flow {
+    let generation = job.generation;
+    let stage = |what: String| {
+        send(generation, Update::Stage(what));
+    };
+    let (analysis, deferred) = match analyse(
+        &job.source,
+        &job.path,
+        &job.accepted,
+        job.node_budget,
+        &stage,
+    ) {
+        Ok((a, d)) => (Ok(Box::new(a)), d),
+        Err(e) => (Err(e.to_string()), None),
+    };
+    if !send(generation, Update::Analysis(analysis)) {
+        return Flow::Stop;
+    }
+    let Some(deferred) = deferred else {
+        return Flow::Next(None);
+    };
+    if let Ok(newer) = jobs.try_recv() {
+        return Flow::Next(Some(newer));
+    }
+    stage("walking the counterstrategy".into());
+    let execution = deferred.execution().map_err(|e| e.to_string());
+    if send(generation, Update::Execution(execution)) {
+        Flow::Next(None)
+    } else {
+        Flow::Stop
     }
 }
 
