@@ -16,6 +16,7 @@ pub enum GameError {
 
 pub mod counter_solve;
 mod cpre;
+pub use cpre::steps_taken;
 pub mod deadlock;
 pub mod encoding;
 pub mod formula;

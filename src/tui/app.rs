@@ -204,7 +204,13 @@ impl App {
             return;
         }
         match update {
-            Update::Stage(what) => self.stage = Some(what),
+            Update::Stage(what) => {
+                // A late progress report of a job whose result is already shown is dropped.
+                let pending = self.analysis.as_ref().is_some_and(|a| a.pending);
+                if self.busy || pending {
+                    self.stage = Some(what);
+                }
+            }
             Update::Analysis(result) => {
                 self.busy = false;
                 self.stage = None;

@@ -50,7 +50,7 @@ pub struct Worker {
 impl Worker {
     /// Starts the thread. `wake` is called after each update (the UI uses it to stop
     /// waiting for input).
-    pub fn start(wake: impl Fn() + Send + 'static) -> Worker {
+    pub fn start(wake: impl Fn() + Send + Sync + 'static) -> Worker {
         let (job_tx, job_rx) = channel::<Job>();
         let (done_tx, done_rx) = channel::<Done>();
         let handle = std::thread::spawn(move || {
@@ -107,19 +107,61 @@ enum Flow {
     Stop,
 }
 
+/// How often the worker says how far a long step has come.
+const PROGRESS_EVERY: std::time::Duration = std::time::Duration::from_millis(250);
+
 /// Runs one job: its analysis, then (continuous models, unless a newer job is waiting) its
-/// execution, sending each update.
-fn run_job(job: &Job, send: &dyn Fn(u64, Update) -> bool, jobs: &Receiver<Job>) -> Flow {
+/// execution, sending each update. Meanwhile a second thread repeats the stage with the
+/// predecessor steps taken so far, so a synthesis of many seconds visibly moves.
+fn run_job(job: &Job, send: &(dyn Fn(u64, Update) -> bool + Sync), jobs: &Receiver<Job>) -> Flow {
     let generation = job.generation;
+    let current = std::sync::Mutex::new(String::from("reading the task"));
+    let finished = std::sync::atomic::AtomicBool::new(false);
+    let first_step = crate::game::steps_taken();
     let stage = |what: String| {
+        if let Ok(mut c) = current.lock() {
+            c.clone_from(&what);
+        }
         send(generation, Update::Stage(what));
     };
+    std::thread::scope(|scope| {
+        scope.spawn(|| {
+            let mut said = first_step;
+            let mut waited = std::time::Duration::ZERO;
+            let tick = std::time::Duration::from_millis(50);
+            while !finished.load(std::sync::atomic::Ordering::Relaxed) {
+                std::thread::sleep(tick);
+                waited += tick;
+                let steps = crate::game::steps_taken();
+                if waited >= PROGRESS_EVERY && steps != said {
+                    waited = std::time::Duration::ZERO;
+                    said = steps;
+                    let what = current.lock().map(|c| c.clone()).unwrap_or_default();
+                    let progress = format!("{what}: {} steps", steps - first_step);
+                    send(generation, Update::Stage(progress));
+                }
+            }
+        });
+        let flow = run_stages(job, &stage, send, jobs);
+        finished.store(true, std::sync::atomic::Ordering::Relaxed);
+        flow
+    })
+}
+
+/// [`run_job`]'s own work.
+fn run_stages(
+    job: &Job,
+    stage: &dyn Fn(String),
+    send: &(dyn Fn(u64, Update) -> bool + Sync),
+    jobs: &Receiver<Job>,
+) -> Flow {
+    let generation = job.generation;
     let (analysis, deferred) = match analyse(
         &job.source,
         &job.path,
         &job.accepted,
         job.node_budget,
-        &stage,
+        stage,
     ) {
         Ok((a, d)) => (Ok(Box::new(a)), d),
         Err(e) => (Err(e.to_string()), None),
@@ -133,7 +175,7 @@ fn run_job(job: &Job, send: &dyn Fn(u64, Update) -> bool, jobs: &Receiver<Job>) 
     if let Ok(newer) = jobs.try_recv() {
         return Flow::Next(Some(newer));
     }
-    stage("walking the counterstrategy".into());
+    stage("solving the environment's side".into());
     let execution = deferred.execution().map_err(|e| e.to_string());
     if send(generation, Update::Execution(execution)) {
         Flow::Next(None)
