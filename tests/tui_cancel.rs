@@ -62,9 +62,20 @@ fn a_cancelled_synthesis_stops_and_the_next_one_runs() {
 
     // A newer job supersedes the running one: the factory unicycle is stopped, not finished,
     // and the newer job's verdict follows.
+    // It is first allowed to reach the game, whose progress is reported in predecessor steps.
     worker.submit(job(4, "factory_unicycle.toml"));
-    let started = worker.results.recv().unwrap();
-    assert_eq!(started.generation, 4);
+    loop {
+        let done = worker.results.recv().unwrap();
+        assert_eq!(done.generation, 4);
+        match done.update {
+            Update::Stage(what) if what.starts_with("solving the game: ") => {
+                assert!(what.ends_with(" steps"), "{what}");
+                break;
+            }
+            Update::Stage(_) => {}
+            _ => panic!("job 4 ended before its progress was reported"),
+        }
+    }
     worker.submit(job(5, "paper_example1.toml"));
     let mut superseded = None;
     let newer = loop {
