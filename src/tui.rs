@@ -258,12 +258,6 @@ fn event_loop(
 /// `e`: the user's `$EDITOR` (or `vi`) on the file, with the terminal handed over and taken
 /// back afterwards.
 fn edit(terminal: &mut ratatui::DefaultTerminal, app: &mut App) -> std::io::Result<()> {
-    if app.embedded {
-        app.message = Some(
-            "the embedded example has no file to edit: open a file with `specmend FILE`".into(),
-        );
-        return Ok(());
-    }
     let editor = std::env::var("VISUAL")
         .or_else(|_| std::env::var("EDITOR"))
         .unwrap_or_else(|_| "vi".into());

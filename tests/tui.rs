@@ -211,6 +211,18 @@ fn the_node_budget_message_is_shown() {
     );
 }
 
+/// The embedded example has no file: `e` says so instead of opening an editor (and the file
+/// is not then reported gone).
+#[test]
+fn the_embedded_example_has_no_file_to_edit() {
+    let mut app = opened("paper_example1.toml", "dark");
+    app.embedded = true;
+    assert_eq!(app.key(Key::Char('e')), Effect::None);
+    assert!(app.message.as_deref().unwrap().contains("no file to edit"));
+    app.embedded = false;
+    assert_eq!(app.key(Key::Char('e')), Effect::Edit);
+}
+
 #[test]
 fn a_small_terminal_gets_a_message() {
     let app = opened("paper_example1.toml", "dark");

@@ -363,6 +363,12 @@ impl App {
             }
             Key::Char(' ') => return self.toggle(),
             Key::Char('w') => return Effect::Write,
+            Key::Char('e') if self.embedded => {
+                self.message = Some(
+                    "the embedded example has no file to edit: open a file with `specmend FILE`"
+                        .into(),
+                );
+            }
             Key::Char('e') => return Effect::Edit,
             Key::Char('r') => return Effect::Synthesize,
             Key::Char('c') => return self.cancel(),
