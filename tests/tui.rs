@@ -223,6 +223,61 @@ fn the_embedded_example_has_no_file_to_edit() {
     assert_eq!(app.key(Key::Char('e')), Effect::Edit);
 }
 
+/// Any sequence of keys, in any mode, at any size, draws a frame and never panics:
+/// pseudo-random keys (a fixed seed) on each grid spec and on a continuous one, frames
+/// between them at sizes from below the minimum to large.
+#[test]
+fn random_keys_never_break_the_ui() {
+    let keys = [
+        Key::Char(' '),
+        Key::Char('j'),
+        Key::Char('k'),
+        Key::Char('g'),
+        Key::Char('0'),
+        Key::Char('p'),
+        Key::Char('o'),
+        Key::Char('1'),
+        Key::Char('2'),
+        Key::Char('9'),
+        Key::Char('s'),
+        Key::Char('t'),
+        Key::Char('?'),
+        Key::Char('c'),
+        Key::Char('x'),
+        Key::Up,
+        Key::Down,
+        Key::Left,
+        Key::Right,
+        Key::Enter,
+        Key::Esc,
+    ];
+    let sizes = [(80, 24), (60, 20), (120, 40), (81, 25)];
+    let specs = [
+        ("paper_example1.toml", 400),
+        ("door_grid.toml", 400),
+        ("factory_grid.toml", 400),
+        ("patrol_grid.toml", 400),
+        ("door_double_integrator.toml", 120),
+    ];
+    for (name, presses) in specs {
+        let mut app = opened(name, "dark");
+        let mut seed: u64 = 0x5eed;
+        for i in 0..presses {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let key = keys[(seed >> 33) as usize % keys.len()];
+            match app.key(key) {
+                Effect::Synthesize => settle(&mut app),
+                Effect::Cancel => {}
+                Effect::Quit | Effect::Write | Effect::Edit | Effect::None => {}
+            }
+            let (w, h) = sizes[i % sizes.len()];
+            let _ = frame(&app, w, h);
+        }
+    }
+}
+
 #[test]
 fn a_small_terminal_gets_a_message() {
     let app = opened("paper_example1.toml", "dark");
