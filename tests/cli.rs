@@ -148,6 +148,37 @@ fn trace_json_of_a_livelock_has_a_cycle() {
     assert_eq!(steps.last().unwrap()["state"], steps[start]["state"]);
 }
 
+/// The unicycle door with the single goal "visit the room": the environment may keep the door
+/// closed forever. The robot can stop (v = 0), so no deadlock is the environment's doing: it
+/// wins by a livelock, which continuous models get no revision for, and `revise` says so
+/// instead of "no revisions found"; `trace` shows the robot waiting at the closed door.
+#[test]
+fn a_continuous_livelock_is_named_as_such() {
+    let file = temp_copy("livelock-unicycle", "door_unicycle.toml");
+    let text = std::fs::read_to_string(&file).unwrap();
+    let livelock = text.replace(
+        r#"liveness = ["door_closed | room", "door_closed | home", "!door_closed | home"]"#,
+        r#"liveness = ["room"]"#,
+    );
+    assert_ne!(text, livelock, "door_unicycle.toml's goals changed");
+    std::fs::write(&file, livelock).unwrap();
+    let out = specmend(&["revise", "--yes", file.to_str().unwrap()]);
+    let said = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(1), "{said}");
+    assert!(
+        said.contains("No deadlock the environment causes: it wins by a livelock"),
+        "{said}"
+    );
+    let out = specmend(&["trace", file.to_str().unwrap()]);
+    let said = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(1), "{said}");
+    assert!(
+        said.contains("livelock: step") && said.contains("GF room"),
+        "{said}"
+    );
+    assert!(said.contains("door_closed"), "{said}");
+}
+
 fn temp_copy(name: &str, spec: &str) -> std::path::PathBuf {
     let dir = std::env::temp_dir().join(format!("specmend-cli-{}-{name}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();

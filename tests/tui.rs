@@ -278,6 +278,48 @@ fn random_keys_never_break_the_ui() {
     }
 }
 
+/// A continuous livelock (the unicycle door whose only goal is the room, the door possibly
+/// closed forever): the revisions panel says why there is nothing to accept, and the
+/// execution goes around the livelock.
+#[test]
+fn a_continuous_livelock_is_explained_in_the_ui() {
+    let (source, _) = spec("door_unicycle.toml");
+    let livelock = source.replace(
+        r#"liveness = ["door_closed | room", "door_closed | home", "!door_closed | home"]"#,
+        r#"liveness = ["room"]"#,
+    );
+    assert_ne!(source, livelock);
+    let mut app = App::new(
+        livelock,
+        PathBuf::from("specs/door_unicycle.toml"),
+        "door livelock".into(),
+        Theme::named("dark").unwrap(),
+    );
+    settle(&mut app);
+    let shown = text(&frame(&app, 110, 36));
+    assert!(
+        shown.contains("No deadlock the environment causes"),
+        "{shown}"
+    );
+    let trace = app
+        .analysis
+        .as_ref()
+        .unwrap()
+        .trace
+        .clone()
+        .expect("an execution");
+    assert!(
+        matches!(
+            trace.ending,
+            specmend::strategy::trace::Ending::Livelock { .. }
+        ),
+        "{:?}",
+        trace.ending
+    );
+    press(&mut app, Key::Char('g'));
+    assert!(text(&frame(&app, 110, 36)).contains("livelock: the steps from"));
+}
+
 #[test]
 fn a_small_terminal_gets_a_message() {
     let app = opened("paper_example1.toml", "dark");

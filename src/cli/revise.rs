@@ -92,11 +92,16 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
             );
             break;
         }
+        let mut why_none =
+            "No revisions found: specmend cannot make this task realizable by revising it.";
         let (proposals, committed, mut record) = if continuous {
             // The explicit counterstrategy of a continuous abstraction has millions of
             // states: the deadlock region is read symbolically instead.
             let (proposals, stats) =
                 zone::zone_proposals(&text, &loaded, &symbolic, &solution.win)?;
+            if stats.input_zones == 0 {
+                why_none = crate::revision::zone::LIVELOCK_ONLY;
+            }
             let record = json!({
                 "round": round,
                 "realizable": false,
@@ -127,7 +132,7 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
             (proposals, committed, record)
         };
         if proposals.is_empty() {
-            say("No revisions found: specmend cannot make this task realizable by revising it.");
+            say(why_none);
             record["proposals"] = json!([]);
             rounds.push(record);
             break;

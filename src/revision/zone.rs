@@ -35,7 +35,16 @@ const MAX_PAIRS: usize = 2_000_000;
 pub struct ZoneStats {
     pub deadlock_positions: f64,
     pub committed_positions: f64,
+    /// Input literals whose value the environment uses to force a deadlock somewhere it had
+    /// a choice (0: no deadlock is the environment's doing; the dynamics alone doom the
+    /// robot where it deadlocks, if anywhere).
+    pub input_zones: usize,
 }
+
+/// What a round says when no deadlock of a continuous model is the environment's doing: it
+/// wins by a livelock (or the dynamics alone doom the robot), and only grid tasks get
+/// livelock revisions.
+pub const LIVELOCK_ONLY: &str = "No deadlock the environment causes: it wins by a livelock, or the dynamics alone doom the robot. specmend proposes livelock revisions for grid tasks only; `specmend trace` shows how the environment wins.";
 
 /// The deadlock proposals of a continuous task whose solved game is `g` (losing region
 /// `¬win`); empty when there is no deadlock (or for other tasks).
@@ -55,9 +64,10 @@ pub fn zone_proposals(
         return Ok((Vec::new(), ZoneStats::default()));
     };
     let region = g.deadlock_region(win)?;
-    let stats = ZoneStats {
+    let mut stats = ZoneStats {
         deadlock_positions: g.count_current(&region.dead),
         committed_positions: g.count_current(&region.committed),
+        input_zones: 0,
     };
     if region.dead.is_false() {
         return Ok((Vec::new(), stats));
@@ -82,6 +92,7 @@ pub fn zone_proposals(
             zones.entry(literal).or_default().push(*cell);
         }
     }
+    stats.input_zones = zones.len();
     let existing: HashSet<&str> = task.env.safety.iter().map(|l| l.text.trim()).collect();
     let judge = Judge::new(loaded)?;
     let mut accepted_so_far: Vec<Revision> = Vec::new();

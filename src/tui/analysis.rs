@@ -120,6 +120,8 @@ pub struct Analysis {
     pub counter: Option<Arc<Counter>>,
     /// The execution is still being computed ([`Deferred`]).
     pub pending: bool,
+    /// Why an unrealizable task has no proposals, when more can be said than "none found".
+    pub why_no_revisions: Option<String>,
     pub elapsed_ms: f64,
 }
 
@@ -181,13 +183,18 @@ pub fn analyse(
         workspace: loaded.task.as_ref().map(|(t, _)| t.workspace.clone()),
         counter: None,
         pending: false,
+        why_no_revisions: None,
         elapsed_ms: 0.0,
     };
     let mut deferred = None;
     if !analysis.report.realizable {
         stage("finding revisions".into());
         if loaded.is_continuous() {
-            let (proposals, _) = zone::zone_proposals(&text, &loaded, &symbolic, &solution.win)?;
+            let (proposals, stats) =
+                zone::zone_proposals(&text, &loaded, &symbolic, &solution.win)?;
+            if proposals.is_empty() && stats.input_zones == 0 {
+                analysis.why_no_revisions = Some(zone::LIVELOCK_ONLY.to_string());
+            }
             for p in &proposals {
                 for cell in &p.cells {
                     if let Some(k) = square_of_name(cell) {

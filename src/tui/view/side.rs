@@ -43,9 +43,9 @@ fn draw_revisions(frame: &mut Frame<'_>, app: &App, area: Rect) {
     if entries.is_empty() {
         let text = match &app.analysis {
             Some(a) if a.report.realizable => "The task is realizable: nothing to revise.",
-            Some(_) => {
-                "No revisions found: specmend cannot make this task realizable by revising it."
-            }
+            Some(a) => a.why_no_revisions.as_deref().unwrap_or(
+                "No revisions found: specmend cannot make this task realizable by revising it.",
+            ),
             None => "",
         };
         lines.push(Line::styled(text, t.style("chrome")));
