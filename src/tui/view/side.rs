@@ -172,8 +172,17 @@ fn draw_trace(frame: &mut Frame<'_>, app: &App, area: Rect) {
                     let mut text =
                         "deadlock here: every available command breaks a guarantee".to_string();
                     if let Some(b) = broken.first() {
+                        let mut commands: Vec<&str> =
+                            broken.iter().map(|b| b.command.as_str()).collect();
+                        commands.sort_unstable();
+                        commands.dedup();
+                        let others = match commands.len() - 1 {
+                            0 => String::new(),
+                            1 => "; and 1 other command".into(),
+                            n => format!("; and {n} other commands"),
+                        };
                         text.push_str(&format!(
-                            " ({} may lead to {}, breaking `{}`)",
+                            " ({} may lead to {}, breaking `{}`{others})",
                             b.command, b.cell, b.guarantee
                         ));
                     } else {
