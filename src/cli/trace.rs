@@ -43,11 +43,13 @@ pub fn run(args: &TraceArgs) -> i32 {
 fn trace(args: &TraceArgs) -> Result<(String, Option<Trace>), crate::Error> {
     let (source, path, name) = super::source_of(args.file.as_ref())?;
     let loaded = check::load(&source, &path)?;
-    let report = check::check_game(&loaded.game, args.node_budget)?;
-    if report.realizable {
-        return Ok((name, None));
-    }
-    let mut explorer = check::explorer(&loaded, args.node_budget, args.state_budget)?;
+    // The environment's fixpoint decides the verdict too (the game is determined): no GR(1)
+    // solve first, which halves a continuous model's time.
+    let mut explorer = match check::explorer(&loaded, args.node_budget, args.state_budget) {
+        Ok(e) => e,
+        Err(crate::strategy::counter::CounterError::Realizable) => return Ok((name, None)),
+        Err(e) => return Err(e.into()),
+    };
     // A continuous model's counterstrategy is too large to list: walk it on demand.
     if !loaded.is_continuous() {
         match explorer.expand_all() {
