@@ -3,8 +3,8 @@
 //!
 //! - [`deadlock`]: Algorithm 2 (deadlock-committed states, `Q_reach`) and the
 //!   environment- and system-safety revisions (eqs. envSafety, sysSafety);
-//! - [`livelock`]: cut states `Q_cut`, `P_cut` (eq. cut_states) and the liveness revision
-//!   (eq. envLiveness);
+//! - [`livelock`]: `P_cut` (eq. cut_states) and the liveness revision (eq. envLiveness), from
+//!   the cut states `Q_cut` of [`crate::strategy::cuts`];
 //! - [`apply`]: writing accepted revisions into the spec text.
 
 pub mod apply;

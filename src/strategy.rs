@@ -3,6 +3,7 @@
 
 pub mod controller;
 pub mod counter;
+pub mod cuts;
 pub mod guide;
 pub mod json;
 pub mod trace;

@@ -6,7 +6,7 @@ use specmend::check::{self, DEFAULT_NODE_BUDGET, Loaded};
 use specmend::game::SymbolicGame;
 use specmend::revision::apply::with_revisions;
 use specmend::revision::propose::{committed_cells, deadlock_proposals, livelock_proposal};
-use specmend::revision::{Cause, Proposal, Revision, RevisionKind, deadlock, livelock};
+use specmend::revision::{Cause, Proposal, Revision, RevisionKind, deadlock};
 use specmend::strategy::counter::{CounterStrategy, OutcomeKind};
 use std::collections::BTreeSet;
 use std::path::Path;
@@ -188,9 +188,9 @@ fn livelock_revision_makes_it_realizable_and_not_vacuous() {
             .unwrap()
             .is_empty()
     );
-    let cuts = livelock::paper_cuts(&loaded, &cs).unwrap();
+    let cuts = specmend::strategy::cuts::paper_cuts(&loaded, &cs).unwrap();
     let (_, layout) = loaded.task.as_ref().unwrap();
-    let cut_cells: BTreeSet<String> = livelock::cut_states(&cuts)
+    let cut_cells: BTreeSet<String> = specmend::strategy::cuts::cut_states(&cuts)
         .iter()
         .map(|&q| format!("x{}", cs.states[q].values[layout.cell] + 1))
         .collect();

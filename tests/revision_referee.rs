@@ -18,7 +18,6 @@ use std::path::Path;
 use referee::generator::random_task;
 use specmend::check::{self, DEFAULT_NODE_BUDGET};
 use specmend::revision::apply::with_revisions;
-use specmend::revision::livelock;
 use specmend::revision::propose::{committed_cells, deadlock_proposals, livelock_proposal};
 use specmend::strategy::counter::CounterError;
 
@@ -102,8 +101,9 @@ fn revise_all(text: &str) -> Result<(Outcome, String), String> {
             {
                 Some(p) => p.revisions,
                 None => {
-                    let cuts = livelock::paper_cuts(&loaded, &cs).map_err(|e| e.to_string())?;
-                    let outcome = if livelock::cut_states(&cuts).is_empty() {
+                    let cuts = specmend::strategy::cuts::paper_cuts(&loaded, &cs)
+                        .map_err(|e| e.to_string())?;
+                    let outcome = if specmend::strategy::cuts::cut_states(&cuts).is_empty() {
                         Outcome::NoCutStates
                     } else {
                         Outcome::LivelockDropped

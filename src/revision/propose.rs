@@ -270,8 +270,8 @@ pub fn livelock_proposal(
     if cs.states.iter().any(|s| s.deadlock) {
         return Ok(None);
     }
-    let cuts = livelock::paper_cuts(loaded, cs)?;
-    let q_cut = livelock::cut_states(&cuts);
+    let cuts = crate::strategy::cuts::paper_cuts(loaded, cs)?;
+    let q_cut = crate::strategy::cuts::cut_states(&cuts);
     if q_cut.is_empty() {
         return Ok(None);
     }

@@ -10,7 +10,7 @@
 use crate::check::{self, CheckReport, Loaded};
 use crate::compile::Geometry;
 use crate::game::SymbolicGame;
-use crate::revision::{Proposal, Revision, apply, livelock, propose, zone};
+use crate::revision::{Proposal, Revision, apply, propose, zone};
 use crate::strategy::counter::{CounterError, Explorer};
 use crate::strategy::trace::{self, Trace};
 use std::collections::BTreeMap;
@@ -261,8 +261,8 @@ fn grid_counterstrategy(
             analysis.marks.entry(c).or_insert(Mark::Committed);
         }
         if deadlocks.is_empty() {
-            let cuts = livelock::paper_cuts(&loaded, cs)?;
-            for q in livelock::cut_states(&cuts) {
+            let cuts = crate::strategy::cuts::paper_cuts(&loaded, cs)?;
+            for q in crate::strategy::cuts::cut_states(&cuts) {
                 analysis
                     .marks
                     .entry(cs.states[q].values[layout.cell])
