@@ -6,5 +6,6 @@ pub mod counter;
 pub mod cuts;
 pub mod guide;
 pub mod json;
+pub mod relevance;
 pub mod trace;
 pub mod valuations;
