@@ -1,5 +1,6 @@
-//! Strategies read off the solved game: the robot's controller (and, with a later issue, the
-//! environment's counterstrategy).
+//! What is read off the solved game, point by point or per cell: the robot's controller, the
+//! environment's counterstrategy (explored on demand) and its executions, and the facts the
+//! revisions are built from (cut states, which deadlock inputs matter, deadlock zones).
 
 pub mod controller;
 pub mod counter;
@@ -9,3 +10,4 @@ pub mod json;
 pub mod relevance;
 pub mod trace;
 pub mod valuations;
+pub mod zones;

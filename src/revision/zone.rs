@@ -23,8 +23,7 @@ use crate::abstraction::continuous::{StateGrid, distance_to_squares};
 use crate::check::Loaded;
 use crate::compile::Geometry;
 use crate::game::SymbolicGame;
-use crate::game::deadlock::DeadlockRegion;
-use crate::strategy::valuations::{assignments, decode};
+use crate::strategy::zones;
 use std::collections::{BTreeMap, BTreeSet, HashSet};
 
 /// Most (cell, input) pairs read out of the deadlock region.
@@ -72,9 +71,11 @@ pub fn zone_proposals(
     if region.dead.is_false() {
         return Ok((Vec::new(), stats));
     }
-    let forcing = inputs_by_cell(g, layout, &region.forcing)?;
-    let legal = inputs_by_cell(g, layout, &g.ops.and(&g.rho_e()?, &region.committed)?)?;
-    let broken = breaking_cells(g, layout, &region);
+    let (cell, inputs) = (layout.cell, &layout.inputs[..]);
+    let forcing = zones::inputs_by_cell(g, cell, inputs, &region.forcing, MAX_PAIRS)?;
+    let legal = zones::legal_inputs(g, &region)?;
+    let legal = zones::inputs_by_cell(g, cell, inputs, &legal, MAX_PAIRS)?;
+    let broken = zones::breaking_cells(g, &region, cell, inputs, MAX_PAIRS);
     let epsilon = match &task.robot {
         crate::spec::Robot::Continuous(r) => r.epsilon,
         crate::spec::Robot::Grid(_) => 0.0,
@@ -160,62 +161,6 @@ pub fn zone_proposals(
         });
     }
     Ok((proposals, stats))
-}
-
-/// For every cell, the input valuations (one `u32` per input, in `Task::inputs` order) of
-/// `set` (over current positions and next inputs) at some position in it.
-fn inputs_by_cell(
-    g: &SymbolicGame,
-    layout: &crate::compile::Layout,
-    set: &biodivine_lib_bdd::Bdd,
-) -> Result<BTreeMap<u32, BTreeSet<Vec<u32>>>, crate::Error> {
-    let y = &g.enc.vars[layout.cell];
-    let mut others = Vec::new();
-    for (index, bits) in g.enc.vars.iter().enumerate() {
-        if index != layout.cell {
-            others.extend(bits.current.iter().copied());
-        }
-    }
-    let projected = g.ops.exists(set, &others)?;
-    let input_bits: Vec<_> = layout
-        .inputs
-        .iter()
-        .map(|&v| g.enc.vars[v].next[0])
-        .collect();
-    let mut bits = y.current.clone();
-    bits.extend(&input_bits);
-    let mut out: BTreeMap<u32, BTreeSet<Vec<u32>>> = BTreeMap::new();
-    for row in assignments(&projected, &bits, MAX_PAIRS) {
-        let (cell_bits, input_values) = row.split_at(y.current.len());
-        out.entry(decode(cell_bits))
-            .or_default()
-            .insert(input_values.iter().map(|&b| u32::from(b)).collect());
-    }
-    Ok(out)
-}
-
-/// The next cells through which a dead position's safety breaks, each with the input
-/// valuation after which it does.
-fn breaking_cells(
-    g: &SymbolicGame,
-    layout: &crate::compile::Layout,
-    region: &DeadlockRegion,
-) -> Vec<(u32, Vec<u32>)> {
-    let y = &g.enc.vars[layout.cell];
-    let mut bits = y.next.clone();
-    let input_bits: Vec<_> = layout
-        .inputs
-        .iter()
-        .map(|&v| g.enc.vars[v].next[0])
-        .collect();
-    bits.extend(&input_bits);
-    assignments(&region.breaking_cells, &bits, MAX_PAIRS)
-        .iter()
-        .map(|row| {
-            let (cell, inputs) = row.split_at(y.next.len());
-            (decode(cell), inputs.iter().map(|&b| u32::from(b)).collect())
-        })
-        .collect()
 }
 
 /// A smallest-first greedy set of literals `(input, value)` such that every valuation in
