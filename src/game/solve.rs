@@ -264,6 +264,25 @@ impl SymbolicGame {
         };
         Ok(!ops.and_not(&starts, force)?.is_false())
     }
+
+    /// The initial positions from which the environment can force its assumptions
+    /// ([`Self::env_can_force`]): what a revision must not take away (SEMANTICS.md "Vacuity").
+    ///
+    /// # Errors
+    /// The node budget.
+    pub fn forced_starts(&self) -> Result<Bdd, GameError> {
+        self.ops.and(&self.init, &self.env_can_force()?)
+    }
+
+    /// The environment of this game still forces its assumptions from every position of
+    /// `starts` (the [`Self::forced_starts`] of the game before a revision, over the same
+    /// variables).
+    ///
+    /// # Errors
+    /// The node budget.
+    pub fn still_forces(&self, starts: &Bdd) -> Result<bool, GameError> {
+        Ok(self.ops.and_not(starts, &self.env_can_force()?)?.is_false())
+    }
 }
 
 /// The `X` sets of one system goal from the last `Z` pass: per ring, and of the final

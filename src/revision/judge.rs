@@ -20,7 +20,7 @@ pub(crate) struct Judge {
 impl Judge {
     pub(crate) fn new(loaded: &Loaded) -> Result<Judge, crate::Error> {
         let game = SymbolicGame::new(&loaded.game, check::DEFAULT_NODE_BUDGET)?;
-        let forced_starts = game.init.and(&game.env_can_force()?);
+        let forced_starts = game.forced_starts()?;
         Ok(Judge {
             game,
             forced_starts,
@@ -41,7 +41,6 @@ impl Judge {
         if g.enc.num_vars() != self.game.enc.num_vars() {
             return Ok(false);
         }
-        let force = g.env_can_force()?;
-        Ok(self.forced_starts.and_not(&force).is_false())
+        Ok(g.still_forces(&self.forced_starts)?)
     }
 }
