@@ -273,11 +273,6 @@ impl Explorer {
         self.state_budget = states;
     }
 
-    /// Every reachable state is expanded.
-    pub fn complete(&self) -> bool {
-        self.strategy.states.iter().all(|s| s.expanded)
-    }
-
     /// The game the counterstrategy plays.
     pub fn game(&self) -> Arc<SymbolicGame> {
         Arc::clone(&self.ctx.g)
