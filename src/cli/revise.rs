@@ -107,6 +107,7 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
                 "realizable": false,
                 "deadlock_positions": stats.deadlock_positions,
                 "committed_positions": stats.committed_positions,
+                "input_zones": stats.input_zones,
                 "check_ms": report.time_ms,
             });
             (proposals, Vec::new(), record)
