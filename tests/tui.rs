@@ -22,13 +22,13 @@ fn spec(name: &str) -> (String, PathBuf) {
 fn opened(name: &str, theme: &str) -> App {
     let (source, _) = spec(name);
     // A relative path, so error messages in the frames do not depend on the checkout.
-    let path = PathBuf::from(format!("specs/{name}"));
-    let mut app = App::new(
-        source,
-        path,
-        format!("specs/{name}"),
-        Theme::named(theme).unwrap(),
-    );
+    opened_with(source, PathBuf::from(format!("specs/{name}")), theme)
+}
+
+/// [`opened`] on a text of the test's own, named by `path`.
+fn opened_with(source: String, path: PathBuf, theme: &str) -> App {
+    let name = path.display().to_string();
+    let mut app = App::new(source, path, name, Theme::named(theme).unwrap());
     app.show_times = false;
     settle(&mut app);
     app
@@ -187,15 +187,7 @@ fn a_parse_error_keeps_the_last_good_result_on_screen() {
 /// a frozen UI; with the last good result on screen when there is one.
 #[test]
 fn the_node_budget_message_is_shown() {
-    let (source, _) = spec("factory_grid.toml");
-    let mut app = App::new(
-        source,
-        PathBuf::from("specs/factory_grid.toml"),
-        "factory".into(),
-        Theme::named("dark").unwrap(),
-    );
-    app.show_times = false;
-    settle(&mut app);
+    let mut app = opened("factory_grid.toml", "dark");
     assert!(app.analysis.is_some());
     app.node_budget = 10;
     press(&mut app, Key::Char('r'));
@@ -289,13 +281,7 @@ fn a_continuous_livelock_is_explained_in_the_ui() {
         r#"liveness = ["room"]"#,
     );
     assert_ne!(source, livelock);
-    let mut app = App::new(
-        livelock,
-        PathBuf::from("specs/door_unicycle.toml"),
-        "door livelock".into(),
-        Theme::named("dark").unwrap(),
-    );
-    settle(&mut app);
+    let mut app = opened_with(livelock, PathBuf::from("specs/door_unicycle.toml"), "dark");
     let shown = text(&frame(&app, 110, 36));
     assert!(
         shown.contains("No deadlock the environment causes"),
@@ -779,13 +765,7 @@ fn writing_the_revised_copy_never_loses_the_users_text() {
     let copy = dir.join("task.revised.toml");
     std::fs::write(&copy, "# my own notes\n").unwrap();
 
-    let mut app = App::new(
-        source.clone(),
-        file.clone(),
-        "task".into(),
-        Theme::named("dark").unwrap(),
-    );
-    settle(&mut app);
+    let mut app = opened_with(source.clone(), file.clone(), "dark");
     press(&mut app, Key::Char(' '));
     assert_eq!(app.key(Key::Char('w')), Effect::Write);
     specmend::tui::write_revised(&mut app);

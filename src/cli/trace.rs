@@ -145,17 +145,7 @@ pub fn render(name: &str, t: &Trace) -> String {
                 out.push_str("  no command is available here\n");
             }
             // One line per command: the first cell it breaks a guarantee in, and how many more.
-            let mut shown: Vec<(&str, usize)> = Vec::new();
-            for b in broken {
-                match shown.iter_mut().find(|(c, _)| *c == b.command) {
-                    Some((_, more)) => *more += 1,
-                    None => shown.push((&b.command, 0)),
-                }
-            }
-            for (command, more) in shown {
-                let Some(b) = broken.iter().find(|b| b.command == command) else {
-                    continue;
-                };
+            for (b, more) in crate::strategy::trace::by_command(broken) {
                 let others = match more {
                     0 => String::new(),
                     1 => " (or 1 other cell)".into(),

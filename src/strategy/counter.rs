@@ -126,15 +126,21 @@ impl CounterState {
         let mut out: Vec<usize> = self
             .moves
             .iter()
-            .flat_map(|m| &m.outcomes)
-            .filter_map(|o| match o.kind {
-                OutcomeKind::Successor(s) => Some(s),
-                _ => None,
-            })
+            .flat_map(CounterMove::successors)
             .collect();
         out.sort_unstable();
         out.dedup();
         out
+    }
+}
+
+impl CounterMove {
+    /// The followed successor states of this command, in outcome order.
+    pub fn successors(&self) -> impl Iterator<Item = usize> + '_ {
+        self.outcomes.iter().filter_map(|o| match o.kind {
+            OutcomeKind::Successor(s) => Some(s),
+            _ => None,
+        })
     }
 }
 
@@ -297,11 +303,15 @@ impl Explorer {
             return Ok(&self.strategy.states[id]);
         }
         let n_env = self.ctx.g.env_live.len();
-        let values = self.strategy.states[id].values.clone();
-        let j = self.strategy.states[id].pursued_assumption;
-        let rank = self
-            .ctx
-            .rank(&values, self.strategy.states[id].blocked_goal, j)?;
+        let state = &self.strategy.states[id];
+        let (values, j) = (state.values.clone(), state.pursued_assumption);
+        // The rank the state was listed with (it depends on the position, goal and
+        // assumption only).
+        let rank = Rank {
+            level: state.level,
+            goal: state.blocked_goal,
+            layer: state.layer,
+        };
         let step = self.ctx.step(&values, rank, j)?;
         let mut moves = Vec::with_capacity(step.moves.len());
         for (command, outcomes) in step.moves {

@@ -5,7 +5,7 @@ use crate::check::Loaded;
 use crate::game::SymbolicGame;
 use crate::game::formula::FormulaCompiler;
 use crate::logic::Game;
-use crate::strategy::counter::{CounterError, CounterStrategy, Explorer, OutcomeKind};
+use crate::strategy::counter::{CounterError, CounterStrategy, Explorer};
 use crate::strategy::guide::Guide;
 use crate::strategy::valuations;
 use std::collections::{HashMap, VecDeque};
@@ -34,6 +34,19 @@ pub struct BrokenMove {
     pub command: String,
     pub cell: String,
     pub guarantee: String,
+}
+
+/// `broken` one command at a time, in order: the first cell each command breaks a guarantee
+/// in, and how many other cells it may break one in.
+pub fn by_command(broken: &[BrokenMove]) -> Vec<(&BrokenMove, usize)> {
+    let mut out: Vec<(&BrokenMove, usize)> = Vec::new();
+    for b in broken {
+        match out.iter_mut().find(|(first, _)| first.command == b.command) {
+            Some((_, others)) => *others += 1,
+            None => out.push((b, 0)),
+        }
+    }
+    out
 }
 
 /// One position of the execution.
@@ -78,7 +91,7 @@ pub fn trace(
 ) -> Result<Option<Trace>, crate::Error> {
     let path = match path_to_deadlock(explorer.strategy()) {
         Some(path) => Some(path),
-        None => walk(explorer).map_err(counter_error)?,
+        None => walk(explorer)?,
     };
     match path {
         Some(path) => label(loaded, explorer.strategy(), path, budget).map(Some),
@@ -105,19 +118,12 @@ pub fn explored_trace(
     explorer: &mut Explorer,
     budget: usize,
 ) -> Result<Option<Trace>, crate::Error> {
-    let Some(path) = walk(explorer).map_err(counter_error)? else {
+    let Some(path) = walk(explorer)? else {
         return Ok(None);
     };
     let mut trace = label(loaded, explorer.strategy(), path, budget)?;
     trace.explored = true;
     Ok(Some(trace))
-}
-
-fn counter_error(e: CounterError) -> crate::Error {
-    match e {
-        CounterError::Game(g) => g.into(),
-        other => crate::Error::Counter(other),
-    }
 }
 
 /// The walk of [`explored_trace`]: at each state the robot takes the safe command whose
@@ -146,21 +152,14 @@ fn walk(explorer: &mut Explorer) -> Result<Option<Path>, CounterError> {
         }
         seen.insert(at, path.len());
         path.push(at);
-        let state = explorer.expand(at)?.clone();
-        if state.deadlock {
+        if explorer.expand(at)?.deadlock {
             return Ok(Some((path, None)));
         }
         let cs = explorer.strategy();
+        let state = &cs.states[at];
         let mut best: Option<((usize, usize), usize)> = None;
         for m in state.moves.iter().filter(|m| !m.breaks_safety) {
-            let followed: Vec<usize> = m
-                .outcomes
-                .iter()
-                .filter_map(|o| match o.kind {
-                    OutcomeKind::Successor(s) => Some(s),
-                    _ => None,
-                })
-                .collect();
+            let followed: Vec<usize> = m.successors().collect();
             let Some(&taken) = followed.iter().min_by_key(|&&id| rank(cs, id)) else {
                 continue;
             };

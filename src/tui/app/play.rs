@@ -5,6 +5,9 @@
 use super::{App, Effect};
 use crate::tui::keymap::Key;
 
+/// What the play says when the environment's input leaves the robot no safe command.
+const DEADLOCK: &str = "the environment sets its input: no possible system moves (a deadlock)";
+
 /// A game of the user (as the robot) against the counterstrategy.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Play {
@@ -38,10 +41,7 @@ impl App {
                     path: vec![id],
                     moves: Vec::new(),
                     choice: 0,
-                    said: deadlock.then(|| {
-                        "the environment sets its input: no possible system moves (a deadlock)"
-                            .into()
-                    }),
+                    said: deadlock.then(|| DEADLOCK.into()),
                 });
             }
             None => {
@@ -53,8 +53,9 @@ impl App {
         }
     }
 
-    /// Play mode keys: `1`–`9` take that command, `o` lets the abstraction take the robot to
-    /// another successor of the last command, `esc` or `p` leaves.
+    /// Play mode keys: `← →` choose a command and `enter` takes it (`1`–`9` take one
+    /// directly), `o` lets the abstraction take the robot to another successor of the last
+    /// command, `esc` or `p` leaves.
     pub(super) fn play_key(&mut self, key: Key) -> Option<Effect> {
         let play = self.play.as_mut()?;
         let counter = self.analysis.as_ref()?.counter.clone()?;
@@ -73,7 +74,9 @@ impl App {
                     play.said = Some("no command taken yet: nothing to choose".into());
                     return Some(Effect::None);
                 };
-                let followed = successors_of(&explorer.strategy().states[from].moves[index]);
+                let followed: Vec<usize> = explorer.strategy().states[from].moves[index]
+                    .successors()
+                    .collect();
                 let at = followed.iter().position(|&s| s == now).unwrap_or(0);
                 let next = followed[(at + 1) % followed.len()];
                 if let Err(e) = explorer.expand(next) {
@@ -100,12 +103,11 @@ impl App {
             }
             Key::Enter | Key::Char('1'..='9') => {
                 let at = *play.path.last()?;
-                let state = explorer.strategy().states[at].clone();
                 let index = match key {
                     Key::Char(c) => c as usize - '1' as usize,
                     _ => play.choice,
                 };
-                let Some(m) = state.moves.get(index) else {
+                let Some(m) = explorer.strategy().states[at].moves.get(index).cloned() else {
                     play.said = Some(format!("there is no command {} here", index + 1));
                     return Some(Effect::None);
                 };
@@ -128,7 +130,7 @@ impl App {
                     return Some(Effect::None);
                 }
                 // The abstraction answers as the counterstrategy does (`o` picks another).
-                let Some(&next) = successors_of(m).first() else {
+                let Some(next) = m.successors().next() else {
                     play.said = Some(
                         "this move leaves the environment's winning region: the robot escapes"
                             .into(),
@@ -141,10 +143,7 @@ impl App {
                         play.path.push(next);
                         play.moves.push((at, index));
                         play.choice = 0;
-                        play.said = deadlock.then(|| {
-                            "the environment sets its input: no possible system moves (a deadlock)"
-                                .into()
-                        });
+                        play.said = deadlock.then(|| DEADLOCK.into());
                     }
                     Err(e) => play.said = Some(format!("cannot follow: {e}")),
                 }
@@ -184,15 +183,4 @@ pub fn command_label(
     } else {
         set.join(" ")
     }
-}
-
-/// The followed successors of a counterstrategy move.
-fn successors_of(m: &crate::strategy::counter::CounterMove) -> Vec<usize> {
-    m.outcomes
-        .iter()
-        .filter_map(|o| match o.kind {
-            crate::strategy::counter::OutcomeKind::Successor(t) => Some(t),
-            _ => None,
-        })
-        .collect()
 }

@@ -171,11 +171,8 @@ fn draw_trace(frame: &mut Frame<'_>, app: &App, area: Rect) {
                 Ending::Deadlock { broken } if step + 1 == tr.steps.len() => {
                     let mut text =
                         "deadlock here: every available command breaks a guarantee".to_string();
-                    if let Some(b) = broken.first() {
-                        let mut commands: Vec<&str> =
-                            broken.iter().map(|b| b.command.as_str()).collect();
-                        commands.sort_unstable();
-                        commands.dedup();
+                    let commands = crate::strategy::trace::by_command(broken);
+                    if let Some((b, _)) = commands.first() {
                         let others = match commands.len() - 1 {
                             0 => String::new(),
                             1 => "; and 1 other command".into(),
