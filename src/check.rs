@@ -60,6 +60,7 @@ pub const PROGRESS_ASSUMPTION: &str = "progress (built in): always eventually, t
 pub const DEFAULT_NODE_BUDGET: usize = 20_000_000;
 
 /// A spec file turned into a game, whatever its format.
+#[derive(Clone)]
 pub struct Loaded {
     pub game: Game,
     pub warnings: Vec<String>,
@@ -142,7 +143,21 @@ pub fn solved(
 ) -> Result<(CheckReport, SymbolicGame, crate::game::Solution), GameError> {
     let started = Instant::now();
     let symbolic = SymbolicGame::new(game, node_budget)?;
-    let built = started.elapsed();
+    let (mut report, solution) = solve(game, &symbolic)?;
+    report.time_ms = started.elapsed().as_secs_f64() * 1000.0;
+    Ok((report, symbolic, solution))
+}
+
+/// Decides realizability and vacuity of `game` encoded as `symbolic` (which may extend it,
+/// [`SymbolicGame::extended`]); `time_ms` is the solve's.
+///
+/// # Errors
+/// The node budget, or cancellation.
+pub fn solve(
+    game: &Game,
+    symbolic: &SymbolicGame,
+) -> Result<(CheckReport, crate::game::Solution), GameError> {
+    let started = Instant::now();
     let solution = symbolic.solve()?;
     let solved_at = started.elapsed();
     let verdict = symbolic.initial_verdict(&solution.win)?;
@@ -154,8 +169,7 @@ pub fn solved(
     };
     if std::env::var_os("SPECMEND_TRACE").is_some() {
         eprintln!(
-            "encoding {built:?}, GR(1) fixpoint {:?} ({} CPre), vacuity {:?}",
-            solved_at - built,
+            "GR(1) fixpoint {solved_at:?} ({} CPre), vacuity {:?}",
             solution.cpre_calls,
             started.elapsed() - solved_at
         );
@@ -175,7 +189,7 @@ pub fn solved(
             .filter(|m| m.progress)
             .map(|_| vec![PROGRESS_ASSUMPTION.to_string()])
             .unwrap_or_default(),
-        abstraction: abstraction_summary(game, &symbolic),
+        abstraction: abstraction_summary(game, symbolic),
         paper_code_verdict: match (&game.motion, game.init_rule) {
             (Some(m), crate::logic::InitRule::Slugs) if m.no_command.is_none() => {
                 Some(symbolic.paper_code_verdict(&solution.win)?)
@@ -184,7 +198,7 @@ pub fn solved(
         },
         time_ms: started.elapsed().as_secs_f64() * 1000.0,
     };
-    Ok((report, symbolic, solution))
+    Ok((report, solution))
 }
 
 fn abstraction_summary(game: &Game, g: &SymbolicGame) -> Option<AbstractionSummary> {

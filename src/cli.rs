@@ -33,6 +33,10 @@ struct Args {
     /// with a message instead of eating the machine's memory.
     #[arg(long, default_value_t = crate::check::DEFAULT_NODE_BUDGET)]
     node_budget: usize,
+    /// The UI's largest counterstrategy (in states) extracted whole; beyond it, one execution
+    /// is walked on demand.
+    #[arg(long, default_value_t = crate::session::DEFAULT_STATE_BUDGET)]
+    state_budget: usize,
 }
 
 #[derive(Subcommand, Debug)]
@@ -66,13 +70,17 @@ pub fn run() -> i32 {
         Some(Command::Trace(a)) => trace::run(&a),
         Some(Command::Revise(a)) => revise::run(&a),
         Some(Command::Simulate(a)) => simulate::run(&a),
-        None => open_ui(args.file.as_ref(), args.theme.as_deref(), args.node_budget),
+        None => open_ui(
+            args.file.as_ref(),
+            args.theme.as_deref(),
+            crate::session::Limits::new(args.node_budget, args.state_budget),
+        ),
     }
 }
 
 /// `specmend [FILE]`: the terminal UI on a terminal; without one (a pipe, a script) the
 /// check of the same file, so scripts keep working.
-fn open_ui(file: Option<&PathBuf>, theme: Option<&str>, node_budget: usize) -> i32 {
+fn open_ui(file: Option<&PathBuf>, theme: Option<&str>, limits: crate::session::Limits) -> i32 {
     use std::io::IsTerminal;
     if !(std::io::stdin().is_terminal() && std::io::stdout().is_terminal()) {
         return match file {
@@ -82,7 +90,7 @@ fn open_ui(file: Option<&PathBuf>, theme: Option<&str>, node_budget: usize) -> i
     }
     match source_of(file) {
         Ok((source, path, name)) => {
-            crate::tui::run(source, path, name, file.is_none(), theme, node_budget)
+            crate::tui::run(source, path, name, file.is_none(), theme, &limits)
         }
         Err(e) => {
             eprintln!("{e}");

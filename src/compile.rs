@@ -39,6 +39,9 @@ pub struct Layout {
     pub command: VarId,
     pub cell: VarId,
     pub geometry: Geometry,
+    /// A continuous model's cells of each region for eq. (epsformula), in `Workspace::regions`
+    /// order (empty on a grid, where a region is its squares).
+    pub region_cells: Arc<[RegionCells]>,
 }
 
 impl Layout {
@@ -149,27 +152,19 @@ pub fn compile_with_progress(
         owner: Owner::Abstraction,
         domain: cell_domain,
     });
-    let geometry = match &cells {
-        Cells::Grid => Geometry::Grid,
-        Cells::Continuous { grid, .. } => Geometry::Continuous(grid.clone()),
+    let (geometry, region_cells) = match cells {
+        Cells::Grid => (Geometry::Grid, Arc::from(Vec::new())),
+        Cells::Continuous { grid, regions } => (Geometry::Continuous(grid), Arc::from(regions)),
     };
     let layout = Layout {
         inputs,
         command,
         cell,
         geometry,
+        region_cells,
     };
-
-    let names = Names {
-        task,
-        layout: &layout,
-        cells: &cells,
-    };
-    let to = |list: &[Located]| -> Vec<F> {
-        list.iter()
-            .map(|l| names.formula(&l.expr, false, true))
-            .collect()
-    };
+    let to =
+        |list: &[Located]| -> Vec<F> { list.iter().map(|l| lower(task, &layout, l)).collect() };
     let game = Game {
         variables,
         env_init: to(&task.env.init),
@@ -221,10 +216,16 @@ fn continuous_parts(
     ))
 }
 
+/// One formula of `task` as a game formula over `layout`'s variables (names replaced by
+/// variable predicates, regions ε-strengthened by eq. (epsformula) for continuous models).
+/// Revisions are lowered this way too, so an accepted one extends the game in place.
+pub fn lower(task: &Task, layout: &Layout, formula: &Located) -> F {
+    Names { task, layout }.formula(&formula.expr, false, true)
+}
+
 struct Names<'a> {
     task: &'a Task,
     layout: &'a Layout,
-    cells: &'a Cells,
 }
 
 impl Names<'_> {
@@ -242,9 +243,9 @@ impl Names<'_> {
             Expr::Or(a, b) => Formula::or(go(a, positive), go(b, positive)),
             Expr::Implies(a, b) => Formula::implies(go(a, !positive), go(b, positive)),
             // `a <-> b` is `(a -> b) & (b -> a)`: each side occurs with both polarities.
-            Expr::Iff(a, b) => match self.cells {
-                Cells::Grid => Formula::iff(go(a, positive), go(b, positive)),
-                Cells::Continuous { .. } => Formula::and(
+            Expr::Iff(a, b) => match self.layout.geometry {
+                Geometry::Grid => Formula::iff(go(a, positive), go(b, positive)),
+                Geometry::Continuous(_) => Formula::and(
                     Formula::implies(go(a, !positive), go(b, positive)),
                     Formula::implies(go(b, !positive), go(a, positive)),
                 ),
@@ -257,11 +258,12 @@ impl Names<'_> {
         let (task, layout) = (self.task, self.layout);
         match symbol {
             Symbol::Input(i) => Formula::bit(layout.inputs[i], primed),
-            Symbol::Region(r) => match self.cells {
-                Cells::Grid => {
+            Symbol::Region(r) => match &layout.geometry {
+                Geometry::Grid => {
                     Formula::is_in(layout.cell, primed, task.workspace.regions[r].cells.clone())
                 }
-                Cells::Continuous { regions, .. } => {
+                Geometry::Continuous(_) => {
+                    let regions = &layout.region_cells;
                     let cells = if positive {
                         &regions[r].deflated
                     } else {
@@ -291,17 +293,17 @@ impl Names<'_> {
             } => {
                 let metres = f64::from(millimetres) / 1000.0;
                 let squares = &task.workspace.regions[region].cells;
-                let cells = match self.cells {
-                    Cells::Grid => grid::cells_near(&task.workspace, squares, metres),
-                    Cells::Continuous { grid, .. } => {
+                let cells = match &layout.geometry {
+                    Geometry::Grid => grid::cells_near(&task.workspace, squares, metres),
+                    Geometry::Continuous(grid) => {
                         continuous::cells_near(&task.workspace, grid, squares, metres)
                     }
                 };
                 Formula::is_in(layout.cell, primed, cells)
             }
-            Symbol::Cell(k) => match self.cells {
-                Cells::Grid => Formula::is_in(layout.cell, primed, vec![k]),
-                Cells::Continuous { grid, .. } => Formula::is_in(
+            Symbol::Cell(k) => match &layout.geometry {
+                Geometry::Grid => Formula::is_in(layout.cell, primed, vec![k]),
+                Geometry::Continuous(grid) => Formula::is_in(
                     layout.cell,
                     primed,
                     continuous::square_cells(&task.workspace, grid, k),

@@ -16,7 +16,6 @@ pub enum GameError {
 
 pub mod counter_solve;
 mod cpre;
-pub use cpre::steps_taken;
 pub mod deadlock;
 pub mod encoding;
 pub mod formula;

@@ -22,6 +22,7 @@ pub mod explain;
 pub mod game;
 pub mod logic;
 pub mod revision;
+pub mod session;
 pub mod simulate;
 pub mod slugs;
 pub mod spec;
@@ -48,6 +49,8 @@ pub enum Error {
     Counter(#[from] strategy::counter::CounterError),
     #[error(transparent)]
     Apply(#[from] revision::apply::ApplyError),
+    #[error("revisions apply to TOML tasks only; a slugs file has no workspace to revise")]
+    NotATask,
     #[error("{path}: {source}")]
     Compile {
         path: String,

@@ -9,7 +9,7 @@
 
 pub mod apply;
 pub mod deadlock;
-mod judge;
+pub(crate) mod judge;
 pub mod livelock;
 pub mod propose;
 pub mod zone;
@@ -70,4 +70,8 @@ pub struct Proposal {
     /// Cells (`x5`) of the counterstrategy states the revision mentions.
     pub cells: Vec<String>,
     pub revisions: Vec<Revision>,
+    /// For a deadlock proposal, the deadlock-committed cells of its round (Algorithm 2):
+    /// once it is accepted, later livelock rounds choose `P_cut` next to them.
+    #[serde(skip)]
+    pub round_committed: Vec<u32>,
 }

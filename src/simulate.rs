@@ -37,14 +37,16 @@ pub use run::{Event, Options, Sample, Step, run};
 pub use summary::Summary;
 
 use crate::abstraction::continuous::StateGrid;
-use crate::check::{self, CheckReport, Loaded};
+use crate::check::{CheckReport, Loaded};
 use crate::compile::{Geometry, Layout};
 use crate::dynamics::{CoordinateKind, Model, model_named};
 use crate::game::{GameError, Solution, SymbolicGame};
 use crate::logic::Game;
+use crate::session::{Limits, Session};
 use crate::spec::{ContinuousRobot, Robot, Symbol, Task};
 use crate::strategy::controller::{Chooser, ControllerError};
 use std::path::Path;
+use std::sync::Arc;
 
 /// Numerical slack at the workspace's edges and obstacle boundaries, metres.
 const TOUCH: f64 = 1e-9;
@@ -92,10 +94,10 @@ pub enum SimulateError {
 pub struct Prepared {
     /// The file's name as shown in messages.
     pub path: String,
-    pub loaded: Loaded,
+    pub loaded: Arc<Loaded>,
     pub report: CheckReport,
-    symbolic: SymbolicGame,
-    solution: Solution,
+    symbolic: Arc<SymbolicGame>,
+    solution: Arc<Solution>,
 }
 
 impl Prepared {
@@ -104,7 +106,7 @@ impl Prepared {
     /// # Errors
     /// A spec error, a grid or slugs task, an unrealizable task, or the node budget.
     pub fn new(source: &str, path: &Path) -> Result<Self, SimulateError> {
-        Self::solve(Self::load(source, path)?, path, check::DEFAULT_NODE_BUDGET)
+        Self::solve(Self::load(source, path, Limits::default())?)
     }
 
     /// Loads a spec file (building its abstraction) and checks that its robot is a continuous
@@ -112,14 +114,19 @@ impl Prepared {
     ///
     /// # Errors
     /// A spec error, or a grid or slugs task.
-    pub fn load(source: &str, path: &Path) -> Result<Loaded, SimulateError> {
-        let loaded = check::load(source, path)?;
-        let what = match &loaded.task {
+    pub fn load(source: &str, path: &Path, limits: Limits) -> Result<Session, SimulateError> {
+        let session = Session::open(
+            source.to_string(),
+            path.to_path_buf(),
+            limits,
+            &mut |_, _| {},
+        )?;
+        let what = match &session.written().task {
             None => "a slugs file has no dynamics",
             Some((_, layout)) if matches!(layout.geometry, Geometry::Grid) => {
                 "this task's robot is a grid"
             }
-            Some(_) => return Ok(loaded),
+            Some(_) => return Ok(session),
         };
         Err(SimulateError::NotContinuous {
             path: path.display().to_string(),
@@ -127,14 +134,15 @@ impl Prepared {
         })
     }
 
-    /// Solves a loaded continuous task with a node budget for the BDDs.
+    /// Solves a loaded continuous task (under the session's budgets).
     ///
     /// # Errors
     /// An unrealizable task, or the node budget.
-    pub fn solve(loaded: Loaded, path: &Path, budget: usize) -> Result<Self, SimulateError> {
-        let shown = path.display().to_string();
-        let (mut report, symbolic, solution) = check::solved(&loaded.game, budget)?;
-        report.warnings.clone_from(&loaded.warnings);
+    pub fn solve(mut session: Session) -> Result<Self, SimulateError> {
+        let shown = session.path().display().to_string();
+        let (report, symbolic, solution) = session.solve()?;
+        let report = report.clone();
+        let loaded = session.solved_loaded().ok_or(crate::Error::NotATask)?;
         if !report.realizable {
             return Err(SimulateError::Unrealizable { path: shown });
         }

@@ -57,3 +57,37 @@ pub fn parse(source: &str, path: &Path) -> Result<(Task, Vec<Warning>), SpecErro
         Err(d) => Err(report::error(source, &shown, &d)),
     }
 }
+
+/// One formula written against `task`'s names (a revision the tool proposes), resolved as a
+/// formula of the file would be; errors are located in `text` itself.
+///
+/// # Errors
+/// Text that is not a formula over the task's names.
+pub fn formula_of(task: &Task, text: &str) -> Result<Located, SpecError> {
+    let regions: Vec<(String, Span)> = task
+        .workspace
+        .regions
+        .iter()
+        .map(|r| (r.name.clone(), Span::default()))
+        .collect();
+    let inputs: Vec<(String, Span)> = task
+        .inputs
+        .iter()
+        .map(|n| (n.clone(), Span::default()))
+        .collect();
+    let commands = match &task.robot {
+        Robot::Grid(grid) => grid.commands.clone(),
+        Robot::Continuous(_) => Vec::new(),
+    };
+    let cells = task.workspace.rows * task.workspace.cols;
+    let located = names::Names::declare(&regions, &inputs, commands, cells).and_then(|names| {
+        let resolve = |name: &str, span: Span| names.resolve(name, span);
+        let expr = formula::parse(text, &value::Origin::plain(text), &resolve)?;
+        Ok(Located {
+            expr,
+            text: text.to_string(),
+            span: Span::default(),
+        })
+    });
+    located.map_err(|d| report::error(text, "<revision>", &d))
+}

@@ -29,7 +29,7 @@ pub fn run(
     name: String,
     embedded: bool,
     theme: Option<&str>,
-    node_budget: usize,
+    limits: &crate::session::Limits,
 ) -> i32 {
     let (theme, message) = match theme.map(theme::Theme::named) {
         None => (theme::Theme::default_theme(), None),
@@ -39,7 +39,8 @@ pub fn run(
     let mut app = App::new(source, path, name, theme);
     app.message = message;
     app.embedded = embedded;
-    app.node_budget = node_budget;
+    app.node_budget = limits.node_budget;
+    app.state_budget = limits.state_budget;
     // Every source of change wakes the loop through one channel: terminal input (a thread),
     // worker results and file changes. The loop sleeps on it: no work when idle.
     let (wake_tx, wake_rx) = std::sync::mpsc::channel::<Wake>();

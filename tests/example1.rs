@@ -22,6 +22,11 @@ fn counter(loaded: &Loaded) -> CounterStrategy {
     check::counterstrategy(loaded, DEFAULT_NODE_BUDGET, STATE_BUDGET).expect("unrealizable")
 }
 
+/// The game a counterstrategy of `loaded` is read from.
+fn game(loaded: &Loaded) -> SymbolicGame {
+    SymbolicGame::new(&loaded.game, DEFAULT_NODE_BUDGET).unwrap()
+}
+
 fn cell_names(cells: &[u32]) -> Vec<String> {
     cells.iter().map(|c| format!("x{}", c + 1)).collect()
 }
@@ -80,7 +85,7 @@ fn deadlock_round() -> (String, Vec<u32>, Vec<Proposal>) {
     }
 
     // Point 3: ψ1(q) -> !sen' and sen' -> !ψ1(q)' for the committed states.
-    let proposals = deadlock_proposals(EXAMPLE, &loaded, &cs).unwrap();
+    let proposals = deadlock_proposals(&loaded, &game(&loaded), &cs).unwrap();
     assert_eq!(
         proposals.len(),
         1,
@@ -184,11 +189,13 @@ fn livelock_revision_makes_it_realizable_and_not_vacuous() {
         "point 5: no deadlock left"
     );
     assert!(
-        deadlock_proposals(&revised, &loaded, &cs)
+        deadlock_proposals(&loaded, &game(&loaded), &cs)
             .unwrap()
             .is_empty()
     );
-    let cuts = specmend::strategy::cuts::paper_cuts(&loaded, &cs).unwrap();
+    let g = game(&loaded);
+    let env = g.solve_env().unwrap();
+    let cuts = specmend::strategy::cuts::paper_cuts(&loaded, &g, &env, &cs).unwrap();
     let (_, layout) = loaded.task.as_ref().unwrap();
     let cut_cells: BTreeSet<String> = specmend::strategy::cuts::cut_states(&cuts)
         .iter()
@@ -202,7 +209,7 @@ fn livelock_revision_makes_it_realizable_and_not_vacuous() {
     );
 
     // Point 6: one env liveness GF(∨ ψ1(q) & !sen') over P_cut.
-    let p = livelock_proposal(&revised, &loaded, &cs, &previous)
+    let p = livelock_proposal(&loaded, &g, &cs, &cuts, &previous)
         .unwrap()
         .expect("a livelock proposal");
     assert_eq!(p.cause, Cause::Livelock);
@@ -243,6 +250,11 @@ fn slugs_files_get_no_proposals() {
     let src = "[INPUT]\na\n\n[OUTPUT]\nb\n\n[SYS_TRANS]\n!b'\n\n[SYS_LIVENESS]\nb\n";
     let loaded = check::load(src, Path::new("t.structuredslugs")).unwrap();
     let cs = counter(&loaded);
-    assert!(deadlock_proposals(src, &loaded, &cs).unwrap().is_empty());
-    assert!(livelock_proposal(src, &loaded, &cs, &[]).unwrap().is_none());
+    let g = game(&loaded);
+    assert!(deadlock_proposals(&loaded, &g, &cs).unwrap().is_empty());
+    assert!(
+        livelock_proposal(&loaded, &g, &cs, &[], &[])
+            .unwrap()
+            .is_none()
+    );
 }

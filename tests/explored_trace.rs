@@ -14,7 +14,7 @@ fn walked(name: &str, edit: impl Fn(String) -> String) -> (Ending, usize) {
     let source = edit(std::fs::read_to_string(&path).unwrap());
     let loaded = check::load(&source, &path).unwrap();
     let mut explorer = check::explorer(&loaded, DEFAULT_NODE_BUDGET, usize::MAX).unwrap();
-    let trace = explored_trace(&loaded, &mut explorer, DEFAULT_NODE_BUDGET)
+    let trace = explored_trace(&loaded, &mut explorer)
         .unwrap()
         .expect("an execution");
     assert!(trace.explored);

@@ -2,10 +2,11 @@
 //! independent referee (`tests/referee/`): whenever the loop claims the revised spec is
 //! realizable (and not vacuous), the referee's explicit solver must agree on the revised TOML.
 //!
-//! Loop (the paper's Algorithm 1 with a user who accepts every proposal): check; if realizable,
-//! stop; else extract the counterstrategy; accept every deadlock proposal, or else the livelock
-//! proposal (with the committed cells of all earlier rounds); give up when nothing new is
-//! proposed or after [`MAX_ROUNDS`] rounds. The counts of each outcome are printed.
+//! Loop (the paper's Algorithm 1 with a user who accepts every proposal, through the library's
+//! `Session` as `specmend revise --yes` runs it): check; if realizable, stop; else accept every
+//! proposal of the round (deadlock proposals, or else the livelock proposal); give up when
+//! nothing is proposed or after [`MAX_ROUNDS`] rounds. The revised text is written out and
+//! read by the referee from scratch. The counts of each outcome are printed.
 
 #[allow(dead_code)]
 mod referee;
@@ -13,13 +14,12 @@ mod referee;
 use referee::from_toml::task_from_toml;
 
 use std::collections::BTreeMap;
-use std::path::Path;
+use std::path::PathBuf;
 
 use referee::generator::random_task;
-use specmend::check::{self, DEFAULT_NODE_BUDGET};
-use specmend::revision::apply::with_revisions;
-use specmend::revision::propose::{committed_cells, deadlock_proposals, livelock_proposal};
-use specmend::strategy::counter::CounterError;
+use specmend::check::DEFAULT_NODE_BUDGET;
+use specmend::revision::Cause;
+use specmend::session::{Findings, Limits, Session};
 
 /// Unrealizable generated specs to revise (at least).
 const WANT: usize = 200;
@@ -59,69 +59,59 @@ impl Outcome {
     }
 }
 
-/// Runs the loop on a spec text; returns the outcome and the final text.
+/// Runs the loop on a spec text through the library's session (accepted revisions extend
+/// the solved game in place); returns the outcome and the final text, written out.
 fn revise_all(text: &str) -> Result<(Outcome, String), String> {
-    let mut text = text.to_string();
-    let mut previous: Vec<u32> = Vec::new();
-    for round in 0..MAX_ROUNDS {
-        let loaded =
-            check::load(&text, Path::new("t.toml")).map_err(|e| format!("load: {e}\n{text}"))?;
-        let report = check::check_game(&loaded.game, DEFAULT_NODE_BUDGET)
-            .map_err(|e| format!("check: {e}"))?;
-        if report.realizable {
-            let outcome = if report.vacuous {
+    let mut session = Session::open(
+        text.to_string(),
+        PathBuf::from("t.toml"),
+        Limits::new(DEFAULT_NODE_BUDGET, STATE_BUDGET),
+        &mut |_, _| {},
+    )
+    .map_err(|e| format!("load: {e}\n{text}"))?;
+    for round in 0..=MAX_ROUNDS {
+        let r = session.round(&|_| {}).map_err(|e| format!("round: {e}"))?;
+        let revised = session.revised_text().map_err(|e| format!("apply: {e}"))?;
+        if r.report.realizable {
+            let outcome = if r.report.vacuous {
                 Outcome::Vacuous
             } else {
                 Outcome::Succeeded { rounds: round }
             };
-            return Ok((outcome, text));
+            return Ok((outcome, revised));
         }
-        let cs = match check::counterstrategy(&loaded, DEFAULT_NODE_BUDGET, STATE_BUDGET) {
-            Ok(cs) => cs,
-            Err(CounterError::NoInitialPositions) => {
-                return Ok((Outcome::NoInitialPositions, text));
+        if round == MAX_ROUNDS {
+            return Ok((Outcome::RoundLimit, revised));
+        }
+        let deadlocks = match &r.findings {
+            Findings::Counterstrategy {
+                deadlock_states, ..
+            } => *deadlock_states > 0,
+            Findings::NoCounterstrategy { .. } => {
+                return Ok((Outcome::NoInitialPositions, revised));
             }
-            Err(e) => return Err(format!("counterstrategy: {e}")),
+            other => return Err(format!("a grid round found {other:?}")),
         };
-        let deadlocks = cs.states.iter().any(|s| s.deadlock);
-        let proposals =
-            deadlock_proposals(&text, &loaded, &cs).map_err(|e| format!("deadlock: {e}"))?;
-        previous.extend(committed_cells(&loaded, &cs));
-        previous.sort_unstable();
-        previous.dedup();
-        let revisions: Vec<_> = if deadlocks {
-            if proposals.is_empty() {
-                return Ok((Outcome::DeadlockDropped, text));
-            }
-            proposals.into_iter().flat_map(|p| p.revisions).collect()
-        } else {
-            assert!(proposals.is_empty(), "deadlock proposals without deadlocks");
-            match livelock_proposal(&text, &loaded, &cs, &previous)
-                .map_err(|e| format!("livelock: {e}"))?
-            {
-                Some(p) => p.revisions,
-                None => {
-                    let cuts = specmend::strategy::cuts::paper_cuts(&loaded, &cs)
-                        .map_err(|e| e.to_string())?;
-                    let outcome = if specmend::strategy::cuts::cut_states(&cuts).is_empty() {
-                        Outcome::NoCutStates
-                    } else {
-                        Outcome::LivelockDropped
-                    };
-                    return Ok((outcome, text));
-                }
-            }
-        };
-        text = with_revisions(&text, &revisions).map_err(|e| format!("apply: {e}"))?;
+        if r.proposals.is_empty() {
+            let outcome = if deadlocks {
+                Outcome::DeadlockDropped
+            } else if r.cut_cells.is_empty() {
+                Outcome::NoCutStates
+            } else {
+                Outcome::LivelockDropped
+            };
+            return Ok((outcome, revised));
+        }
+        for p in &r.proposals {
+            assert_eq!(
+                p.cause == Cause::Deadlock,
+                deadlocks,
+                "deadlock proposals exactly when there are deadlocks"
+            );
+            session.accept(p);
+        }
     }
-    let loaded = check::load(&text, Path::new("t.toml")).map_err(|e| format!("load: {e}"))?;
-    let report =
-        check::check_game(&loaded.game, DEFAULT_NODE_BUDGET).map_err(|e| format!("check: {e}"))?;
-    Ok(match (report.realizable, report.vacuous) {
-        (true, false) => (Outcome::Succeeded { rounds: MAX_ROUNDS }, text),
-        (true, true) => (Outcome::Vacuous, text),
-        _ => (Outcome::RoundLimit, text),
-    })
+    unreachable!("the loop returns by its last round")
 }
 
 #[test]

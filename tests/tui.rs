@@ -855,3 +855,117 @@ fn an_accepted_proposal_is_listed_once_while_the_next_round_runs() {
     assert_eq!(entries.len(), before, "no entry is duplicated");
     assert!(entries[0].accepted && !entries[1].accepted);
 }
+
+/// A job for the real worker.
+fn worker_job(generation: u64, name: &str) -> specmend::tui::worker::Job {
+    let (source, path) = spec(name);
+    specmend::tui::worker::Job {
+        generation,
+        source,
+        path,
+        accepted: Vec::new(),
+        node_budget: specmend::check::DEFAULT_NODE_BUDGET,
+        state_budget: specmend::session::DEFAULT_STATE_BUDGET,
+    }
+}
+
+/// The next analysis the worker reports for `generation`.
+fn worker_analysis(
+    worker: &specmend::tui::worker::Worker,
+    generation: u64,
+) -> Result<Box<specmend::tui::analysis::Analysis>, String> {
+    loop {
+        let done = worker.results.recv().unwrap();
+        if let (g, Update::Analysis(result)) = (done.generation, done.update)
+            && g == generation
+        {
+            return result;
+        }
+    }
+}
+
+/// Cancelling the UI's background synthesis, with the real worker thread. Each job has its
+/// own cancellation token, so this runs beside the other tests of this binary: the factory
+/// unicycle (minutes in a debug build) is cancelled after its first progress report and ends
+/// with "cancelled" instead of a verdict; the next job runs; a newer job stops exactly the
+/// running one, and a finished job's counterstrategy stays usable after later cancels.
+#[test]
+fn a_cancelled_synthesis_stops_and_the_next_one_runs() {
+    use specmend::tui::worker::Worker;
+    let worker = Worker::start(|| {});
+    worker.submit(worker_job(1, "factory_unicycle.toml"));
+    let first = worker.results.recv().unwrap();
+    assert_eq!(first.generation, 1);
+    assert!(
+        matches!(first.update, Update::Stage(_)),
+        "a progress report first"
+    );
+    worker.cancel();
+    let error = worker_analysis(&worker, 1).err().expect("no verdict");
+    assert!(error.contains("cancelled"), "{error}");
+
+    worker.submit(worker_job(2, "door_grid.toml"));
+    let door = worker_analysis(&worker, 2).expect("the next job is not cancelled");
+    assert!(!door.report.realizable);
+    let counter = door.counter.clone().expect("a counterstrategy to play");
+
+    // A newer job supersedes the running one: the factory unicycle is stopped, not finished,
+    // and the newer job's verdict follows. It is first allowed to reach the game, whose
+    // progress is reported in predecessor steps.
+    worker.submit(worker_job(4, "factory_unicycle.toml"));
+    loop {
+        let done = worker.results.recv().unwrap();
+        assert_eq!(done.generation, 4);
+        match done.update {
+            Update::Stage(what) if what.starts_with("solving the game: ") => {
+                assert!(what.ends_with(" steps"), "{what}");
+                break;
+            }
+            Update::Stage(_) => {}
+            _ => panic!("job 4 ended before its progress was reported"),
+        }
+    }
+    worker.submit(worker_job(5, "paper_example1.toml"));
+    let superseded = worker_analysis(&worker, 4).err();
+    assert!(superseded.is_some_and(|e| e.contains("cancelled")));
+    let newer = worker_analysis(&worker, 5).expect("the newer job runs");
+    assert!(!newer.report.realizable);
+
+    // Job 2 finished before the cancels: its counterstrategy still expands (play mode).
+    let mut explorer = counter.explorer.lock().unwrap();
+    let unexpanded =
+        (0..explorer.strategy().states.len()).find(|&id| !explorer.strategy().states[id].expanded);
+    if let Some(id) = unexpanded {
+        explorer
+            .expand(id)
+            .expect("a finished job's token is never cancelled");
+    }
+}
+
+/// Two sessions in one process: cancelling one stops its fixpoint at the next BDD operation
+/// and leaves the other alone.
+#[test]
+fn cancelling_one_session_leaves_another_running() {
+    use specmend::session::{Limits, Session};
+    let (source, path) = spec("door_grid.toml");
+    let open = || {
+        Session::open(
+            source.clone(),
+            path.clone(),
+            Limits::default(),
+            &mut |_, _| {},
+        )
+        .unwrap()
+    };
+    let (mut cancelled, mut other) = (open(), open());
+    cancelled.limits().control.cancel();
+    let error = cancelled
+        .round(&|_| {})
+        .expect_err("the cancelled round fails");
+    assert!(error.to_string().contains("cancelled"), "{error}");
+    let round = other
+        .round(&|_| {})
+        .expect("the other session is not cancelled");
+    assert!(!round.report.realizable);
+    assert!(!round.proposals.is_empty());
+}

@@ -3,12 +3,12 @@
 //! revisions (or, without deadlocks, a livelock revision), asks about each proposal exactly
 //! as the paper's Section 7 shows, and re-synthesizes with the accepted ones.
 
-use crate::check::{self, DEFAULT_NODE_BUDGET};
-use crate::revision::{Cause, Proposal, Revision, apply, propose, zone};
+use crate::check::DEFAULT_NODE_BUDGET;
+use crate::revision::{Cause, Proposal, Revision};
+use crate::session::{DEFAULT_STATE_BUDGET, Findings, Limits, NONE_FOUND, Round, Session};
 use serde_json::{Value, json};
 use std::io::{BufRead, IsTerminal, Write};
 use std::path::{Path, PathBuf};
-use std::time::Instant;
 
 #[derive(clap::Args, Debug)]
 pub struct ReviseArgs {
@@ -32,7 +32,7 @@ pub struct ReviseArgs {
     pub max_rounds: usize,
     #[arg(long, default_value_t = DEFAULT_NODE_BUDGET)]
     pub node_budget: usize,
-    #[arg(long, default_value_t = 200_000)]
+    #[arg(long, default_value_t = DEFAULT_STATE_BUDGET)]
     pub state_budget: usize,
 }
 
@@ -65,9 +65,12 @@ pub fn run(args: &ReviseArgs) -> i32 {
 
 fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
     let (original, path, name) = super::source_of(args.file.as_ref())?;
-    let mut text = original.clone();
+    let limits = Limits::new(args.node_budget, args.state_budget);
+    let mut bar = super::progress_bar();
+    let mut session = Session::open(original.clone(), path, limits, &mut |done, total| {
+        bar(done, total);
+    })?;
     let mut rounds: Vec<Value> = Vec::new();
-    let mut previous_commit: Vec<u32> = Vec::new();
     let mut realizable = false;
     let mut vacuous = false;
     let say = |line: &str| {
@@ -75,113 +78,53 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
             println!("{line}");
         }
     };
-    for round in 1..=args.max_rounds {
-        let started = Instant::now();
-        let loaded = check::load_with_progress(&text, &path, &mut super::progress_bar())?;
-        let continuous = loaded
-            .task
-            .as_ref()
-            .is_some_and(|(_, l)| matches!(l.geometry, crate::compile::Geometry::Continuous(_)));
-        let (report, symbolic, solution) = check::solved(&loaded.game, args.node_budget)?;
-        if report.realizable {
+    for _ in 0..args.max_rounds {
+        let round = session.round(&|_| {})?;
+        let mut record = round_record(&round);
+        if round.report.realizable {
             realizable = true;
-            vacuous = report.vacuous;
-            rounds.push(
-                json!({"round": round, "realizable": true, "vacuous": report.vacuous,
-                "check_ms": report.time_ms}),
-            );
+            vacuous = round.report.vacuous;
+            rounds.push(record);
             break;
         }
-        let mut why_none =
-            "No revisions found: specmend cannot make this task realizable by revising it.";
-        let (proposals, committed, mut record) = if continuous {
-            // The explicit counterstrategy of a continuous abstraction has millions of
-            // states: the deadlock region is read symbolically instead.
-            let (proposals, stats) =
-                zone::zone_proposals(&text, &loaded, &symbolic, &solution.win)?;
-            if stats.input_zones == 0 {
-                why_none = crate::revision::zone::LIVELOCK_ONLY;
-            }
-            let record = json!({
-                "round": round,
-                "realizable": false,
-                "deadlock_positions": stats.deadlock_positions,
-                "committed_positions": stats.committed_positions,
-                "input_zones": stats.input_zones,
-                "check_ms": report.time_ms,
-            });
-            (proposals, Vec::new(), record)
-        } else {
-            drop((symbolic, solution));
-            let cs = check::counterstrategy(&loaded, args.node_budget, args.state_budget)?;
-            let deadlocks = propose::deadlock_proposals(&text, &loaded, &cs)?;
-            let committed = propose::committed_cells(&loaded, &cs);
-            let proposals: Vec<Proposal> = if deadlocks.is_empty() {
-                propose::livelock_proposal(&text, &loaded, &cs, &previous_commit)?
-                    .into_iter()
-                    .collect()
-            } else {
-                deadlocks
-            };
-            let record = json!({
-                "round": round,
-                "realizable": false,
-                "counterstrategy_states": cs.states.len(),
-                "deadlock_states": cs.states.iter().filter(|s| s.deadlock).count(),
-                "check_ms": report.time_ms,
-            });
-            (proposals, committed, record)
-        };
-        if proposals.is_empty() {
-            say(why_none);
+        if round.proposals.is_empty() {
+            say(round.why_none.as_deref().unwrap_or(NONE_FOUND));
             record["proposals"] = json!([]);
             rounds.push(record);
             break;
         }
-        say(match proposals[0].cause {
+        say(match round.proposals[0].cause {
             Cause::Deadlock => "Deadlock revisions found.",
             Cause::Livelock => "Livelock revisions found.",
         });
-        let mut accepted: Vec<Revision> = Vec::new();
+        let mut any = false;
         let mut shown = Vec::new();
-        for p in &proposals {
+        for p in &round.proposals {
             say(&p.explanation);
             if !args.json {
-                for r in &p.revisions {
-                    match r.kind {
-                        // The robot's own guarantee, in its own words.
-                        crate::revision::RevisionKind::SysSafety => println!(
-                            "    {:<15} {:<34} {}",
-                            section_name(r),
-                            r.formula,
-                            r.comment.lines().next().unwrap_or_default()
-                        ),
-                        _ => println!("    {:<15} {}", section_name(r), r.formula),
-                    }
-                }
+                print_formulas(p);
             }
             let yes = match answers {
                 Answers::All => true,
                 Answers::Ask => ask("Accept? (y/n)")?,
             };
             if yes {
-                accepted.extend(p.revisions.iter().cloned());
-                if p.cause == Cause::Deadlock {
-                    previous_commit.extend(committed.iter().copied());
-                }
+                session.accept(p);
+            } else {
+                session.reject(p);
             }
+            any |= yes;
             let mut v = serde_json::to_value(p).unwrap_or_default();
             v["accepted"] = Value::Bool(yes);
             shown.push(v);
         }
         record["proposals"] = Value::Array(shown);
-        record["round_ms"] = json!(started.elapsed().as_secs_f64() * 1000.0);
+        record["round_ms"] = json!(round.round_ms);
         rounds.push(record);
-        if accepted.is_empty() {
+        if !any {
             say("No revision accepted: the specification stays unrealizable.");
             break;
         }
-        text = apply::with_revisions(&text, &accepted)?;
     }
     if realizable {
         say(if vacuous {
@@ -195,6 +138,7 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
             args.max_rounds
         ));
     }
+    let text = session.revised_text()?;
     let written = write_out(args, &original, &text)?;
     if let Some(out) = &written {
         say(&format!(
@@ -213,6 +157,60 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
         println!("{}", serde_json::to_string_pretty(&doc).unwrap_or_default());
     }
     Ok(i32::from(!realizable))
+}
+
+/// A round as `--json` reports it (its proposals are added by the caller, with the
+/// answers).
+pub fn round_record(round: &Round) -> Value {
+    let mut record = json!({
+        "round": round.number,
+        "realizable": round.report.realizable,
+        "check_ms": round.check_ms,
+    });
+    match &round.findings {
+        Findings::Realizable => record["vacuous"] = json!(round.report.vacuous),
+        Findings::Counterstrategy {
+            states,
+            deadlock_states,
+        } => {
+            record["counterstrategy_states"] = json!(states);
+            record["deadlock_states"] = json!(deadlock_states);
+        }
+        Findings::Zones(stats) => {
+            record["deadlock_positions"] = json!(stats.deadlock_positions);
+            record["committed_positions"] = json!(stats.committed_positions);
+            record["input_zones"] = json!(stats.input_zones);
+        }
+        Findings::OverStateBudget { budget } => {
+            record["over_state_budget"] = json!(budget);
+        }
+        Findings::NoCounterstrategy { why } => record["no_counterstrategy"] = json!(why),
+    }
+    if !round.report.realizable {
+        record["deadlock_cells"] = json!(round.deadlock_cells);
+        record["committed_cells"] = json!(round.committed_cells);
+        record["cut_cells"] = json!(round.cut_cells);
+        if let Some(why) = &round.why_none {
+            record["why_none"] = json!(why);
+        }
+    }
+    record
+}
+
+/// A proposal's formulas, one a line, under its sentence.
+fn print_formulas(p: &Proposal) {
+    for r in &p.revisions {
+        match r.kind {
+            // The robot's own guarantee, in its own words.
+            crate::revision::RevisionKind::SysSafety => println!(
+                "    {:<15} {:<34} {}",
+                section_name(r),
+                r.formula,
+                r.comment.lines().next().unwrap_or_default()
+            ),
+            _ => println!("    {:<15} {}", section_name(r), r.formula),
+        }
+    }
 }
 
 fn section_name(r: &Revision) -> String {

@@ -104,9 +104,11 @@ fn io_error(path: &Path) -> impl Fn(std::io::Error) -> SimulateError + '_ {
 
 fn simulate(args: &SimulateArgs) -> Result<Done, SimulateError> {
     let source = check::read(&args.file)?;
-    let loaded = Prepared::load(&source, &args.file)?;
+    let limits =
+        crate::session::Limits::new(args.node_budget, crate::session::DEFAULT_STATE_BUDGET);
+    let session = Prepared::load(&source, &args.file, limits)?;
     // Read the script before the solve, so a typo fails fast.
-    let script = match (&args.inputs, &loaded.task) {
+    let script = match (&args.inputs, &session.written().task) {
         (Some(path), Some((task, _))) => {
             let text = check::read(path)?;
             let shown = path.display().to_string();
@@ -114,7 +116,7 @@ fn simulate(args: &SimulateArgs) -> Result<Done, SimulateError> {
         }
         _ => None,
     };
-    let prepared = Prepared::solve(loaded, &args.file, args.node_budget)?;
+    let prepared = Prepared::solve(session)?;
     for w in &prepared.report.warnings {
         eprintln!("{w}");
     }

@@ -1,6 +1,7 @@
 //! `specmend trace FILE [--json]`: one counterstrategy execution, step by step.
 
-use crate::check::{self, DEFAULT_NODE_BUDGET};
+use crate::check::DEFAULT_NODE_BUDGET;
+use crate::session::{DEFAULT_STATE_BUDGET, Limits, Session};
 use crate::strategy::trace::{Ending, Trace};
 use std::path::PathBuf;
 
@@ -14,7 +15,7 @@ pub struct TraceArgs {
     #[arg(long, default_value_t = DEFAULT_NODE_BUDGET)]
     pub node_budget: usize,
     /// Largest counterstrategy (in states) to build.
-    #[arg(long, default_value_t = 200_000)]
+    #[arg(long, default_value_t = DEFAULT_STATE_BUDGET)]
     pub state_budget: usize,
 }
 
@@ -42,28 +43,9 @@ pub fn run(args: &TraceArgs) -> i32 {
 
 fn trace(args: &TraceArgs) -> Result<(String, Option<Trace>), crate::Error> {
     let (source, path, name) = super::source_of(args.file.as_ref())?;
-    let loaded = check::load(&source, &path)?;
-    // The environment's fixpoint decides the verdict too (the game is determined): no GR(1)
-    // solve first, which halves a continuous model's time.
-    let mut explorer = match check::explorer(&loaded, args.node_budget, args.state_budget) {
-        Ok(e) => e,
-        Err(crate::strategy::counter::CounterError::Realizable) => return Ok((name, None)),
-        Err(e) => return Err(e.into()),
-    };
-    // A continuous model's counterstrategy is too large to list: walk it on demand.
-    if !loaded.is_continuous() {
-        match explorer.expand_all() {
-            Ok(()) => {
-                let t = crate::strategy::trace::trace(&loaded, &mut explorer, args.node_budget)?;
-                return Ok((name, t));
-            }
-            Err(crate::strategy::counter::CounterError::StateBudget(_)) => {}
-            Err(e) => return Err(e.into()),
-        }
-    }
-    explorer.set_state_budget(usize::MAX);
-    let t = crate::strategy::trace::explored_trace(&loaded, &mut explorer, args.node_budget)?;
-    Ok((name, t))
+    let limits = Limits::new(args.node_budget, args.state_budget);
+    let mut session = Session::open(source, path, limits, &mut |_, _| {})?;
+    Ok((name, session.trace()?))
 }
 
 fn flags(values: &[(String, bool)]) -> String {

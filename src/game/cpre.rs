@@ -3,17 +3,6 @@
 use crate::game::GameError;
 use crate::game::symbolic::SymbolicGame;
 use biodivine_lib_bdd::Bdd;
-use std::sync::atomic::{AtomicU64, Ordering};
-
-/// Predecessor steps taken by this process, every game and thread together: a progress
-/// signal for a long synthesis (the terminal UI shows it), not a measurement.
-static STEPS: AtomicU64 = AtomicU64::new(0);
-
-/// How many predecessor steps ([`SymbolicGame::system_step`],
-/// [`SymbolicGame::system_cannot_avoid`]) this process has taken so far.
-pub fn steps_taken() -> u64 {
-    STEPS.load(Ordering::Relaxed)
-}
 
 impl SymbolicGame {
     /// The system's controllable predecessor (the paper's `Pre`, eq. (3), with availability):
@@ -38,7 +27,7 @@ impl SymbolicGame {
     /// # Errors
     /// The node budget.
     pub fn system_step(&self, target: &Bdd) -> Result<Bdd, GameError> {
-        STEPS.fetch_add(1, Ordering::Relaxed);
+        self.ops.control.step();
         let ops = &self.ops;
         match &self.motion {
             Some(m) => {
@@ -74,7 +63,7 @@ impl SymbolicGame {
     /// # Errors
     /// The node budget.
     pub fn system_cannot_avoid(&self, target: &Bdd) -> Result<Bdd, GameError> {
-        STEPS.fetch_add(1, Ordering::Relaxed);
+        self.ops.control.step();
         let ops = &self.ops;
         match &self.motion {
             Some(m) => {

@@ -26,6 +26,7 @@ pub struct VarBits {
 }
 
 /// The BDD variable set of a game and the bits of each of its variables.
+#[derive(Clone)]
 pub struct Encoding {
     pub set: BddVariableSet,
     pub vars: Vec<VarBits>,

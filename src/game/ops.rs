@@ -1,35 +1,61 @@
 //! BDD operations under a node budget: every result larger than the budget becomes
 //! [`GameError::NodeBudget`] instead of a process that eats all memory. Every operation also
-//! checks a process-wide cancellation flag ([`request_cancel`]), so the terminal UI can stop a
-//! synthesis it no longer needs between two BDD operations.
+//! checks its job's cancellation token ([`Control`]), so the terminal UI can stop a synthesis
+//! it no longer needs between two BDD operations.
 
 use crate::game::GameError;
 use biodivine_lib_bdd::{Bdd, BddVariable, op_function};
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
-static CANCEL: AtomicBool = AtomicBool::new(false);
-
-/// Makes every BDD operation from now on fail with [`GameError::Cancelled`], in every thread,
-/// until [`clear_cancel`].
-pub fn request_cancel() {
-    CANCEL.store(true, Ordering::Relaxed);
+/// One job's cancellation token and progress counter, shared by every BDD operation of that
+/// job (clones share them). Cancelling one job never touches another: several sessions run
+/// in one process side by side.
+#[derive(Clone, Debug, Default)]
+pub struct Control {
+    cancelled: Arc<AtomicBool>,
+    steps: Arc<AtomicU64>,
 }
 
-/// Lets BDD operations run again.
-pub fn clear_cancel() {
-    CANCEL.store(false, Ordering::Relaxed);
+impl Control {
+    /// A token that is not cancelled, with no steps taken.
+    pub fn new() -> Control {
+        Control::default()
+    }
+
+    /// Makes every later BDD operation of this job fail with [`GameError::Cancelled`].
+    pub fn cancel(&self) {
+        self.cancelled.store(true, Ordering::Relaxed);
+    }
+
+    /// [`Self::cancel`] was called.
+    pub fn is_cancelled(&self) -> bool {
+        self.cancelled.load(Ordering::Relaxed)
+    }
+
+    /// Counts one predecessor step (a progress signal, not a measurement).
+    pub fn step(&self) {
+        self.steps.fetch_add(1, Ordering::Relaxed);
+    }
+
+    /// Predecessor steps this job has taken so far.
+    pub fn steps(&self) -> u64 {
+        self.steps.load(Ordering::Relaxed)
+    }
+
+    /// Whether two tokens are the same job's.
+    pub fn same_job(&self, other: &Control) -> bool {
+        Arc::ptr_eq(&self.cancelled, &other.cancelled)
+    }
 }
 
-/// A cancellation was requested and not cleared.
-pub fn cancel_requested() -> bool {
-    CANCEL.load(Ordering::Relaxed)
-}
-
-/// The node budget and the label of the computation it guards (for the error message).
+/// The node budget, the label of the computation it guards (for the error message), and the
+/// job's [`Control`].
 #[derive(Clone, Debug)]
 pub struct Ops {
     pub budget: usize,
     pub what: &'static str,
+    pub control: Control,
 }
 
 type OpFn = fn(Option<bool>, Option<bool>) -> Option<bool>;
@@ -39,10 +65,12 @@ fn imp(l: Option<bool>, r: Option<bool>) -> Option<bool> {
 }
 
 impl Ops {
-    pub fn new(budget: usize) -> Self {
+    /// Operations of the job `control` under `budget` nodes.
+    pub fn new(budget: usize, control: Control) -> Self {
         Self {
             budget,
             what: "the game",
+            control,
         }
     }
 
@@ -54,7 +82,7 @@ impl Ops {
     }
 
     fn check(&self, bdd: Bdd) -> Result<Bdd, GameError> {
-        if cancel_requested() {
+        if self.control.is_cancelled() {
             Err(GameError::Cancelled)
         } else if bdd.size() > self.budget {
             Err(self.over())
@@ -64,7 +92,7 @@ impl Ops {
     }
 
     fn apply(&self, a: &Bdd, b: &Bdd, op: OpFn) -> Result<Bdd, GameError> {
-        if cancel_requested() {
+        if self.control.is_cancelled() {
             return Err(GameError::Cancelled);
         }
         Bdd::binary_op_with_limit(self.budget, a, b, op).ok_or_else(|| self.over())

@@ -7,10 +7,11 @@ use crate::game::formula::FormulaCompiler;
 use crate::game::motion;
 use crate::game::ops::Ops;
 use crate::game::partition::Partitioned;
-use crate::logic::{Game, InitRule, Owner};
+use crate::logic::{F, Game, InitRule, Owner};
 use biodivine_lib_bdd::{Bdd, BddVariable};
 
 /// The abstraction's part of the game, for tasks with a robot.
+#[derive(Clone)]
 pub struct MotionBdds {
     /// `δa(y, u', y')`.
     pub delta: Bdd,
@@ -25,7 +26,52 @@ pub struct MotionBdds {
     pub can_break: Bdd,
 }
 
+/// Formulas added to a game after it was encoded: accepted revisions, or the candidates the
+/// vacuity guard tries. Each list is appended to its section, as if the spec file had them
+/// at the end of that section.
+#[derive(Clone, Debug, Default)]
+pub struct Extension {
+    pub env_safety: Vec<F>,
+    pub sys_safety: Vec<F>,
+    pub env_liveness: Vec<F>,
+}
+
+impl Extension {
+    pub fn is_empty(&self) -> bool {
+        self.env_safety.is_empty() && self.sys_safety.is_empty() && self.env_liveness.is_empty()
+    }
+}
+
+impl MotionBdds {
+    /// The abstraction's constant factors of the predecessors under safety `ρs`.
+    ///
+    /// # Errors
+    /// The node budget.
+    fn new(
+        delta: Bdd,
+        avail: Bdd,
+        rho_s_parts: &Partitioned,
+        y_next: &[BddVariable],
+        ops: &Ops,
+        one: Bdd,
+    ) -> Result<MotionBdds, GameError> {
+        // The monolithic `ρs` is needed only here (robot tasks are small next to slugs'
+        // generated files).
+        let rho_s = rho_s_parts.conjunction(ops, one)?;
+        let safe_all = ops.imp_for_all(&delta, &rho_s, y_next)?;
+        let avail_safe = ops.and(&avail, &safe_all)?;
+        let can_break = ops.and_exists(&delta, &rho_s.not(), y_next)?;
+        Ok(MotionBdds {
+            delta,
+            avail,
+            avail_safe,
+            can_break,
+        })
+    }
+}
+
 /// The whole game in BDDs.
+#[derive(Clone)]
 pub struct SymbolicGame {
     pub enc: Encoding,
     pub ops: Ops,
@@ -52,16 +98,30 @@ pub struct SymbolicGame {
     pub x_current: Vec<BddVariable>,
     /// Largest BDD among the relations (for reports).
     pub relation_nodes: usize,
+    /// The safety formulas one by one, before clustering: an [`Extension`] appends to them.
+    rho_e_list: Vec<Bdd>,
+    rho_s_list: Vec<Bdd>,
+    /// How many of `env_live` are formulas of the game; after them comes the progress
+    /// assumption, or the `true` that stands for "no assumption".
+    env_goal_count: usize,
 }
 
 impl SymbolicGame {
-    /// Encodes `game` under a node budget.
+    /// Encodes `game` under a node budget, with a cancellation token of its own.
     ///
     /// # Errors
     /// The node budget, or too many variables.
     pub fn new(game: &Game, budget: usize) -> Result<Self, GameError> {
+        Self::with_ops(game, Ops::new(budget, crate::game::ops::Control::new()))
+    }
+
+    /// Encodes `game` with `ops`: its node budget and the job's cancellation token, which
+    /// every later operation on the game (the fixpoints, the strategies) honours.
+    ///
+    /// # Errors
+    /// The node budget, cancellation, or too many variables.
+    pub fn with_ops(game: &Game, ops: Ops) -> Result<Self, GameError> {
         let enc = Encoding::new(&game.variables, &crate::game::order::variable_order(game))?;
-        let ops = Ops::new(budget);
         let mut fc = FormulaCompiler::new(
             &enc,
             Ops {
@@ -114,8 +174,9 @@ impl SymbolicGame {
         let u_next = enc.next_bits_of(Owner::Sys);
         let y_next = enc.next_bits_of(Owner::Abstraction);
         let x_current = enc.current_bits_of(Owner::Env);
-        let rho_e_parts = Partitioned::new(rho_e_list, &x_next, &ops)?;
-        let rho_s_parts = Partitioned::new(rho_s_list, &u_next, &ops)?;
+        let rho_e_parts = Partitioned::new(rho_e_list.clone(), &x_next, &ops)?;
+        let rho_s_parts = Partitioned::new(rho_s_list.clone(), &u_next, &ops)?;
+        let env_goal_count = env_live.len();
 
         let mut init = ops.and(&ops.and(&env_init, &sys_init)?, &valid)?;
         let mut relation_nodes = rho_e_parts.nodes().max(rho_s_parts.nodes());
@@ -134,19 +195,12 @@ impl SymbolicGame {
                 if m.progress {
                     env_live.push(motion::progress(&enc, &ops_a, m, &delta, &avail)?);
                 }
-                // The monolithic `ρs` is needed only here, for the abstraction's constant
-                // factors (robot tasks are small next to slugs' generated files).
-                let rho_s = rho_s_parts.conjunction(&ops_a, one.clone())?;
-                let safe_all = ops_a.imp_for_all(&delta, &rho_s, &y_next)?;
-                let avail_safe = ops_a.and(&avail, &safe_all)?;
-                let can_break = ops_a.and_exists(&delta, &rho_s.not(), &y_next)?;
-                relation_nodes = relation_nodes.max(delta.size()).max(avail_safe.size());
-                Some(MotionBdds {
-                    delta,
-                    avail,
-                    avail_safe,
-                    can_break,
-                })
+                let bdds =
+                    MotionBdds::new(delta, avail, &rho_s_parts, &y_next, &ops_a, one.clone())?;
+                relation_nodes = relation_nodes
+                    .max(bdds.delta.size())
+                    .max(bdds.avail_safe.size());
+                Some(bdds)
             }
         };
         if env_live.is_empty() {
@@ -170,7 +224,82 @@ impl SymbolicGame {
             y_next,
             x_current,
             relation_nodes,
+            rho_e_list,
+            rho_s_list,
+            env_goal_count,
         })
+    }
+
+    /// This game with `extension`'s formulas added, as the spec file with them at the end of
+    /// their sections would encode it (the same BDDs, the same goal order), without
+    /// re-reading the task or rebuilding the abstraction: the encoding, `δa` and the
+    /// untouched relations are shared. The abstraction's constant factors are recomputed
+    /// only when `ρs` grows.
+    ///
+    /// # Errors
+    /// The node budget, or cancellation.
+    pub fn extended(&self, extension: &Extension) -> Result<SymbolicGame, GameError> {
+        if extension.is_empty() {
+            return Ok(self.clone());
+        }
+        let ops = &self.ops;
+        let mut fc = FormulaCompiler::new(
+            &self.enc,
+            Ops {
+                what: "the revisions",
+                ..ops.clone()
+            },
+        );
+        let compile_all = |fc: &mut FormulaCompiler, list: &[F]| -> Result<Vec<Bdd>, GameError> {
+            list.iter().map(|f| fc.compile(f)).collect()
+        };
+        let env_safety = compile_all(&mut fc, &extension.env_safety)?;
+        let sys_safety = compile_all(&mut fc, &extension.sys_safety)?;
+        let env_liveness = compile_all(&mut fc, &extension.env_liveness)?;
+        drop(fc);
+        let mut g = self.clone();
+        if !env_safety.is_empty() {
+            g.rho_e_list.extend(env_safety);
+            g.rho_e_parts = Partitioned::new(g.rho_e_list.clone(), &g.x_next, ops)?;
+        }
+        if !sys_safety.is_empty() {
+            g.rho_s_list.extend(sys_safety);
+            g.rho_s_parts = Partitioned::new(g.rho_s_list.clone(), &g.u_next, ops)?;
+            if let Some(m) = &self.motion {
+                let ops_a = Ops {
+                    what: "the abstraction",
+                    ..ops.clone()
+                };
+                let bdds = MotionBdds::new(
+                    m.delta.clone(),
+                    m.avail.clone(),
+                    &g.rho_s_parts,
+                    &g.y_next,
+                    &ops_a,
+                    self.enc.set.mk_true(),
+                )?;
+                g.motion = Some(bdds);
+            }
+        }
+        if !env_liveness.is_empty() {
+            let count = self.env_goal_count;
+            let mut live: Vec<Bdd> = self.env_live[..count].to_vec();
+            live.extend(env_liveness);
+            // What followed the game's own goals: the progress assumption stays; the `true`
+            // that stood for "no assumption" goes.
+            let rest = &self.env_live[count..];
+            if !(count == 0 && rest.len() == 1 && rest[0].is_true()) {
+                live.extend(rest.iter().cloned());
+            }
+            g.env_goal_count = count + extension.env_liveness.len();
+            g.env_live = live;
+        }
+        g.relation_nodes = g.rho_e_parts.nodes().max(g.rho_s_parts.nodes()).max(
+            g.motion
+                .as_ref()
+                .map_or(0, |m| m.delta.size().max(m.avail_safe.size())),
+        );
+        Ok(g)
     }
 
     /// `ρe` as one BDD (built on demand: it can be far larger than its parts).

@@ -1,46 +1,80 @@
 //! The vacuity guard for candidate revisions (SEMANTICS.md "Vacuity"): a revision that takes
 //! away the environment's ability to keep its assumptions from some initial position is
-//! dropped.
+//! dropped. Candidates extend the round's solved game in place ([`SymbolicGame::extended`]):
+//! the task is not read again and the abstraction not rebuilt.
 
-use super::Revision;
-use super::apply::with_revisions;
-use crate::check::{self, Loaded};
+use super::{Revision, RevisionKind};
+use crate::check::Loaded;
 use crate::game::SymbolicGame;
+use crate::game::symbolic::Extension;
+use crate::logic::F;
 use biodivine_lib_bdd::Bdd;
-use std::path::Path;
 
-/// Decides whether revised spec texts keep the environment's power to force its assumptions.
-pub(crate) struct Judge {
-    /// The original game (also used to judge which inputs a deadlock needs).
-    pub(crate) game: SymbolicGame,
-    /// Initial positions from which the environment forces its assumptions in the original.
+/// Decides whether revisions keep the environment's power to force its assumptions.
+pub(crate) struct Judge<'a> {
+    /// The round's game (also used to judge which inputs a deadlock needs).
+    pub(crate) game: &'a SymbolicGame,
+    loaded: &'a Loaded,
+    /// Initial positions from which the environment forces its assumptions in the round's
+    /// game.
     forced_starts: Bdd,
 }
 
-impl Judge {
-    pub(crate) fn new(loaded: &Loaded) -> Result<Judge, crate::Error> {
-        let game = SymbolicGame::new(&loaded.game, check::DEFAULT_NODE_BUDGET)?;
-        let forced_starts = game.forced_starts()?;
+impl<'a> Judge<'a> {
+    /// # Errors
+    /// The node budget, or cancellation.
+    pub(crate) fn new(loaded: &'a Loaded, game: &'a SymbolicGame) -> Result<Self, crate::Error> {
         Ok(Judge {
             game,
-            forced_starts,
+            loaded,
+            forced_starts: game.forced_starts()?,
         })
     }
 
-    /// The text with `revisions` added keeps every such initial position forced. Revisions
-    /// change formulas only, so the revised game has the same variables and encoding (grid
-    /// games use the declared order).
-    pub(crate) fn keeps_force(
-        &self,
-        source: &str,
-        revisions: &[Revision],
-    ) -> Result<bool, crate::Error> {
-        let text = with_revisions(source, revisions)?;
-        let loaded = check::load(&text, Path::new("candidate.toml"))?;
-        let g = SymbolicGame::new(&loaded.game, check::DEFAULT_NODE_BUDGET)?;
-        if g.enc.num_vars() != self.game.enc.num_vars() {
-            return Ok(false);
-        }
-        Ok(g.still_forces(&self.forced_starts)?)
+    /// The round's game with `revisions` added keeps every such initial position forced.
+    ///
+    /// # Errors
+    /// The node budget, cancellation, or (a bug) a formula that does not parse.
+    pub(crate) fn keeps_force(&self, revisions: &[Revision]) -> Result<bool, crate::Error> {
+        let extension = extension(self.loaded, revisions)?;
+        let revised = self.game.extended(&extension)?;
+        Ok(revised.still_forces(&self.forced_starts)?)
     }
+}
+
+/// `revisions` as formulas over the game of `loaded` (a TOML task), section by section.
+///
+/// # Errors
+/// A formula that does not parse (the proposals write formulas over the task's own names,
+/// so this is a bug), or a slugs file, which has no task to revise.
+pub(crate) fn extension(
+    loaded: &Loaded,
+    revisions: &[Revision],
+) -> Result<Extension, crate::Error> {
+    let mut extension = Extension::default();
+    for r in revisions {
+        let (_, f) = lowered(loaded, r)?;
+        match r.kind {
+            RevisionKind::EnvSafety => extension.env_safety.push(f),
+            RevisionKind::SysSafety => extension.sys_safety.push(f),
+            RevisionKind::EnvLiveness => extension.env_liveness.push(f),
+        }
+    }
+    Ok(extension)
+}
+
+/// One revision's formula, resolved against the task and lowered to the game.
+///
+/// # Errors
+/// As [`extension`].
+pub(crate) fn lowered(
+    loaded: &Loaded,
+    revision: &Revision,
+) -> Result<(crate::spec::Located, F), crate::Error> {
+    let Some((task, layout)) = &loaded.task else {
+        return Err(crate::Error::NotATask);
+    };
+    let located = crate::spec::formula_of(task, &revision.formula)?;
+    let f = crate::compile::lower(task, layout, &located);
+    Ok((located, f))
 }

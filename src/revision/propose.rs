@@ -1,6 +1,6 @@
 //! The revision proposals of one round of the paper's Algorithm 1: deadlock revisions grouped
 //! by region and input valuation, or one livelock liveness assumption, each candidate checked
-//! by writing it into the spec text and re-solving.
+//! by adding it to the round's solved game ([`crate::game::SymbolicGame::extended`]).
 //!
 //! A candidate is dropped when it takes away the environment's ability to keep its
 //! assumptions (SEMANTICS.md "Vacuity"; the paper's "falsifies the left-hand side"): some
@@ -17,7 +17,9 @@ use super::livelock::{self, LivenessForm};
 use super::{Cause, Proposal, Revision, RevisionKind};
 use crate::check::Loaded;
 use crate::explain;
+use crate::game::SymbolicGame;
 use crate::strategy::counter::CounterStrategy;
+use crate::strategy::cuts::Cut;
 use crate::strategy::relevance::Relevance;
 use std::collections::{BTreeMap, BTreeSet, HashSet};
 
@@ -45,8 +47,8 @@ pub fn committed_cells(loaded: &Loaded, cs: &CounterStrategy) -> Vec<u32> {
 /// # Errors
 /// The node budget, or (a bug) a candidate text that does not parse.
 pub fn deadlock_proposals(
-    source: &str,
     loaded: &Loaded,
+    game: &SymbolicGame,
     cs: &CounterStrategy,
 ) -> Result<Vec<Proposal>, crate::Error> {
     let Some((task, layout)) = &loaded.task else {
@@ -63,8 +65,8 @@ pub fn deadlock_proposals(
         .chain(&task.sys.safety)
         .map(|l| l.text.trim())
         .collect();
-    let judge = Judge::new(loaded)?;
-    let relevance = Relevance::new(&judge.game)?;
+    let judge = Judge::new(loaded, game)?;
+    let relevance = Relevance::new(judge.game)?;
     let mut kept_so_far: Vec<Revision> = Vec::new();
     let mut proposals = Vec::new();
     for group in deadlock::groups(task, layout, cs, &commitment) {
@@ -109,7 +111,7 @@ pub fn deadlock_proposals(
                     comment: String::new(),
                 }))
                 .collect();
-            if !judge.keeps_force(source, &trial)? {
+            if !judge.keeps_force(&trial)? {
                 continue;
             }
             revisions.extend(formulas.iter().map(|(kind, f)| Revision {
@@ -167,6 +169,7 @@ pub fn deadlock_proposals(
             distance_m: distance,
             cells: cells.into_iter().map(deadlock::cell_name).collect(),
             revisions,
+            round_committed: Vec::new(),
         });
     }
     Ok(proposals)
@@ -174,8 +177,9 @@ pub fn deadlock_proposals(
 
 /// The livelock proposal of a deadlock-free counterstrategy (Algorithm 1, step 3): one
 /// environment liveness `GF ∨_{q ∈ P_cut} (ψ1(q) & χ_q')` (eq. envLiveness; see
-/// [`livelock`] for `χ`). `previous_commit` are the deadlock-committed cells of the earlier
-/// rounds ([`committed_cells`]); `P_cut` are the cut states with a command into one of them.
+/// [`livelock`] for `χ`), from the cut states `cuts` of [`crate::strategy::cuts::paper_cuts`].
+/// `previous_commit` are the deadlock-committed cells of the earlier rounds
+/// ([`committed_cells`]); `P_cut` are the cut states with a command into one of them.
 /// When the paper's formula would be vacuous, the [`LivenessForm::Waiting`] form is tried
 /// on the same states. When that set is empty, or both formulas are already in the spec or
 /// are dropped, all of `Q_cut` is tried. A formula that would take away the environment's ability to keep its assumptions
@@ -187,9 +191,10 @@ pub fn deadlock_proposals(
 /// # Errors
 /// The node budget, or (a bug) a candidate text that does not parse.
 pub fn livelock_proposal(
-    source: &str,
     loaded: &Loaded,
+    game: &SymbolicGame,
     cs: &CounterStrategy,
+    cuts: &[Cut],
     previous_commit: &[u32],
 ) -> Result<Option<Proposal>, crate::Error> {
     let Some((task, layout)) = &loaded.task else {
@@ -198,8 +203,7 @@ pub fn livelock_proposal(
     if cs.states.iter().any(|s| s.deadlock) {
         return Ok(None);
     }
-    let cuts = crate::strategy::cuts::paper_cuts(loaded, cs)?;
-    let q_cut = crate::strategy::cuts::cut_states(&cuts);
+    let q_cut = crate::strategy::cuts::cut_states(cuts);
     if q_cut.is_empty() {
         return Ok(None);
     }
@@ -208,9 +212,9 @@ pub fn livelock_proposal(
     if tries[0] != q_cut {
         tries.push(q_cut);
     }
-    let judge = Judge::new(loaded)?;
+    let judge = Judge::new(loaded, game)?;
     for states in tries.into_iter().filter(|t| !t.is_empty()) {
-        let parts = livelock::disjuncts(task, layout, &loaded.game, cs, &cuts, &states);
+        let parts = livelock::disjuncts(task, layout, &loaded.game, cs, cuts, &states);
         if parts.is_empty() {
             continue;
         }
@@ -231,7 +235,7 @@ pub fn livelock_proposal(
                 formula: formula.clone(),
                 comment: String::new(),
             };
-            if judge.keeps_force(source, std::slice::from_ref(&probe))? {
+            if judge.keeps_force(std::slice::from_ref(&probe))? {
                 chosen = Some((form, formula));
                 break;
             }
@@ -286,6 +290,7 @@ pub fn livelock_proposal(
                 formula,
                 comment,
             }],
+            round_committed: Vec::new(),
         }));
     }
     Ok(None)

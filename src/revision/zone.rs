@@ -1,6 +1,6 @@
-//! Deadlock revisions for continuous models, from the symbolic deadlock region
-//! ([`crate::game::deadlock`]) instead of an explicit counterstrategy, which has millions of
-//! states on such abstractions.
+//! Deadlock revisions from the symbolic deadlock region ([`crate::game::deadlock`]) instead
+//! of an explicit counterstrategy: for continuous models, whose counterstrategies have
+//! millions of states, and for grid tasks whose counterstrategy is over the state budget.
 //!
 //! The paper explains a deadlock revision by the triple `(R_i, dist_i, ψ2)`: "When within
 //! 1.32 m of station_1, never set s1_occupied to true." Here that sentence *is* the revision:
@@ -51,7 +51,6 @@ pub const LIVELOCK_ONLY: &str = "No deadlock the environment causes: it wins by 
 /// # Errors
 /// The node budget, or (a bug) a candidate text that does not parse.
 pub fn zone_proposals(
-    source: &str,
     loaded: &Loaded,
     g: &SymbolicGame,
     win: &biodivine_lib_bdd::Bdd,
@@ -59,8 +58,9 @@ pub fn zone_proposals(
     let Some((task, layout)) = &loaded.task else {
         return Ok((Vec::new(), ZoneStats::default()));
     };
-    let Geometry::Continuous(grid) = &layout.geometry else {
-        return Ok((Vec::new(), ZoneStats::default()));
+    let frame = match &layout.geometry {
+        Geometry::Continuous(grid) => Frame::Continuous(grid),
+        Geometry::Grid => Frame::Grid,
     };
     let region = g.deadlock_region(win)?;
     let mut stats = ZoneStats {
@@ -95,7 +95,7 @@ pub fn zone_proposals(
     }
     stats.input_zones = zones.len();
     let existing: HashSet<&str> = task.env.safety.iter().map(|l| l.text.trim()).collect();
-    let judge = Judge::new(loaded)?;
+    let judge = Judge::new(loaded, g)?;
     let mut accepted_so_far: Vec<Revision> = Vec::new();
     let mut proposals = Vec::new();
     for ((input, value), cells) in zones {
@@ -104,16 +104,13 @@ pub fn zone_proposals(
             .filter(|(_, x)| (x[input] == 1) == value)
             .map(|(c, _)| *c)
             .collect();
-        let Some(r) = attributed_region(ws, grid, &broken_here, epsilon) else {
+        let Some(r) = attributed_region(ws, &frame, &broken_here, epsilon) else {
             continue;
         };
         let squares = &ws.regions[r].cells;
         let farthest = cells
             .iter()
-            .map(|&c| {
-                let centre = grid.centre(c);
-                distance_to_squares(ws, squares, centre[0], centre[1])
-            })
+            .map(|&c| frame.distance(ws, squares, c))
             .fold(0.0, f64::max);
         let metres = (farthest * 100.0 - 1e-6).ceil().max(0.0) / 100.0;
         let name = &task.inputs[input];
@@ -139,16 +136,13 @@ pub fn zone_proposals(
         };
         let mut trial = accepted_so_far.clone();
         trial.push(revision.clone());
-        if !judge.keeps_force(source, &trial)? {
+        if !judge.keeps_force(&trial)? {
             continue;
         }
         accepted_so_far.push(revision.clone());
         let labels: BTreeSet<String> = cells
             .iter()
-            .filter_map(|&c| {
-                let centre = grid.centre(c);
-                StateGrid::map_square(ws, centre[0], centre[1]).map(|k| format!("x{}", k + 1))
-            })
+            .filter_map(|&c| frame.square(ws, c).map(|k| format!("x{}", k + 1)))
             .collect();
         proposals.push(Proposal {
             cause: Cause::Deadlock,
@@ -158,9 +152,53 @@ pub fn zone_proposals(
             distance_m: Some(metres),
             cells: labels.into_iter().collect(),
             revisions: vec![revision],
+            round_committed: Vec::new(),
         });
     }
     Ok((proposals, stats))
+}
+
+/// Where the robot's cells lie on the map, for distances (metres) and map squares.
+enum Frame<'a> {
+    /// A cell is its map square; distances as `near(...)` measures them on a grid.
+    Grid,
+    /// A continuous model's abstraction cells, placed by their centres.
+    Continuous(&'a StateGrid),
+}
+
+impl Frame<'_> {
+    /// Distance from cell `cell`'s centre to the nearest of `squares`.
+    fn distance(&self, ws: &crate::spec::Workspace, squares: &[u32], cell: u32) -> f64 {
+        match self {
+            Frame::Grid => {
+                let (x, y) = crate::abstraction::grid::cell_centre(ws, cell);
+                crate::abstraction::grid::distance_to_squares(ws, squares, x, y)
+            }
+            Frame::Continuous(grid) => {
+                let c = grid.centre(cell);
+                distance_to_squares(ws, squares, c[0], c[1])
+            }
+        }
+    }
+
+    /// The map square holding cell `cell`'s centre.
+    fn square(&self, ws: &crate::spec::Workspace, cell: u32) -> Option<u32> {
+        match self {
+            Frame::Grid => Some(cell),
+            Frame::Continuous(grid) => {
+                let c = grid.centre(cell);
+                StateGrid::map_square(ws, c[0], c[1])
+            }
+        }
+    }
+
+    /// The widest extent of one cell (metres).
+    fn cell_width(&self, ws: &crate::spec::Workspace) -> f64 {
+        match self {
+            Frame::Grid => ws.cell_size,
+            Frame::Continuous(grid) => grid.axes[0].width.max(grid.axes[1].width),
+        }
+    }
 }
 
 /// A smallest-first greedy set of literals `(input, value)` such that every valuation in
@@ -194,16 +232,15 @@ fn cover(forcing: &BTreeSet<Vec<u32>>, inputs: usize) -> Vec<(usize, bool)> {
 /// `ε` plus a cell of it: the strengthened region the guarantee keeps the robot out of).
 fn attributed_region(
     ws: &crate::spec::Workspace,
-    grid: &StateGrid,
+    frame: &Frame<'_>,
     broken: &[u32],
     epsilon: f64,
 ) -> Option<usize> {
-    let reach = epsilon + grid.axes[0].width.max(grid.axes[1].width);
+    let reach = epsilon + frame.cell_width(ws);
     let mut counts = vec![0usize; ws.regions.len()];
     for &b in broken {
-        let c = grid.centre(b);
         for (r, region) in ws.regions.iter().enumerate() {
-            if distance_to_squares(ws, &region.cells, c[0], c[1]) <= reach {
+            if frame.distance(ws, &region.cells, b) <= reach {
                 counts[r] += 1;
             }
         }

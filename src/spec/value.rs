@@ -55,6 +55,15 @@ impl Origin {
         }
     }
 
+    /// A formula written outside any file (a revision): offsets are its own.
+    pub fn plain(text: &str) -> Origin {
+        Origin {
+            base: 0,
+            exact: true,
+            token: span(0..text.len()),
+        }
+    }
+
     /// The file range of a byte range of the decoded string.
     pub fn span(&self, local: Range<usize>) -> Span {
         if self.exact {

@@ -3,8 +3,9 @@
 //! goal, read off the environment's fixpoint point by point. The livelock revisions
 //! ([`crate::revision::livelock`]) are built from them.
 
-use crate::check::{DEFAULT_NODE_BUDGET, Loaded};
+use crate::check::Loaded;
 use crate::game::SymbolicGame;
+use crate::game::counter_solve::EnvSolution;
 use crate::strategy::counter::CounterStrategy;
 use crate::strategy::valuations::point;
 use biodivine_lib_bdd::BddValuation;
@@ -36,16 +37,19 @@ pub fn all_inputs(n: usize) -> impl Iterator<Item = Vec<u32>> {
 /// test (the paper's Example 1 after the deadlock revisions), while the paper's `N^c` cuts
 /// exactly the states where the environment has to hold the robot back (x3, x7, x10).
 /// Evaluated explicitly, one BDD evaluation per (state, input, command, outcome); `cs` must
-/// come from `loaded` (the levels are recomputed and match the states' `level`).
+/// be read from `g`'s environment fixpoint `env` (its states' `level` index `env.levels`).
 ///
 /// # Errors
 /// The node budget.
-pub fn paper_cuts(loaded: &Loaded, cs: &CounterStrategy) -> Result<Vec<Cut>, crate::Error> {
+pub fn paper_cuts(
+    loaded: &Loaded,
+    g: &SymbolicGame,
+    env: &EnvSolution,
+    cs: &CounterStrategy,
+) -> Result<Vec<Cut>, crate::Error> {
     let Some(motion) = &loaded.game.motion else {
         return Ok(vec![Cut::default(); cs.states.len()]);
     };
-    let g = SymbolicGame::new(&loaded.game, DEFAULT_NODE_BUDGET)?;
-    let env = g.solve_env()?;
     let (rho_e, rho_s) = (g.rho_e()?, g.rho_s()?);
     let mut moves: BTreeMap<u32, Vec<(u32, Vec<u32>)>> = BTreeMap::new();
     let mut out = Vec::with_capacity(cs.states.len());

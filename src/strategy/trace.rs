@@ -84,17 +84,13 @@ pub struct Trace {
 ///
 /// # Errors
 /// The node budget while naming broken guarantees.
-pub fn trace(
-    loaded: &Loaded,
-    explorer: &mut Explorer,
-    budget: usize,
-) -> Result<Option<Trace>, crate::Error> {
+pub fn trace(loaded: &Loaded, explorer: &mut Explorer) -> Result<Option<Trace>, crate::Error> {
     let path = match path_to_deadlock(explorer.strategy()) {
         Some(path) => Some(path),
         None => walk(explorer)?,
     };
     match path {
-        Some(path) => label(loaded, explorer.strategy(), path, budget).map(Some),
+        Some(path) => label(loaded, &explorer.game(), explorer.strategy(), path).map(Some),
         None => Ok(None),
     }
 }
@@ -116,12 +112,11 @@ pub const WALK_LIMIT: usize = 2_000;
 pub fn explored_trace(
     loaded: &Loaded,
     explorer: &mut Explorer,
-    budget: usize,
 ) -> Result<Option<Trace>, crate::Error> {
     let Some(path) = walk(explorer)? else {
         return Ok(None);
     };
-    let mut trace = label(loaded, explorer.strategy(), path, budget)?;
+    let mut trace = label(loaded, &explorer.game(), explorer.strategy(), path)?;
     trace.explored = true;
     Ok(Some(trace))
 }
@@ -186,16 +181,16 @@ fn walk(explorer: &mut Explorer) -> Result<Option<Path>, CounterError> {
 /// Names the steps of a path and its ending.
 fn label(
     loaded: &Loaded,
+    g: &SymbolicGame,
     cs: &CounterStrategy,
     (ids, cycle_start): (Vec<usize>, Option<usize>),
-    budget: usize,
 ) -> Result<Trace, crate::Error> {
     let names = Names::new(loaded);
     let steps: Vec<Step> = ids.iter().map(|&id| names.step(cs, id)).collect();
     let last = &cs.states[*ids.last().unwrap_or(&0)];
     let ending = match cycle_start {
         None => Ending::Deadlock {
-            broken: broken_moves(loaded, cs, last.id, &names, budget)?,
+            broken: broken_moves(loaded, g, cs, last.id, &names)?,
         },
         Some(start) => Ending::Livelock {
             cycle_start: start,
@@ -310,26 +305,26 @@ impl<'a> Names<'a> {
 ///
 /// # Errors
 /// The node budget.
+/// `g` is the game `cs` was read from.
 pub fn broken_at(
     loaded: &Loaded,
+    g: &SymbolicGame,
     cs: &CounterStrategy,
     id: usize,
-    budget: usize,
 ) -> Result<Vec<BrokenMove>, crate::Error> {
-    broken_moves(loaded, cs, id, &Names::new(loaded), budget)
+    broken_moves(loaded, g, cs, id, &Names::new(loaded))
 }
 
 fn broken_moves(
     loaded: &Loaded,
+    g: &SymbolicGame,
     cs: &CounterStrategy,
     id: usize,
     names: &Names,
-    budget: usize,
 ) -> Result<Vec<BrokenMove>, crate::Error> {
     let Some((task, layout)) = &loaded.task else {
         return Ok(vec![]);
     };
-    let g = SymbolicGame::new(&loaded.game, budget)?;
     let mut fc = FormulaCompiler::new(&g.enc, g.ops.clone());
     let mut guarantees = Vec::new();
     for (f, located) in loaded.game.sys_safety.iter().zip(&task.sys.safety) {

@@ -1,25 +1,23 @@
 //! What the UI shows about one version of the task: the verdict, the round's proposed
 //! revisions, a counterstrategy execution, and which map squares are deadlock, committed or
-//! cut cells. Computed in the worker ([`super::worker`]), from the spec text and the
-//! revisions the user has accepted so far (the paper's Algorithm 1, one round per change).
+//! cut cells. Computed in the worker ([`super::worker`]) by the library's
+//! [`Session`] (the paper's Algorithm 1, one round per change of the accepted revisions),
+//! and placed on the map here.
 //!
 //! A continuous model's analysis comes in two parts: the verdict and the deadlock zones
 //! first ([`analyse`]), then the execution ([`Deferred::execution`]), whose environment
 //! fixpoint takes longer than the check itself on the factory unicycle.
 
-use crate::check::{self, CheckReport, Loaded};
+use crate::check::{CheckReport, Loaded};
 use crate::compile::Geometry;
-use crate::game::SymbolicGame;
-use crate::revision::{Proposal, Revision, apply, propose, zone};
-use crate::strategy::counter::{CounterError, Explorer};
+use crate::revision::Proposal;
+use crate::session::{Limits, Round, Session};
+use crate::strategy::counter::Explorer;
 use crate::strategy::trace::{self, Trace};
 use std::collections::BTreeMap;
 use std::path::Path;
 use std::sync::{Arc, Mutex};
 use std::time::Instant;
-
-/// Largest counterstrategy the UI extracts whole; beyond it, executions are walked on demand.
-const STATE_BUDGET: usize = 200_000;
 
 /// A highlight of one map square, in increasing priority.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -46,7 +44,7 @@ pub struct PlacedStep {
 /// The counterstrategy and the game it was read from: the play mode walks it, expanding the
 /// states it reaches.
 pub struct Counter {
-    pub loaded: Loaded,
+    pub loaded: Arc<Loaded>,
     pub explorer: Mutex<Explorer>,
 }
 
@@ -122,14 +120,23 @@ pub struct Analysis {
     pub pending: bool,
     /// Why an unrealizable task has no proposals, when more can be said than "none found".
     pub why_no_revisions: Option<String>,
+    /// The round as `specmend revise --json` reports it (what the equivalence test compares).
+    pub round: Option<Round>,
     pub elapsed_ms: f64,
 }
 
-/// The second part of a continuous model's analysis.
+/// What the worker keeps between jobs: the [`Session`] of the file's current text, so a
+/// toggled revision extends the solved game instead of reading the task (and building a
+/// continuous model's abstraction) again.
+#[derive(Default)]
+pub struct Analyst {
+    session: Option<Session>,
+}
+
+/// The second part of a continuous model's analysis: the session, whose last round's
+/// execution is still to be walked.
 pub struct Deferred {
-    loaded: Loaded,
-    symbolic: SymbolicGame,
-    node_budget: usize,
+    session: Session,
 }
 
 /// The execution computed by [`Deferred::execution`].
@@ -140,160 +147,139 @@ pub struct Execution {
     pub note: Option<String>,
 }
 
-/// Analyses `source` (the file's text) with `accepted` revisions added. `stage` hears what is
-/// being computed (the abstraction's progress included).
+impl Analyst {
+    /// One round of the session for `source` with `accepted` revisions, opening a new session
+    /// when the text, the path or the budget changed. `control` cancels the job. A grid task's
+    /// execution comes with it; a continuous model's is [`Self::execution`].
+    ///
+    /// # Errors
+    /// A parse error (located), the node budget, or cancellation.
+    pub fn analyse(
+        &mut self,
+        source: &str,
+        path: &Path,
+        accepted: &[Proposal],
+        limits: Limits,
+        stage: &dyn Fn(String),
+    ) -> Result<Analysis, crate::Error> {
+        let started = Instant::now();
+        let reusable = self.session.as_ref().is_some_and(|s| {
+            s.source() == source
+                && s.path() == path
+                && s.limits().node_budget == limits.node_budget
+                && s.limits().state_budget == limits.state_budget
+        });
+        match self.session.as_mut() {
+            Some(session) if reusable => session.set_control(limits.control),
+            _ => {
+                self.session = None;
+                let session = Session::open(
+                    source.to_string(),
+                    path.to_path_buf(),
+                    limits,
+                    &mut |done, total| stage(format!("abstraction: {done} of {total} commands")),
+                )?;
+                self.session = Some(session);
+            }
+        }
+        let session = self.session.as_mut().ok_or(crate::Error::NotATask)?;
+        session.set_accepted(accepted.to_vec());
+        let round = session.round(&|what| stage(what.to_string()))?;
+        let mut analysis = of_round(session.written(), round);
+        if !analysis.report.realizable && !analysis.pending {
+            let execution = session.execution()?;
+            analysis.add(placed(execution));
+        }
+        analysis.elapsed_ms = started.elapsed().as_secs_f64() * 1000.0;
+        Ok(analysis)
+    }
+
+    /// The execution of the last round, walked on demand (a continuous model's).
+    ///
+    /// # Errors
+    /// The node budget, or cancellation.
+    pub fn execution(&mut self) -> Result<Execution, crate::Error> {
+        let session = self.session.as_mut().ok_or(crate::Error::NotATask)?;
+        Ok(placed(session.execution()?))
+    }
+}
+
+/// Analyses `source` (the file's text) with `accepted` proposals in a session of its own:
+/// [`Analyst::analyse`] for one job. `stage` hears what is being computed.
 ///
 /// # Errors
-/// A parse error (located), the node budget, cancellation, or a failure writing the
-/// revisions in.
+/// A parse error (located), the node budget, or cancellation.
 pub fn analyse(
     source: &str,
     path: &Path,
-    accepted: &[Revision],
+    accepted: &[Proposal],
     node_budget: usize,
     stage: &dyn Fn(String),
 ) -> Result<(Analysis, Option<Deferred>), crate::Error> {
-    let started = Instant::now();
-    let text = if accepted.is_empty() {
-        source.to_string()
+    let mut analyst = Analyst::default();
+    let limits = Limits::new(node_budget, crate::session::DEFAULT_STATE_BUDGET);
+    let analysis = analyst.analyse(source, path, accepted, limits, stage)?;
+    let deferred = if analysis.pending {
+        analyst.session.map(|session| Deferred { session })
     } else {
-        match apply::with_revisions(source, accepted) {
-            Ok(t) => t,
-            Err(e) => {
-                // The file itself is broken: the spec parser says where.
-                check::load(source, path)?;
-                return Err(e.into());
-            }
-        }
+        None
     };
-    let loaded = check::load_with_progress(&text, path, &mut |done, total| {
-        stage(format!("abstraction: {done} of {total} commands"));
-        !crate::game::ops::cancel_requested()
-    })?;
-    stage("solving the game".into());
-    let (mut report, symbolic, solution) = check::solved(&loaded.game, node_budget)?;
-    check::complete_report(&mut report, &loaded);
-    let mut analysis = Analysis {
-        report,
-        proposals: Vec::new(),
-        trace: None,
-        placed: Vec::new(),
-        marks: BTreeMap::new(),
-        note: None,
-        workspace: loaded.task.as_ref().map(|(t, _)| t.workspace.clone()),
-        counter: None,
-        pending: false,
-        why_no_revisions: None,
-        elapsed_ms: 0.0,
-    };
-    let mut deferred = None;
-    if !analysis.report.realizable {
-        stage("finding revisions".into());
-        if loaded.is_continuous() {
-            let (proposals, stats) =
-                zone::zone_proposals(&text, &loaded, &symbolic, &solution.win)?;
-            if proposals.is_empty() && stats.input_zones == 0 {
-                analysis.why_no_revisions = Some(zone::LIVELOCK_ONLY.to_string());
-            }
-            for p in &proposals {
-                for cell in &p.cells {
-                    if let Some(k) = square_of_name(cell) {
-                        analysis.marks.insert(k, Mark::Committed);
-                    }
-                }
-            }
-            analysis.proposals = proposals;
-            analysis.pending = true;
-            deferred = Some(Deferred {
-                loaded,
-                symbolic,
-                node_budget,
-            });
-        } else {
-            drop(solution);
-            grid_counterstrategy(&mut analysis, &text, loaded, symbolic, node_budget)?;
-        }
-    }
-    analysis.elapsed_ms = started.elapsed().as_secs_f64() * 1000.0;
     Ok((analysis, deferred))
 }
 
-/// A grid task's counterstrategy, extracted whole: its deadlock, committed and cut cells, the
-/// round's proposals and the shortest execution to show.
-fn grid_counterstrategy(
-    analysis: &mut Analysis,
-    text: &str,
-    loaded: Loaded,
-    symbolic: SymbolicGame,
-    node_budget: usize,
-) -> Result<(), crate::Error> {
-    let env = symbolic.solve_env()?;
-    let mut explorer = match Explorer::new(Arc::new(symbolic), Arc::new(env), STATE_BUDGET) {
-        Ok(e) => e,
-        Err(CounterError::Game(g)) => return Err(g.into()),
-        Err(e) => {
-            analysis.note = Some(format!("no counterstrategy: {e}"));
-            return Ok(());
-        }
-    };
-    match explorer.expand_all() {
-        Ok(()) => {}
-        Err(CounterError::StateBudget(n)) => {
-            // Too large to list: show one execution walked on demand, and no revisions.
-            explorer.set_state_budget(usize::MAX);
-            analysis.trace = trace::explored_trace(&loaded, &mut explorer, node_budget)?;
-            analysis.note = Some(format!(
-                "the counterstrategy has more than {n} states: revisions are not searched here (specmend revise does)"
-            ));
-            finish(analysis, loaded, explorer);
-            return Ok(());
-        }
-        Err(e) => return Err(e.into()),
+/// The verdict, proposals and marks of a round.
+fn of_round(written: &crate::check::Loaded, round: Round) -> Analysis {
+    let mut marks = BTreeMap::new();
+    for &c in &round.deadlock_cells {
+        marks.insert(c, Mark::Deadlock);
     }
-    analysis.trace = trace::trace(&loaded, &mut explorer, node_budget)?;
-    let cs = explorer.strategy();
-    let deadlocks = propose::deadlock_proposals(text, &loaded, cs)?;
-    if let Some((_, layout)) = &loaded.task {
-        for s in cs.states.iter().filter(|s| s.deadlock) {
-            analysis.marks.insert(s.values[layout.cell], Mark::Deadlock);
-        }
-        for c in propose::committed_cells(&loaded, cs) {
-            analysis.marks.entry(c).or_insert(Mark::Committed);
-        }
-        if deadlocks.is_empty() {
-            let cuts = crate::strategy::cuts::paper_cuts(&loaded, cs)?;
-            for q in crate::strategy::cuts::cut_states(&cuts) {
-                analysis
-                    .marks
-                    .entry(cs.states[q].values[layout.cell])
-                    .or_insert(Mark::Cut);
-            }
-        }
+    for &c in &round.committed_cells {
+        marks.entry(c).or_insert(Mark::Committed);
     }
-    analysis.proposals = if deadlocks.is_empty() {
-        propose::livelock_proposal(text, &loaded, cs, &[])?
-            .into_iter()
-            .collect()
-    } else {
-        deadlocks
-    };
-    finish(analysis, loaded, explorer);
-    Ok(())
+    for &c in &round.cut_cells {
+        marks.entry(c).or_insert(Mark::Cut);
+    }
+    Analysis {
+        report: round.report.clone(),
+        proposals: round.proposals.clone(),
+        trace: None,
+        placed: Vec::new(),
+        marks,
+        note: None,
+        workspace: written.task.as_ref().map(|(t, _)| t.workspace.clone()),
+        counter: None,
+        pending: !round.report.realizable && written.is_continuous(),
+        why_no_revisions: round.why_none.clone(),
+        round: Some(round),
+        elapsed_ms: 0.0,
+    }
 }
 
-/// Places the trace on the map and keeps the counterstrategy for the play mode.
-fn finish(analysis: &mut Analysis, loaded: Loaded, explorer: Explorer) {
-    let (placed, counter) = placed_and_kept(analysis.trace.as_ref(), loaded, explorer);
-    analysis.placed = placed;
-    analysis.counter = Some(counter);
-}
-
-fn placed_and_kept(
-    trace: Option<&Trace>,
-    loaded: Loaded,
-    explorer: Explorer,
-) -> (Vec<PlacedStep>, Arc<Counter>) {
-    let placed = trace.map_or_else(Vec::new, |t| {
+/// An execution placed on the map, with the counterstrategy kept for the play mode.
+fn placed(execution: Option<crate::session::Execution>) -> Execution {
+    let Some(execution) = execution else {
+        return Execution {
+            trace: None,
+            placed: Vec::new(),
+            counter: None,
+            note: None,
+        };
+    };
+    let crate::session::Execution {
+        trace,
+        loaded,
+        explorer,
+        note,
+    } = execution;
+    let Some(explorer) = explorer else {
+        return Execution {
+            trace,
+            placed: Vec::new(),
+            counter: None,
+            note,
+        };
+    };
+    let placed = trace.as_ref().map_or_else(Vec::new, |t| {
         t.steps
             .iter()
             .map(|step| place(&loaded, explorer.strategy(), step.state))
@@ -303,7 +289,12 @@ fn placed_and_kept(
         loaded,
         explorer: Mutex::new(explorer),
     });
-    (placed, counter)
+    Execution {
+        trace,
+        placed,
+        counter: Some(counter),
+        note,
+    }
 }
 
 impl Deferred {
@@ -312,39 +303,17 @@ impl Deferred {
     ///
     /// # Errors
     /// The node budget, or cancellation.
-    pub fn execution(self) -> Result<Execution, crate::Error> {
-        let env = self.symbolic.solve_env()?;
-        let mut explorer = match Explorer::new(Arc::new(self.symbolic), Arc::new(env), usize::MAX) {
-            Ok(e) => e,
-            Err(CounterError::Game(g)) => return Err(g.into()),
-            Err(e) => {
-                return Ok(Execution {
-                    trace: None,
-                    placed: Vec::new(),
-                    counter: None,
-                    note: Some(format!("no counterstrategy: {e}")),
-                });
-            }
-        };
-        let trace = trace::explored_trace(&self.loaded, &mut explorer, self.node_budget)?;
-        let note = trace
-            .is_none()
-            .then(|| "no execution found within the walk's limit".to_string());
-        let (placed, counter) = placed_and_kept(trace.as_ref(), self.loaded, explorer);
-        Ok(Execution {
-            trace,
-            placed,
-            counter: Some(counter),
-            note,
-        })
+    pub fn execution(mut self) -> Result<Execution, crate::Error> {
+        Ok(placed(self.session.execution()?))
     }
 }
 
 impl Analysis {
-    /// Adds the second part of a continuous model's analysis.
+    /// Adds the execution (the second part of a continuous model's analysis).
     pub fn add(&mut self, execution: Execution) {
         // Where the execution's deadlock happens (the zones mark only where it is forced).
-        if let Some(trace) = &execution.trace
+        if self.pending
+            && let Some(trace) = &execution.trace
             && matches!(trace.ending, trace::Ending::Deadlock { .. })
             && let Some(square) = execution.placed.last().and_then(|p| p.square)
         {
@@ -389,9 +358,4 @@ fn place(loaded: &Loaded, cs: &crate::strategy::counter::CounterStrategy, id: us
             heading: None,
         },
     }
-}
-
-/// `x12` → square 11.
-fn square_of_name(name: &str) -> Option<u32> {
-    name.strip_prefix('x')?.parse::<u32>().ok()?.checked_sub(1)
 }

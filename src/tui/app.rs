@@ -85,6 +85,8 @@ pub struct App {
     pub overwrite_armed: bool,
     /// Largest BDD a synthesis may build (`--node-budget`).
     pub node_budget: usize,
+    /// Largest counterstrategy extracted whole (`--state-budget`).
+    pub state_budget: usize,
 }
 
 impl App {
@@ -120,6 +122,7 @@ impl App {
             written: None,
             overwrite_armed: false,
             node_budget: crate::check::DEFAULT_NODE_BUDGET,
+            state_budget: crate::session::DEFAULT_STATE_BUDGET,
         }
     }
 
@@ -193,8 +196,9 @@ impl App {
             generation: self.generation,
             source: self.source.clone(),
             path: self.path.clone(),
-            accepted: self.accepted_revisions(),
+            accepted: self.accepted.clone(),
             node_budget: self.node_budget,
+            state_budget: self.state_budget,
         }
     }
 

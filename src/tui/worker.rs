@@ -3,15 +3,21 @@
 //! dropped (a newer edit or toggle supersedes it: the user never sees a stale verdict).
 //!
 //! A job sends what it is doing ([`Update::Stage`]), then its analysis, then (continuous
-//! models) the execution. A newer job stops the running one at its next BDD operation (the
-//! user never waits for a result they have already superseded), and so does
-//! [`Worker::cancel`].
+//! models) the execution. Each job has its own cancellation token ([`Control`]): a newer job
+//! cancels exactly the running one at its next BDD operation (the user never waits for a
+//! result they have already superseded), and so does [`Worker::cancel`]. A finished job's
+//! token is never cancelled, so the counterstrategy it left on screen stays usable.
+//!
+//! The worker keeps one [`Analyst`] (the library's session of the file's current text)
+//! across jobs: toggling a revision re-solves the game extended in place.
 
-use super::analysis::{Analysis, Execution, analyse};
-use crate::game::ops;
-use crate::revision::Revision;
+use super::analysis::{Analysis, Analyst, Execution};
+use crate::game::ops::Control;
+use crate::revision::Proposal;
+use crate::session::Limits;
 use std::path::PathBuf;
 use std::sync::mpsc::{Receiver, Sender, channel};
+use std::sync::{Arc, Mutex, PoisonError};
 use std::thread::JoinHandle;
 
 /// One synthesis request.
@@ -19,9 +25,12 @@ pub struct Job {
     pub generation: u64,
     pub source: String,
     pub path: PathBuf,
-    pub accepted: Vec<Revision>,
+    /// The accepted proposals, in the order they were accepted.
+    pub accepted: Vec<Proposal>,
     /// Largest BDD the synthesis may build.
     pub node_budget: usize,
+    /// Largest counterstrategy extracted whole.
+    pub state_budget: usize,
 }
 
 /// What a job reports.
@@ -40,11 +49,15 @@ pub struct Done {
     pub update: Update,
 }
 
+/// The token of the job now running, if any.
+type Running = Arc<Mutex<Option<Control>>>;
+
 /// The worker thread and its channels.
 pub struct Worker {
     jobs: Option<Sender<Job>>,
     pub results: Receiver<Done>,
     handle: Option<JoinHandle<()>>,
+    running: Running,
 }
 
 impl Worker {
@@ -53,23 +66,32 @@ impl Worker {
     pub fn start(wake: impl Fn() + Send + Sync + 'static) -> Worker {
         let (job_tx, job_rx) = channel::<Job>();
         let (done_tx, done_rx) = channel::<Done>();
+        let running: Running = Arc::default();
+        let slot = running.clone();
         let handle = std::thread::spawn(move || {
             let send = |generation: u64, update: Update| {
                 let sent = done_tx.send(Done { generation, update }).is_ok();
                 wake();
                 sent
             };
+            let mut analyst = Analyst::default();
             let mut waiting: Option<Job> = None;
             while let Some(mut job) = waiting.take().or_else(|| job_rx.recv().ok()) {
-                // Only the newest pending job matters.
-                while let Ok(newer) = job_rx.try_recv() {
-                    job = newer;
-                }
-                ops::clear_cancel();
-                let flow = run_job(&job, &send, &job_rx);
-                // A cancel was meant for this job only: left set, it would also stop the UI
-                // thread's own BDD work (the play mode's expansions) until the next job.
-                ops::clear_cancel();
+                // Only the newest pending job matters; its token is in the slot before the
+                // last look at the queue, so a submit after that look cancels this job.
+                let control = loop {
+                    while let Ok(newer) = job_rx.try_recv() {
+                        job = newer;
+                    }
+                    let control = Control::new();
+                    *slot.lock().unwrap_or_else(PoisonError::into_inner) = Some(control.clone());
+                    match job_rx.try_recv() {
+                        Ok(newer) => job = newer,
+                        Err(_) => break control,
+                    }
+                };
+                let flow = run_job(&mut analyst, &job, control, &send, &job_rx);
+                *slot.lock().unwrap_or_else(PoisonError::into_inner) = None;
                 match flow {
                     Flow::Next(newer) => waiting = newer,
                     Flow::Stop => break,
@@ -80,13 +102,13 @@ impl Worker {
             jobs: Some(job_tx),
             results: done_rx,
             handle: Some(handle),
+            running,
         }
     }
 
-    /// Queues a job: it replaces any not yet started and stops the running one (the worker
-    /// clears the cancellation when it starts the new job).
+    /// Queues a job: it replaces any not yet started and stops the running one.
     pub fn submit(&self, job: Job) {
-        ops::request_cancel();
+        self.cancel();
         if let Some(tx) = &self.jobs {
             let _ = tx.send(job);
         }
@@ -95,7 +117,9 @@ impl Worker {
     /// Stops the running job at its next BDD operation (it reports "cancelled", which the UI
     /// drops: it has moved on to a newer generation).
     pub fn cancel(&self) {
-        ops::request_cancel();
+        if let Some(control) = &*self.running.lock().unwrap_or_else(PoisonError::into_inner) {
+            control.cancel();
+        }
     }
 }
 
@@ -113,11 +137,17 @@ const PROGRESS_EVERY: std::time::Duration = std::time::Duration::from_millis(250
 /// Runs one job: its analysis, then (continuous models, unless a newer job is waiting) its
 /// execution, sending each update. Meanwhile a second thread repeats the stage with the
 /// predecessor steps taken so far, so a synthesis of many seconds visibly moves.
-fn run_job(job: &Job, send: &(dyn Fn(u64, Update) -> bool + Sync), jobs: &Receiver<Job>) -> Flow {
+fn run_job(
+    analyst: &mut Analyst,
+    job: &Job,
+    control: Control,
+    send: &(dyn Fn(u64, Update) -> bool + Sync),
+    jobs: &Receiver<Job>,
+) -> Flow {
     let generation = job.generation;
     let current = std::sync::Mutex::new(String::from("reading the task"));
     let finished = std::sync::atomic::AtomicBool::new(false);
-    let first_step = crate::game::steps_taken();
+    let steps = control.clone();
     let stage = |what: String| {
         if let Ok(mut c) = current.lock() {
             c.clone_from(&what);
@@ -126,23 +156,23 @@ fn run_job(job: &Job, send: &(dyn Fn(u64, Update) -> bool + Sync), jobs: &Receiv
     };
     std::thread::scope(|scope| {
         scope.spawn(|| {
-            let mut said = first_step;
+            let mut said = 0;
             let mut waited = std::time::Duration::ZERO;
             let tick = std::time::Duration::from_millis(50);
             while !finished.load(std::sync::atomic::Ordering::Relaxed) {
                 std::thread::sleep(tick);
                 waited += tick;
-                let steps = crate::game::steps_taken();
-                if waited >= PROGRESS_EVERY && steps != said {
+                let taken = steps.steps();
+                if waited >= PROGRESS_EVERY && taken != said {
                     waited = std::time::Duration::ZERO;
-                    said = steps;
+                    said = taken;
                     let what = current.lock().map(|c| c.clone()).unwrap_or_default();
-                    let progress = format!("{what}: {} steps", steps - first_step);
+                    let progress = format!("{what}: {taken} steps");
                     send(generation, Update::Stage(progress));
                 }
             }
         });
-        let flow = run_stages(job, &stage, send, jobs);
+        let flow = run_stages(analyst, job, control, &stage, send, jobs);
         finished.store(true, std::sync::atomic::Ordering::Relaxed);
         flow
     })
@@ -150,33 +180,35 @@ fn run_job(job: &Job, send: &(dyn Fn(u64, Update) -> bool + Sync), jobs: &Receiv
 
 /// [`run_job`]'s own work.
 fn run_stages(
+    analyst: &mut Analyst,
     job: &Job,
+    control: Control,
     stage: &dyn Fn(String),
     send: &(dyn Fn(u64, Update) -> bool + Sync),
     jobs: &Receiver<Job>,
 ) -> Flow {
     let generation = job.generation;
-    let (analysis, deferred) = match analyse(
-        &job.source,
-        &job.path,
-        &job.accepted,
-        job.node_budget,
-        stage,
-    ) {
-        Ok((a, d)) => (Ok(Box::new(a)), d),
-        Err(e) => (Err(e.to_string()), None),
+    let limits = Limits {
+        node_budget: job.node_budget,
+        state_budget: job.state_budget,
+        control,
     };
+    let analysis = analyst
+        .analyse(&job.source, &job.path, &job.accepted, limits, stage)
+        .map(Box::new)
+        .map_err(|e| e.to_string());
+    let pending = analysis.as_ref().is_ok_and(|a| a.pending);
     if !send(generation, Update::Analysis(analysis)) {
         return Flow::Stop;
     }
-    let Some(deferred) = deferred else {
+    if !pending {
         return Flow::Next(None);
-    };
+    }
     if let Ok(newer) = jobs.try_recv() {
         return Flow::Next(Some(newer));
     }
     stage("solving the environment's side".into());
-    let execution = deferred.execution().map_err(|e| e.to_string());
+    let execution = analyst.execution().map_err(|e| e.to_string());
     if send(generation, Update::Execution(execution)) {
         Flow::Next(None)
     } else {
@@ -188,7 +220,7 @@ impl Drop for Worker {
     fn drop(&mut self) {
         self.jobs = None;
         // A running job stops at its next BDD operation; the process may exit before that.
-        ops::request_cancel();
+        self.cancel();
         let _ = self.handle.take();
     }
 }

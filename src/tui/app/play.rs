@@ -115,9 +115,9 @@ impl App {
                 if m.breaks_safety {
                     let broken = crate::strategy::trace::broken_at(
                         loaded,
+                        &explorer.game(),
                         explorer.strategy(),
                         at,
-                        self.node_budget,
                     )
                     .unwrap_or_default();
                     let name = command_label(loaded, &explorer.strategy().command_vars, &m.command);

@@ -1,0 +1,370 @@
+//! One round of the paper's Algorithm 1 ([`Session::round`]) and the counterstrategy
+//! execution shown beside it ([`Session::execution`], [`Session::trace`]).
+
+use super::Session;
+use crate::check::{CheckReport, Loaded};
+use crate::game::SymbolicGame;
+use crate::game::counter_solve::EnvSolution;
+use crate::revision::{Cause, Proposal, propose, zone};
+use crate::strategy::counter::{CounterError, Explorer};
+use crate::strategy::cuts;
+use crate::strategy::trace::{self, Trace};
+use std::collections::BTreeSet;
+use std::sync::Arc;
+use std::time::Instant;
+
+/// What a round's counterstrategy analysis looked at.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+#[serde(rename_all = "snake_case", tag = "kind")]
+pub enum Findings {
+    /// The task is realizable: nothing was analysed.
+    Realizable,
+    /// A grid task's counterstrategy, extracted whole.
+    Counterstrategy {
+        states: usize,
+        deadlock_states: usize,
+    },
+    /// A continuous task's deadlock region, read symbolically.
+    Zones(zone::ZoneStats),
+    /// A grid task's counterstrategy has more states than the state budget.
+    OverStateBudget { budget: usize },
+    /// The environment wins, but there is no play to counter (no initial position).
+    NoCounterstrategy { why: String },
+}
+
+/// One round of Algorithm 1, as plain data.
+#[derive(Clone, Debug)]
+pub struct Round {
+    /// 1 for the task as written with no revisions accepted yet, then one more per round run.
+    pub number: usize,
+    pub report: CheckReport,
+    pub findings: Findings,
+    /// The round's proposals, with their sentences and formulas (empty when realizable).
+    pub proposals: Vec<Proposal>,
+    /// Cells of the counterstrategy's deadlock states (grids).
+    pub deadlock_cells: Vec<u32>,
+    /// Deadlock-committed cells (Algorithm 2): a grid's, or the map squares of a continuous
+    /// model's deadlock zones.
+    pub committed_cells: Vec<u32>,
+    /// Cells of the paper's cut states (a round without deadlocks).
+    pub cut_cells: Vec<u32>,
+    /// Why an unrealizable task has no proposals.
+    pub why_none: Option<String>,
+    /// The solve's milliseconds, and the whole round's.
+    pub check_ms: f64,
+    pub round_ms: f64,
+}
+
+/// A counterstrategy execution, with the explorer it was walked on (the UI's play mode goes
+/// on from it).
+pub struct Execution {
+    pub trace: Option<Trace>,
+    /// The task the explorer's states belong to (with the accepted revisions).
+    pub loaded: Arc<Loaded>,
+    pub explorer: Option<Explorer>,
+    /// Why there is no trace, when there is none.
+    pub note: Option<String>,
+}
+
+/// The counterstrategy of the last round, kept for its execution.
+pub(super) struct Kept {
+    loaded: Arc<Loaded>,
+    explorer: Option<Explorer>,
+    note: Option<String>,
+}
+
+/// What a round says when no revision is found.
+pub const NONE_FOUND: &str =
+    "No revisions found: specmend cannot make this task realizable by revising it.";
+
+impl Session {
+    /// One round of Algorithm 1 on the task with the accepted revisions: the verdict and,
+    /// when unrealizable, the counterstrategy's deadlocks and the states committed to them
+    /// (Algorithm 2) with the deadlock revisions (eqs. envSafety, sysSafety); without
+    /// deadlocks, the cut states and one liveness revision (eq. envLiveness), `P_cut` taken
+    /// from the committed cells of the rounds whose deadlock revisions were accepted. A
+    /// continuous model's deadlocks are read from the symbolic deadlock region instead.
+    /// `stage` hears what is being computed.
+    ///
+    /// # Errors
+    /// The node budget, or cancellation.
+    pub fn round(&mut self, stage: &dyn Fn(&str)) -> Result<Round, crate::Error> {
+        let started = Instant::now();
+        self.kept = None;
+        stage("solving the game");
+        let (report, game, solution) = {
+            let (report, game, solution) = self.solve()?;
+            (report.clone(), game, solution)
+        };
+        let loaded = self.solved_loaded().ok_or(crate::Error::NotATask)?;
+        self.rounds += 1;
+        let mut round = Round {
+            number: self.rounds,
+            check_ms: report.time_ms,
+            report,
+            findings: Findings::Realizable,
+            proposals: Vec::new(),
+            deadlock_cells: Vec::new(),
+            committed_cells: Vec::new(),
+            cut_cells: Vec::new(),
+            why_none: None,
+            round_ms: 0.0,
+        };
+        if !round.report.realizable {
+            stage("finding revisions");
+            if loaded.is_continuous() {
+                let (proposals, stats) = zone::zone_proposals(&loaded, &game, &solution.win)?;
+                if proposals.is_empty() && stats.input_zones == 0 {
+                    round.why_none = Some(zone::LIVELOCK_ONLY.to_string());
+                }
+                let squares: BTreeSet<u32> = proposals
+                    .iter()
+                    .flat_map(|p| p.cells.iter().filter_map(|c| square_of_name(c)))
+                    .collect();
+                round.committed_cells = squares.into_iter().collect();
+                round.proposals = proposals;
+                round.findings = Findings::Zones(stats);
+                self.kept = Some(Kept {
+                    loaded,
+                    explorer: None,
+                    note: None,
+                });
+            } else {
+                self.grid_round(&mut round, loaded, game, &solution.win)?;
+            }
+            if round.proposals.is_empty() && round.why_none.is_none() {
+                round.why_none = Some(NONE_FOUND.to_string());
+            }
+        }
+        round.round_ms = started.elapsed().as_secs_f64() * 1000.0;
+        Ok(round)
+    }
+
+    /// The committed cells of the rounds whose deadlock revisions were accepted (the paper's
+    /// `Q_commit` of earlier rounds, from which `P_cut` is chosen).
+    fn previous_commit(&self) -> Vec<u32> {
+        self.accepted
+            .iter()
+            .filter(|p| p.cause == Cause::Deadlock)
+            .flat_map(|p| p.round_committed.iter().copied())
+            .collect()
+    }
+
+    /// A grid task's counterstrategy, extracted whole: its deadlock, committed and cut cells
+    /// and the round's proposals. Over the state budget, the deadlocks are read from the
+    /// symbolic deadlock region as a continuous model's are (`win` is the system's winning
+    /// region), and one execution is walked on demand.
+    fn grid_round(
+        &mut self,
+        round: &mut Round,
+        loaded: Arc<Loaded>,
+        game: Arc<SymbolicGame>,
+        win: &biodivine_lib_bdd::Bdd,
+    ) -> Result<(), crate::Error> {
+        let env = Arc::new(game.solve_env()?);
+        let mut explorer = match Explorer::new(game.clone(), env.clone(), self.limits.state_budget)
+        {
+            Ok(e) => e,
+            Err(CounterError::Game(g)) => return Err(g.into()),
+            Err(e) => {
+                let why = format!("no counterstrategy: {e}");
+                round.findings = Findings::NoCounterstrategy { why: why.clone() };
+                self.kept = Some(Kept {
+                    loaded,
+                    explorer: None,
+                    note: Some(why),
+                });
+                return Ok(());
+            }
+        };
+        match explorer.expand_all() {
+            Ok(()) => {}
+            Err(CounterError::StateBudget(n)) => {
+                round.findings = Findings::OverStateBudget { budget: n };
+                let (proposals, stats) = zone::zone_proposals(&loaded, &game, win)?;
+                let squares: BTreeSet<u32> = proposals
+                    .iter()
+                    .flat_map(|p| p.cells.iter().filter_map(|c| square_of_name(c)))
+                    .collect();
+                round.committed_cells = squares.into_iter().collect();
+                round.proposals = proposals;
+                if round.proposals.is_empty() {
+                    round.why_none = Some(format!(
+                        "The counterstrategy has more than {n} states, so its deadlocks were read symbolically{}; livelock revisions need it whole: raise --state-budget.",
+                        if stats.input_zones == 0 {
+                            " and none is the environment's doing"
+                        } else {
+                            ", and every candidate was dropped"
+                        }
+                    ));
+                }
+                explorer.set_state_budget(usize::MAX);
+                self.kept = Some(Kept {
+                    loaded,
+                    explorer: Some(explorer),
+                    note: Some(format!(
+                        "the counterstrategy has more than {n} states: one execution is walked on demand"
+                    )),
+                });
+                return Ok(());
+            }
+            Err(e) => return Err(e.into()),
+        }
+        let cs = explorer.strategy();
+        round.findings = Findings::Counterstrategy {
+            states: cs.states.len(),
+            deadlock_states: cs.states.iter().filter(|s| s.deadlock).count(),
+        };
+        let deadlocks = propose::deadlock_proposals(&loaded, &game, cs)?;
+        let committed = propose::committed_cells(&loaded, cs);
+        if let Some((_, layout)) = &loaded.task {
+            let dead: BTreeSet<u32> = cs
+                .states
+                .iter()
+                .filter(|s| s.deadlock)
+                .map(|s| s.values[layout.cell])
+                .collect();
+            round.deadlock_cells = dead.into_iter().collect();
+        }
+        round.committed_cells.clone_from(&committed);
+        round.committed_cells.sort_unstable();
+        round.committed_cells.dedup();
+        round.proposals = if deadlocks.is_empty() {
+            let cuts = cuts::paper_cuts(&loaded, &game, &env, cs)?;
+            if let Some((_, layout)) = &loaded.task {
+                let cells: BTreeSet<u32> = cuts::cut_states(&cuts)
+                    .into_iter()
+                    .map(|q| cs.states[q].values[layout.cell])
+                    .collect();
+                round.cut_cells = cells.into_iter().collect();
+            }
+            propose::livelock_proposal(&loaded, &game, cs, &cuts, &self.previous_commit())?
+                .into_iter()
+                .collect()
+        } else {
+            deadlocks
+                .into_iter()
+                .map(|mut p| {
+                    p.round_committed.clone_from(&committed);
+                    p
+                })
+                .collect()
+        };
+        self.kept = Some(Kept {
+            loaded,
+            explorer: Some(explorer),
+            note: None,
+        });
+        Ok(())
+    }
+
+    /// The execution to show beside the last round: a grid task's shortest path to a
+    /// deadlock (or a lasso around a livelock) in its extracted counterstrategy; for a
+    /// continuous model, or a counterstrategy over the state budget, one execution walked
+    /// on demand after the environment's fixpoint. `None` after a realizable round.
+    ///
+    /// # Errors
+    /// The node budget, or cancellation.
+    pub fn execution(&mut self) -> Result<Option<Execution>, crate::Error> {
+        let Some(kept) = self.kept.take() else {
+            return Ok(None);
+        };
+        let Kept {
+            loaded,
+            explorer,
+            note,
+        } = kept;
+        if let Some(mut explorer) = explorer {
+            let complete = note.is_none();
+            let trace = if complete {
+                trace::trace(&loaded, &mut explorer)?
+            } else {
+                trace::explored_trace(&loaded, &mut explorer)?
+            };
+            return Ok(Some(Execution {
+                trace,
+                loaded,
+                explorer: Some(explorer),
+                note,
+            }));
+        }
+        if note.is_some() {
+            return Ok(Some(Execution {
+                trace: None,
+                loaded,
+                explorer: None,
+                note,
+            }));
+        }
+        let game = self
+            .solved
+            .as_ref()
+            .map(|s| s.game.clone())
+            .ok_or(crate::Error::NotATask)?;
+        let env = Arc::new(game.solve_env()?);
+        Ok(Some(walked(loaded, game, env)?))
+    }
+
+    /// One counterstrategy execution of the task with the accepted revisions, without solving
+    /// the GR(1) game first (the environment's fixpoint decides the verdict too: the game is
+    /// determined). `None` when realizable. A grid counterstrategy within the state budget is
+    /// extracted whole; a larger one, or a continuous model's, is walked on demand.
+    ///
+    /// # Errors
+    /// The node budget, cancellation, or a game without initial positions.
+    pub fn trace(&mut self) -> Result<Option<Trace>, crate::Error> {
+        let revisions = self.accepted_revisions();
+        let (loaded, game) = self.revised(&revisions)?;
+        let (loaded, game) = (Arc::new(loaded), Arc::new(game));
+        let env = Arc::new(game.solve_env()?);
+        let mut explorer = match Explorer::new(game, env, self.limits.state_budget) {
+            Ok(e) => e,
+            Err(CounterError::Realizable) => return Ok(None),
+            Err(e) => return Err(e.into()),
+        };
+        if !loaded.is_continuous() {
+            match explorer.expand_all() {
+                Ok(()) => return trace::trace(&loaded, &mut explorer),
+                Err(CounterError::StateBudget(_)) => {}
+                Err(e) => return Err(e.into()),
+            }
+        }
+        explorer.set_state_budget(usize::MAX);
+        trace::explored_trace(&loaded, &mut explorer)
+    }
+}
+
+/// One execution walked on demand ([`trace::explored_trace`]).
+fn walked(
+    loaded: Arc<Loaded>,
+    game: Arc<SymbolicGame>,
+    env: Arc<EnvSolution>,
+) -> Result<Execution, crate::Error> {
+    let mut explorer = match Explorer::new(game, env, usize::MAX) {
+        Ok(e) => e,
+        Err(CounterError::Game(g)) => return Err(g.into()),
+        Err(e) => {
+            return Ok(Execution {
+                trace: None,
+                loaded,
+                explorer: None,
+                note: Some(format!("no counterstrategy: {e}")),
+            });
+        }
+    };
+    let trace = trace::explored_trace(&loaded, &mut explorer)?;
+    let note = trace
+        .is_none()
+        .then(|| "no execution found within the walk's limit".to_string());
+    Ok(Execution {
+        trace,
+        loaded,
+        explorer: Some(explorer),
+        note,
+    })
+}
+
+/// `x12` → square 11.
+fn square_of_name(name: &str) -> Option<u32> {
+    name.strip_prefix('x')?.parse::<u32>().ok()?.checked_sub(1)
+}
