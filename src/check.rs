@@ -1,9 +1,8 @@
 //! `specmend check`: decide realizability and vacuity of a spec file.
 
-use crate::compile::{self, Layout};
 use crate::game::{GameError, SymbolicGame};
+pub use crate::load::{Loaded, load, load_with_progress, read};
 use crate::logic::Game;
-use crate::slugs;
 use crate::spec::{self, Task};
 use std::path::Path;
 use std::time::Instant;
@@ -58,72 +57,6 @@ pub const PROGRESS_ASSUMPTION: &str = "progress (built in): always eventually, t
 
 /// Default node budget of one BDD (about 12 bytes a node: 20 M nodes is 240 MB per BDD).
 pub const DEFAULT_NODE_BUDGET: usize = 20_000_000;
-
-/// A spec file turned into a game, whatever its format.
-#[derive(Clone)]
-pub struct Loaded {
-    pub game: Game,
-    pub warnings: Vec<String>,
-    /// Present for TOML tasks.
-    pub task: Option<(Task, Layout)>,
-    /// Milliseconds spent computing a continuous model's abstraction.
-    pub abstraction_ms: Option<f64>,
-}
-
-impl Loaded {
-    /// The robot has continuous dynamics (its abstraction is too large to list states of).
-    pub fn is_continuous(&self) -> bool {
-        self.task.as_ref().is_some_and(|(_, layout)| {
-            matches!(layout.geometry, crate::compile::Geometry::Continuous(_))
-        })
-    }
-}
-
-/// Reads a spec file's text into a game; the format is chosen by `path`'s extension
-/// (`.toml` tasks, `.structuredslugs`, `.slugsin`, slugs' `.txt` examples).
-///
-/// # Errors
-/// A located parse error, or a task the engine cannot take yet.
-pub fn load(source: &str, path: &Path) -> Result<Loaded, crate::Error> {
-    load_with_progress(source, path, &mut |_, _| true)
-}
-
-/// [`load`], reporting a continuous model's abstraction progress to `progress` (commands
-/// done, commands), which cancels it by returning `false`.
-///
-/// # Errors
-/// As [`load`], and cancellation.
-pub fn load_with_progress(
-    source: &str,
-    path: &Path,
-    progress: crate::abstraction::continuous::Progress<'_>,
-) -> Result<Loaded, crate::Error> {
-    if let Some(dialect) = slugs::Dialect::from_path(path) {
-        let game = slugs::parse(source, path, dialect)?;
-        return Ok(Loaded {
-            game,
-            warnings: Vec::new(),
-            task: None,
-            abstraction_ms: None,
-        });
-    }
-    let (task, warnings) = spec::parse(source, path)?;
-    let started = Instant::now();
-    let (game, layout) = compile::compile_with_progress(&task, progress).map_err(|source| {
-        crate::Error::Compile {
-            path: path.display().to_string(),
-            source,
-        }
-    })?;
-    let abstraction_ms = matches!(layout.geometry, compile::Geometry::Continuous(_))
-        .then(|| started.elapsed().as_secs_f64() * 1000.0);
-    Ok(Loaded {
-        game,
-        warnings: warnings.into_iter().map(|w| w.message).collect(),
-        task: Some((task, layout)),
-        abstraction_ms,
-    })
-}
 
 /// Decides realizability and vacuity of a loaded game.
 ///
@@ -291,17 +224,6 @@ pub fn check_source(source: &str, path: &Path) -> Result<CheckReport, crate::Err
 /// As [`check_source`], plus I/O errors.
 pub fn check_file(path: &Path) -> Result<CheckReport, crate::Error> {
     check_source(&read(path)?, path)
-}
-
-/// Reads a file as text, naming it in the error.
-///
-/// # Errors
-/// I/O errors, and files that are not UTF-8.
-pub fn read(path: &Path) -> Result<String, crate::Error> {
-    std::fs::read_to_string(path).map_err(|source| crate::Error::Io {
-        path: path.display().to_string(),
-        source,
-    })
 }
 
 /// The explicit counterstrategy of an unrealizable loaded game (SEMANTICS.md "The

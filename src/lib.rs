@@ -20,6 +20,7 @@ pub mod dddmp;
 pub mod dynamics;
 pub mod explain;
 pub mod game;
+pub mod load;
 pub mod logic;
 pub mod revision;
 pub mod session;

@@ -186,6 +186,11 @@ pub fn round_record(round: &Round) -> Value {
         }
         Findings::NoCounterstrategy { why } => record["no_counterstrategy"] = json!(why),
     }
+    record["stages_ms"] = round
+        .stages_ms
+        .iter()
+        .map(|(what, ms)| json!([what, ms]))
+        .collect();
     if !round.report.realizable {
         record["deadlock_cells"] = json!(round.deadlock_cells);
         record["committed_cells"] = json!(round.committed_cells);

@@ -270,8 +270,10 @@ impl SymbolicGame {
     ///
     /// # Errors
     /// The node budget.
-    pub fn forced_starts(&self) -> Result<Bdd, GameError> {
-        self.ops.and(&self.init, &self.env_can_force()?)
+    pub fn forced_starts(&self) -> Result<ForcedStarts, GameError> {
+        Ok(ForcedStarts(
+            self.ops.and(&self.init, &self.env_can_force()?)?,
+        ))
     }
 
     /// The environment of this game still forces its assumptions from every position of
@@ -280,10 +282,17 @@ impl SymbolicGame {
     ///
     /// # Errors
     /// The node budget.
-    pub fn still_forces(&self, starts: &Bdd) -> Result<bool, GameError> {
-        Ok(self.ops.and_not(starts, &self.env_can_force()?)?.is_false())
+    pub fn still_forces(&self, starts: &ForcedStarts) -> Result<bool, GameError> {
+        Ok(self
+            .ops
+            .and_not(&starts.0, &self.env_can_force()?)?
+            .is_false())
     }
 }
+
+/// The initial positions from which a game's environment forces its assumptions
+/// ([`SymbolicGame::forced_starts`]), kept to judge revisions of that game.
+pub struct ForcedStarts(Bdd);
 
 /// The `X` sets of one system goal from the last `Z` pass: per ring, and of the final
 /// (non-growing) `Y` iteration.

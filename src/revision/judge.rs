@@ -4,11 +4,11 @@
 //! the task is not read again and the abstraction not rebuilt.
 
 use super::{Revision, RevisionKind};
-use crate::check::Loaded;
 use crate::game::SymbolicGame;
+use crate::game::solve::ForcedStarts;
 use crate::game::symbolic::Extension;
+use crate::load::Loaded;
 use crate::logic::F;
-use biodivine_lib_bdd::Bdd;
 
 /// Decides whether revisions keep the environment's power to force its assumptions.
 pub(crate) struct Judge<'a> {
@@ -17,7 +17,7 @@ pub(crate) struct Judge<'a> {
     loaded: &'a Loaded,
     /// Initial positions from which the environment forces its assumptions in the round's
     /// game.
-    forced_starts: Bdd,
+    forced_starts: ForcedStarts,
 }
 
 impl<'a> Judge<'a> {

@@ -20,9 +20,9 @@
 use super::judge::Judge;
 use super::{Cause, Proposal, Revision, RevisionKind};
 use crate::abstraction::continuous::{StateGrid, distance_to_squares};
-use crate::check::Loaded;
 use crate::compile::Geometry;
 use crate::game::SymbolicGame;
+use crate::load::Loaded;
 use crate::strategy::zones;
 use std::collections::{BTreeMap, BTreeSet, HashSet};
 
@@ -45,15 +45,16 @@ pub struct ZoneStats {
 /// livelock revisions.
 pub const LIVELOCK_ONLY: &str = "No deadlock the environment causes: it wins by a livelock, or the dynamics alone doom the robot. specmend proposes livelock revisions for grid tasks only; `specmend trace` shows how the environment wins.";
 
-/// The deadlock proposals of a continuous task whose solved game is `g` (losing region
-/// `¬win`); empty when there is no deadlock (or for other tasks).
+/// The deadlock proposals of a task whose solved game is `g` (`solution`'s losing region),
+/// read from the symbolic deadlock region; empty when there is no deadlock (or for slugs
+/// files).
 ///
 /// # Errors
 /// The node budget, or (a bug) a candidate text that does not parse.
 pub fn zone_proposals(
     loaded: &Loaded,
     g: &SymbolicGame,
-    win: &biodivine_lib_bdd::Bdd,
+    solution: &crate::game::Solution,
 ) -> Result<(Vec<Proposal>, ZoneStats), crate::Error> {
     let Some((task, layout)) = &loaded.task else {
         return Ok((Vec::new(), ZoneStats::default()));
@@ -62,7 +63,7 @@ pub fn zone_proposals(
         Geometry::Continuous(grid) => Frame::Continuous(grid),
         Geometry::Grid => Frame::Grid,
     };
-    let region = g.deadlock_region(win)?;
+    let region = g.deadlock_region(&solution.win)?;
     let mut stats = ZoneStats {
         deadlock_positions: g.count_current(&region.dead),
         committed_positions: g.count_current(&region.committed),

@@ -53,6 +53,17 @@ pub struct Round {
     /// The solve's milliseconds, and the whole round's.
     pub check_ms: f64,
     pub round_ms: f64,
+    /// Where the round's time went, stage by stage (milliseconds).
+    pub stages_ms: Vec<(&'static str, f64)>,
+}
+
+impl Round {
+    /// Closes the stage that began at `since` (now the start of the next).
+    fn lap(&mut self, what: &'static str, since: &mut Instant) {
+        self.stages_ms
+            .push((what, since.elapsed().as_secs_f64() * 1000.0));
+        *since = Instant::now();
+    }
 }
 
 /// A counterstrategy execution, with the explorer it was walked on (the UI's play mode goes
@@ -90,6 +101,7 @@ impl Session {
     /// The node budget, or cancellation.
     pub fn round(&mut self, stage: &dyn Fn(&str)) -> Result<Round, crate::Error> {
         let started = Instant::now();
+        let mut lap = started;
         self.kept = None;
         stage("solving the game");
         let (report, game, solution) = {
@@ -109,11 +121,13 @@ impl Session {
             cut_cells: Vec::new(),
             why_none: None,
             round_ms: 0.0,
+            stages_ms: Vec::new(),
         };
+        round.lap("solve", &mut lap);
         if !round.report.realizable {
             stage("finding revisions");
             if loaded.is_continuous() {
-                let (proposals, stats) = zone::zone_proposals(&loaded, &game, &solution.win)?;
+                let (proposals, stats) = zone::zone_proposals(&loaded, &game, &solution)?;
                 if proposals.is_empty() && stats.input_zones == 0 {
                     round.why_none = Some(zone::LIVELOCK_ONLY.to_string());
                 }
@@ -124,13 +138,14 @@ impl Session {
                 round.committed_cells = squares.into_iter().collect();
                 round.proposals = proposals;
                 round.findings = Findings::Zones(stats);
+                round.lap("deadlock zones and their revisions", &mut lap);
                 self.kept = Some(Kept {
                     loaded,
                     explorer: None,
                     note: None,
                 });
             } else {
-                self.grid_round(&mut round, loaded, game, &solution.win)?;
+                self.grid_round(&mut round, loaded, game, &solution, &mut lap)?;
             }
             if round.proposals.is_empty() && round.why_none.is_none() {
                 round.why_none = Some(NONE_FOUND.to_string());
@@ -152,16 +167,18 @@ impl Session {
 
     /// A grid task's counterstrategy, extracted whole: its deadlock, committed and cut cells
     /// and the round's proposals. Over the state budget, the deadlocks are read from the
-    /// symbolic deadlock region as a continuous model's are (`win` is the system's winning
-    /// region), and one execution is walked on demand.
+    /// symbolic deadlock region of `solution`, as a continuous model's are, and one execution
+    /// is walked on demand.
     fn grid_round(
         &mut self,
         round: &mut Round,
         loaded: Arc<Loaded>,
         game: Arc<SymbolicGame>,
-        win: &biodivine_lib_bdd::Bdd,
+        solution: &crate::game::Solution,
+        lap: &mut Instant,
     ) -> Result<(), crate::Error> {
         let env = Arc::new(game.solve_env()?);
+        round.lap("environment fixpoint", lap);
         let mut explorer = match Explorer::new(game.clone(), env.clone(), self.limits.state_budget)
         {
             Ok(e) => e,
@@ -177,11 +194,14 @@ impl Session {
                 return Ok(());
             }
         };
-        match explorer.expand_all() {
+        let expanded = explorer.expand_all();
+        round.lap("counterstrategy extraction", lap);
+        match expanded {
             Ok(()) => {}
             Err(CounterError::StateBudget(n)) => {
                 round.findings = Findings::OverStateBudget { budget: n };
-                let (proposals, stats) = zone::zone_proposals(&loaded, &game, win)?;
+                let (proposals, stats) = zone::zone_proposals(&loaded, &game, solution)?;
+                round.lap("deadlock zones and their revisions", lap);
                 let squares: BTreeSet<u32> = proposals
                     .iter()
                     .flat_map(|p| p.cells.iter().filter_map(|c| square_of_name(c)))
@@ -217,6 +237,7 @@ impl Session {
         };
         let deadlocks = propose::deadlock_proposals(&loaded, &game, cs)?;
         let committed = propose::committed_cells(&loaded, cs);
+        round.lap("deadlock revisions (Algorithm 2, vacuity guard)", lap);
         if let Some((_, layout)) = &loaded.task {
             let dead: BTreeSet<u32> = cs
                 .states
@@ -231,6 +252,7 @@ impl Session {
         round.committed_cells.dedup();
         round.proposals = if deadlocks.is_empty() {
             let cuts = cuts::paper_cuts(&loaded, &game, &env, cs)?;
+            round.lap("cut states", lap);
             if let Some((_, layout)) = &loaded.task {
                 let cells: BTreeSet<u32> = cuts::cut_states(&cuts)
                     .into_iter()
@@ -238,9 +260,10 @@ impl Session {
                     .collect();
                 round.cut_cells = cells.into_iter().collect();
             }
-            propose::livelock_proposal(&loaded, &game, cs, &cuts, &self.previous_commit())?
-                .into_iter()
-                .collect()
+            let livelock =
+                propose::livelock_proposal(&loaded, &game, cs, &cuts, &self.previous_commit())?;
+            round.lap("livelock revision (vacuity guard)", lap);
+            livelock.into_iter().collect()
         } else {
             deadlocks
                 .into_iter()

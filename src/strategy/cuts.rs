@@ -3,9 +3,9 @@
 //! goal, read off the environment's fixpoint point by point. The livelock revisions
 //! ([`crate::revision::livelock`]) are built from them.
 
-use crate::check::Loaded;
 use crate::game::SymbolicGame;
 use crate::game::counter_solve::EnvSolution;
+use crate::load::Loaded;
 use crate::strategy::counter::CounterStrategy;
 use crate::strategy::valuations::point;
 use biodivine_lib_bdd::BddValuation;

@@ -1,9 +1,9 @@
 //! A counterstrategy execution like the paper's σ: from an initial position to a deadlock,
 //! or a lasso that goes once around a livelock cycle, labelled with the task's names.
 
-use crate::check::Loaded;
 use crate::game::SymbolicGame;
 use crate::game::formula::FormulaCompiler;
+use crate::load::Loaded;
 use crate::logic::Game;
 use crate::strategy::counter::{CounterError, CounterStrategy, Explorer};
 use crate::strategy::guide::Guide;
