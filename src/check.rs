@@ -1,8 +1,8 @@
 //! `specmend check`: decide realizability and vacuity of a spec file.
 
 use crate::game::{GameError, SymbolicGame};
+use crate::ir::logic::Game;
 pub use crate::load::{Loaded, load, load_with_progress, read};
-use crate::logic::Game;
 use crate::spec::{self, Task};
 use std::path::Path;
 use std::time::Instant;
@@ -124,7 +124,7 @@ pub fn solve(
             .unwrap_or_default(),
         abstraction: abstraction_summary(game, symbolic),
         paper_code_verdict: match (&game.motion, game.init_rule) {
-            (Some(m), crate::logic::InitRule::Slugs) if m.no_command.is_none() => {
+            (Some(m), crate::ir::logic::InitRule::Slugs) if m.no_command.is_none() => {
                 Some(symbolic.paper_code_verdict(&solution.win)?)
             }
             _ => None,
@@ -136,7 +136,7 @@ pub fn solve(
 
 fn abstraction_summary(game: &Game, g: &SymbolicGame) -> Option<AbstractionSummary> {
     let m = game.motion.as_ref()?;
-    let crate::logic::MoveTable::Factored(f) = &m.moves else {
+    let crate::ir::logic::MoveTable::Factored(f) = &m.moves else {
         return None;
     };
     let bdds = g.motion.as_ref()?;

@@ -1,4 +1,4 @@
-//! The symbolic game: BDD encoding of a [`crate::logic::Game`], the controllable predecessor,
+//! The symbolic game: BDD encoding of a [`crate::ir::logic::Game`], the controllable predecessor,
 //! the GR(1) fixpoint, the initial-position rule and the vacuity check (SEMANTICS.md).
 
 /// A failure of the symbolic engine.

@@ -1,7 +1,7 @@
 //! specmend: GR(1) synthesis for robot tasks over discrete abstractions, and explanations of
 //! why a task cannot be guaranteed.
 //!
-//! Data flows one way: spec file ([`spec`]) → [`logic::Game`] ([`compile`], [`slugs`]) →
+//! Data flows one way: spec file ([`spec`]) → [`ir::logic::Game`] ([`ir::lower`], [`slugs`]) →
 //! BDD game ([`game`]) → verdict ([`check`]), controller or counterstrategy ([`strategy`]) →
 //! revisions ([`revision`]) → sentences ([`explain`]).
 //!
@@ -15,13 +15,10 @@
 pub mod abstraction;
 pub mod check;
 pub mod cli;
-pub mod compile;
-pub mod dddmp;
-pub mod dynamics;
 pub mod explain;
 pub mod game;
+pub mod ir;
 pub mod load;
-pub mod logic;
 pub mod revision;
 pub mod session;
 pub mod simulate;
@@ -55,6 +52,6 @@ pub enum Error {
     #[error("{path}: {source}")]
     Compile {
         path: String,
-        source: compile::CompileError,
+        source: ir::lower::CompileError,
     },
 }

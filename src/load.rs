@@ -1,9 +1,9 @@
 //! A spec file, whatever its format, read into the game IR: TOML tasks through [`spec`] and
-//! [`compile`] (a continuous model's abstraction is built here), slugs files through
+//! [`lower`] (a continuous model's abstraction is built here), slugs files through
 //! [`slugs`].
 
-use crate::compile::{self, Layout};
-use crate::logic::Game;
+use crate::ir::logic::Game;
+use crate::ir::lower::{self, Layout};
 use crate::slugs;
 use crate::spec::{self, Task};
 use std::path::Path;
@@ -24,7 +24,7 @@ impl Loaded {
     /// The robot has continuous dynamics (its abstraction is too large to list states of).
     pub fn is_continuous(&self) -> bool {
         self.task.as_ref().is_some_and(|(_, layout)| {
-            matches!(layout.geometry, crate::compile::Geometry::Continuous(_))
+            matches!(layout.geometry, crate::ir::lower::Geometry::Continuous(_))
         })
     }
 }
@@ -59,13 +59,12 @@ pub fn load_with_progress(
     }
     let (task, warnings) = spec::parse(source, path)?;
     let started = Instant::now();
-    let (game, layout) = compile::compile_with_progress(&task, progress).map_err(|source| {
-        crate::Error::Compile {
+    let (game, layout) =
+        lower::compile_with_progress(&task, progress).map_err(|source| crate::Error::Compile {
             path: path.display().to_string(),
             source,
-        }
-    })?;
-    let abstraction_ms = matches!(layout.geometry, compile::Geometry::Continuous(_))
+        })?;
+    let abstraction_ms = matches!(layout.geometry, lower::Geometry::Continuous(_))
         .then(|| started.elapsed().as_secs_f64() * 1000.0);
     Ok(Loaded {
         game,

@@ -5,7 +5,7 @@
 //! One step, from sample `k` (position `v_k = (x_k, u_k, y_k)`, continuous state `ξ(kτ)`):
 //! the environment picks `x_{k+1}` among the legal inputs (ρe), the controller picks the
 //! command `u_{k+1}` ([`Chooser::command`]), the state is integrated for `τ` in steps of
-//! [`STEP`](crate::dynamics::integrate::STEP) under the command's input vector, and the abstract cell `y_{k+1}` is the cell
+//! [`STEP`](crate::abstraction::dynamics::integrate::STEP) under the command's input vector, and the abstract cell `y_{k+1}` is the cell
 //! holding `ξ((k+1)τ)`. [`verify`] then checks that the abstraction predicted that cell, that
 //! the state stayed in the workspace and off obstacles at every integration step, and that
 //! every `[sys] safety` formula held on the true positions.
@@ -37,11 +37,11 @@ pub use run::{Event, Options, Sample, Step, run};
 pub use summary::Summary;
 
 use crate::abstraction::continuous::StateGrid;
+use crate::abstraction::dynamics::{CoordinateKind, Model, model_named};
 use crate::check::{CheckReport, Loaded};
-use crate::compile::{Geometry, Layout};
-use crate::dynamics::{CoordinateKind, Model, model_named};
 use crate::game::{GameError, Solution, SymbolicGame};
-use crate::logic::Game;
+use crate::ir::logic::Game;
+use crate::ir::lower::{Geometry, Layout};
 use crate::session::{Limits, Session};
 use crate::spec::{ContinuousRobot, Robot, Symbol, Task};
 use crate::strategy::controller::{Chooser, ControllerError};

@@ -1,8 +1,9 @@
 //! Import of slugs' `.structuredslugs` and `.slugsin` files (SLUGS_FORMAT.md) into a
-//! [`crate::logic::Game`] with slugs' own initial-state rule, and of the paper's own input:
+//! [`crate::ir::logic::Game`] with slugs' own initial-state rule, and of the paper's own input:
 //! `.slugsin` files with motion sections and a DDDMP abstraction ([`parse_with_abstraction`]).
 
 mod arith;
+pub mod dddmp;
 mod infix;
 mod integers;
 mod lexer;
@@ -14,7 +15,7 @@ mod scope;
 mod slugsin;
 mod structured;
 
-use crate::logic::Game;
+use crate::ir::logic::Game;
 use std::path::Path;
 
 /// A slugs file that cannot be read, located in the file.

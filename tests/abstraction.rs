@@ -7,11 +7,11 @@
 //! - a cancelled abstraction stops with an error.
 
 use specmend::abstraction::continuous::{self, StateGrid};
+use specmend::abstraction::dynamics::{integrate, model_named};
 use specmend::check;
-use specmend::compile::{self, Geometry};
-use specmend::dynamics::{integrate, model_named};
 use specmend::game::SymbolicGame;
-use specmend::logic::{Motion, MoveTable};
+use specmend::ir::logic::{Motion, MoveTable};
+use specmend::ir::lower::{self, Geometry};
 use specmend::spec::{Robot, Task};
 use specmend::strategy::valuations;
 use std::path::Path;
@@ -37,7 +37,7 @@ impl Rng {
     }
 }
 
-fn load(spec: &str) -> (Task, compile::Layout, specmend::logic::Game) {
+fn load(spec: &str) -> (Task, lower::Layout, specmend::ir::logic::Game) {
     let path = format!("{}/specs/{spec}", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(&path).unwrap();
     let loaded = check::load(&text, Path::new(&path)).unwrap();
@@ -45,7 +45,7 @@ fn load(spec: &str) -> (Task, compile::Layout, specmend::logic::Game) {
     (task, layout, loaded.game)
 }
 
-fn parts(layout: &compile::Layout, game: &specmend::logic::Game) -> (Arc<StateGrid>, Motion) {
+fn parts(layout: &lower::Layout, game: &specmend::ir::logic::Game) -> (Arc<StateGrid>, Motion) {
     let Geometry::Continuous(grid) = &layout.geometry else {
         panic!("not a continuous task")
     };
@@ -224,14 +224,14 @@ fn a_cancelled_abstraction_stops_with_an_error() {
     let text = std::fs::read_to_string(&path).unwrap();
     let (task, _) = specmend::spec::parse(&text, Path::new(&path)).unwrap();
     let mut calls = 0;
-    let result = compile::compile_with_progress(&task, &mut |done, _| {
+    let result = lower::compile_with_progress(&task, &mut |done, _| {
         calls += 1;
         done < 3
     });
     assert!(
         matches!(
             result,
-            Err(compile::CompileError::Abstraction(
+            Err(lower::CompileError::Abstraction(
                 continuous::AbstractionError::Cancelled
             ))
         ),

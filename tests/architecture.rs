@@ -5,16 +5,17 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-/// The crate's top-level modules and the ones each may import (ARCHITECTURE.md).
+/// The crate's modules (a top-level module, or a sub-module that is a layer of its own) and
+/// the ones each may import (ARCHITECTURE.md).
 fn allowed() -> BTreeMap<&'static str, Vec<&'static str>> {
     let library = vec![
         "spec",
         "slugs",
-        "dddmp",
+        "slugs::dddmp",
         "abstraction",
-        "dynamics",
-        "compile",
-        "logic",
+        "abstraction::dynamics",
+        "ir::logic",
+        "ir::lower",
         "load",
         "game",
         "check",
@@ -27,29 +28,43 @@ fn allowed() -> BTreeMap<&'static str, Vec<&'static str>> {
     let mut cli = library.clone();
     cli.push("tui");
     BTreeMap::from([
-        ("logic", vec![]),
-        ("dddmp", vec![]),
-        ("dynamics", vec![]),
-        ("spec", vec!["dynamics"]),
-        ("abstraction", vec!["spec", "dynamics", "logic"]),
-        ("compile", vec!["spec", "abstraction", "logic"]),
-        ("slugs", vec!["logic", "dddmp"]),
+        ("ir", vec!["ir::logic", "ir::lower"]),
+        ("ir::logic", vec![]),
+        ("slugs::dddmp", vec![]),
+        ("abstraction::dynamics", vec![]),
+        ("spec", vec!["abstraction::dynamics"]),
+        (
+            "abstraction",
+            vec!["spec", "abstraction::dynamics", "ir::logic"],
+        ),
+        (
+            "ir::lower",
+            vec!["spec", "abstraction", "abstraction::dynamics", "ir::logic"],
+        ),
+        ("slugs", vec!["ir::logic", "slugs::dddmp"]),
         (
             "load",
-            vec!["spec", "slugs", "compile", "abstraction", "logic"],
+            vec!["spec", "slugs", "ir::lower", "abstraction", "ir::logic"],
         ),
-        ("game", vec!["logic"]),
+        ("game", vec!["ir::logic"]),
         (
             "strategy",
-            vec!["spec", "compile", "abstraction", "logic", "load", "game"],
+            vec![
+                "spec",
+                "ir::lower",
+                "abstraction",
+                "ir::logic",
+                "load",
+                "game",
+            ],
         ),
         (
             "check",
             vec![
                 "spec",
-                "compile",
+                "ir::lower",
                 "abstraction",
-                "logic",
+                "ir::logic",
                 "load",
                 "game",
                 "strategy",
@@ -60,9 +75,9 @@ fn allowed() -> BTreeMap<&'static str, Vec<&'static str>> {
             "revision",
             vec![
                 "spec",
-                "compile",
+                "ir::lower",
                 "abstraction",
-                "logic",
+                "ir::logic",
                 "load",
                 "game",
                 "strategy",
@@ -72,17 +87,24 @@ fn allowed() -> BTreeMap<&'static str, Vec<&'static str>> {
         (
             "session",
             vec![
-                "spec", "compile", "logic", "load", "game", "check", "strategy", "revision",
+                "spec",
+                "ir::lower",
+                "ir::logic",
+                "load",
+                "game",
+                "check",
+                "strategy",
+                "revision",
             ],
         ),
         (
             "simulate",
             vec![
                 "spec",
-                "compile",
+                "ir::lower",
                 "abstraction",
-                "dynamics",
-                "logic",
+                "abstraction::dynamics",
+                "ir::logic",
                 "load",
                 "game",
                 "check",
@@ -93,6 +115,16 @@ fn allowed() -> BTreeMap<&'static str, Vec<&'static str>> {
         ("cli", cli),
         ("tui", library),
     ])
+}
+
+/// The layer a module path (`abstraction::dynamics::growth`) belongs to: the longest
+/// listed prefix of it.
+fn unit<'a>(allowed: &BTreeMap<&'a str, Vec<&'a str>>, path: &str) -> Option<&'a str> {
+    allowed
+        .keys()
+        .filter(|k| path == **k || path.starts_with(&format!("{k}::")))
+        .max_by_key(|k| k.len())
+        .copied()
 }
 
 /// External crates and the top-level modules that may name them.
@@ -115,11 +147,14 @@ fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
     }
 }
 
-/// `src/game/ops.rs` → `game`; `src/tui.rs` → `tui`; `src/lib.rs` → `lib`.
-fn top_module(src: &Path, file: &Path) -> String {
-    let relative = file.strip_prefix(src).unwrap();
-    let first = relative.components().next().unwrap().as_os_str();
-    first.to_string_lossy().trim_end_matches(".rs").to_string()
+/// `src/game/ops.rs` → `game::ops`; `src/tui.rs` → `tui`; `src/lib.rs` → `lib`.
+fn module_path(src: &Path, file: &Path) -> String {
+    let relative = file.strip_prefix(src).unwrap().with_extension("");
+    relative
+        .components()
+        .map(|c| c.as_os_str().to_string_lossy().into_owned())
+        .collect::<Vec<_>>()
+        .join("::")
 }
 
 /// The code of a line: nothing after `//` (doc comments included).
@@ -127,7 +162,7 @@ fn code(line: &str) -> &str {
     line.split("//").next().unwrap_or("")
 }
 
-/// The module names that follow `crate::` on a line of code.
+/// The module paths (up to three segments) that follow `crate::` on a line of code.
 fn crate_paths(line: &str) -> Vec<String> {
     line.match_indices("crate::")
         .filter(|(at, _)| {
@@ -138,10 +173,15 @@ fn crate_paths(line: &str) -> Vec<String> {
                 .is_none_or(|c| !c.is_alphanumeric() && c != '_')
         })
         .map(|(at, m)| {
-            line[at + m.len()..]
+            let path: String = line[at + m.len()..]
                 .chars()
-                .take_while(|c| c.is_alphanumeric() || *c == '_')
-                .collect()
+                .take_while(|c| c.is_alphanumeric() || *c == '_' || *c == ':')
+                .collect();
+            path.split("::")
+                .filter(|s| !s.is_empty())
+                .take(3)
+                .collect::<Vec<_>>()
+                .join("::")
         })
         .collect()
 }
@@ -156,23 +196,26 @@ fn imports_follow_the_layers_of_architecture_md() {
     let mut broken = Vec::new();
     let mut checked = 0;
     for file in &files {
-        let module = top_module(&src, file);
-        if module == "lib" || module == "main" {
+        let path = module_path(&src, file);
+        if path == "lib" || path == "main" {
             continue;
         }
-        let may = allowed.get(module.as_str()).unwrap_or_else(|| {
+        let module = unit(&allowed, &path).unwrap_or_else(|| {
             panic!(
-                "{}: module `{module}` is not in ARCHITECTURE.md",
+                "{}: module `{path}` is not in ARCHITECTURE.md",
                 file.display()
             )
         });
+        let may = &allowed[module];
         let text = std::fs::read_to_string(file).unwrap();
         for (n, line) in text.lines().enumerate() {
             let line = code(line);
             for target in crate_paths(line) {
                 checked += 1;
-                let known = allowed.contains_key(target.as_str());
-                if known && target != module && !may.contains(&target.as_str()) {
+                let Some(target) = unit(&allowed, &target) else {
+                    continue;
+                };
+                if target != module && !may.contains(&target) {
                     broken.push(format!(
                         "{}:{}: `{module}` may not import `{target}`",
                         file.display(),
@@ -183,7 +226,8 @@ fn imports_follow_the_layers_of_architecture_md() {
             for (name, owners) in EXTERNAL {
                 let named =
                     line.contains(&format!("{name}::")) || line.contains(&format!("use {name}"));
-                if named && !owners.contains(&module.as_str()) {
+                let top = module.split("::").next().unwrap_or(module);
+                if named && !owners.contains(&top) {
                     broken.push(format!(
                         "{}:{}: only {owners:?} may use `{name}`",
                         file.display(),
@@ -200,14 +244,19 @@ fn imports_follow_the_layers_of_architecture_md() {
 /// The rules themselves: the scan does see a crossing import.
 #[test]
 fn a_crossing_import_is_seen() {
-    assert_eq!(crate_paths("use crate::tui::view;"), ["tui"]);
+    assert_eq!(crate_paths("use crate::tui::view;"), ["tui::view"]);
     assert_eq!(
         crate_paths("    let x = crate::game::ops::Ops::new(1);"),
-        ["game"]
+        ["game::ops::Ops"]
     );
     assert!(crate_paths("use specmend::tui;").is_empty());
     assert_eq!(code("let a = 1; // crate::tui"), "let a = 1; ");
     let allowed = allowed();
+    assert_eq!(unit(&allowed, "game::ops::Ops"), Some("game"));
+    assert_eq!(
+        unit(&allowed, "abstraction::dynamics::growth"),
+        Some("abstraction::dynamics")
+    );
     assert!(!allowed["game"].contains(&"revision"));
     assert!(!allowed["session"].contains(&"tui"));
 }

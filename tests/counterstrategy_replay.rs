@@ -3,9 +3,10 @@
 //! The engine is used only through `check::load`, `check::counterstrategy_json` and (for the
 //! duality check) `SymbolicGame::{solve, solve_env}`; every judgement below is the referee's.
 //!
-//! The referee's solver keeps its game private, so [`Explicit`] rebuilds the same explicit game
-//! from the referee's `successors` and `Formula::eval` and iterates the same `Win` fixpoint; its
-//! count of winning initial positions is checked against `referee::solver::solve`.
+//! The referee's explicit game over every position (`referee::explicit::Explicit`) is built
+//! from the referee's `successors` and `Formula::eval` and iterates the same `Win` fixpoint as
+//! its solver; its count of winning initial positions is checked against
+//! `referee::solver::solve`.
 //!
 //! For each counterstrategy of an unrealizable spec:
 //! - (a) the initial states are exactly the initial positions outside `Win`, and every state's
@@ -35,11 +36,14 @@
 #[allow(dead_code)]
 mod referee;
 
-use std::collections::{BTreeMap, BTreeSet, HashMap};
+use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 
+use referee::explicit::{Explicit, position};
+use referee::formula::holds_all;
 use referee::formula::{Cmd, Formula, State};
 use referee::generator::{Section, Task, random_task};
+use referee::replay::{env_next, sccs, show};
 use referee::solver::successors;
 use serde_json::Value;
 
@@ -114,207 +118,6 @@ struct Problem {
 
 fn problem(kind: Kind, what: String) -> Problem {
     Problem { kind, what }
-}
-
-fn show(task: &Task, s: &State) -> String {
-    let inputs: Vec<String> = task
-        .inputs
-        .iter()
-        .enumerate()
-        .map(|(i, n)| format!("{n}={}", s.inputs >> i & 1))
-        .collect();
-    format!(
-        "({}, {}, x{})",
-        inputs.join(" "),
-        s.cmd.map_or("-", Cmd::name),
-        s.cell + 1
-    )
-}
-
-fn holds_all(fs: &[Formula], cur: &State, nxt: &State) -> bool {
-    fs.iter().all(|f| f.eval(cur, nxt))
-}
-
-/// The state the referee evaluates env safety on: env safety primes inputs only (validated).
-fn env_next(inputs: u32) -> State {
-    State {
-        inputs,
-        regions: 0,
-        cmd: None,
-        cell: usize::MAX,
-    }
-}
-
-fn position(task: &Task, inputs: u32, cmd: Option<Cmd>, cell: usize) -> State {
-    State {
-        inputs,
-        regions: task.region_mask(cell),
-        cmd,
-        cell,
-    }
-}
-
-// ---------------------------------------------------------------------------------------------
-// The referee's game, explicitly.
-
-/// One outcome `y'` of an available command after a legal input.
-#[derive(Clone, Copy)]
-struct Succ {
-    next: usize,
-    safe: bool,
-    js: u32,
-    je: u32,
-}
-
-/// The system's answers to one legal input: each available command with its outcomes.
-type Answers = Vec<(Cmd, Vec<Succ>)>;
-
-/// Every position of a task (all inputs, no command or any robot command, every free cell),
-/// `moves[v] = [(x', answers)]` over the legal inputs `x'`, and `Win`.
-struct Explicit {
-    positions: Vec<State>,
-    index: HashMap<(u32, Option<Cmd>, usize), usize>,
-    moves: Vec<Vec<(u32, Answers)>>,
-    win: Vec<bool>,
-}
-
-fn goal_bits(fs: &[Formula], cur: &State, nxt: &State) -> u32 {
-    if fs.is_empty() {
-        return 1;
-    }
-    fs.iter()
-        .enumerate()
-        .filter(|(_, f)| f.eval(cur, nxt))
-        .fold(0, |acc, (i, _)| acc | 1 << i)
-}
-
-impl Explicit {
-    fn new(task: &Task) -> Explicit {
-        let mut positions = Vec::new();
-        let mut index = HashMap::new();
-        let cmds: Vec<Option<Cmd>> = std::iter::once(None)
-            .chain(task.commands.iter().copied().map(Some))
-            .collect();
-        for x in 0..1u32 << task.inputs.len() {
-            for &c in &cmds {
-                for y in task.free_cells() {
-                    index.insert((x, c, y), positions.len());
-                    positions.push(position(task, x, c, y));
-                }
-            }
-        }
-        let moves = positions
-            .iter()
-            .map(|cur| {
-                (0..1u32 << task.inputs.len())
-                    .filter(|&x2| holds_all(&task.env.safety, cur, &env_next(x2)))
-                    .map(|x2| {
-                        let sys = Cmd::ALL
-                            .into_iter()
-                            .filter_map(|c| successors(task, cur.cell, c).map(|ys| (c, ys)))
-                            .map(|(c, ys)| {
-                                let outs = ys
-                                    .into_iter()
-                                    .map(|y2| {
-                                        let nxt = position(task, x2, Some(c), y2);
-                                        Succ {
-                                            next: index[&(x2, Some(c), y2)],
-                                            safe: holds_all(&task.sys.safety, cur, &nxt),
-                                            js: goal_bits(&task.sys.liveness, cur, &nxt),
-                                            je: goal_bits(&task.env.liveness, cur, &nxt),
-                                        }
-                                    })
-                                    .collect();
-                                (c, outs)
-                            })
-                            .collect();
-                        (x2, sys)
-                    })
-                    .collect()
-            })
-            .collect();
-        let mut e = Explicit {
-            positions,
-            index,
-            moves,
-            win: vec![],
-        };
-        e.win = e.solve(
-            task.sys.liveness.len().max(1),
-            task.env.liveness.len().max(1),
-        );
-        e
-    }
-
-    fn cpre(&self, target: &dyn Fn(&Succ) -> bool) -> Vec<bool> {
-        self.moves
-            .iter()
-            .map(|env| {
-                env.iter().all(|(_, sys)| {
-                    sys.iter()
-                        .any(|(_, ys)| ys.iter().all(|s| s.safe && target(s)))
-                })
-            })
-            .collect()
-    }
-
-    /// `νZ. ∧i μY. ∨j νX. CPre((Js_i ∧ Z') ∨ Y' ∨ (¬Je_j ∧ X'))`, as the referee's solver.
-    fn solve(&self, n_js: usize, n_je: usize) -> Vec<bool> {
-        let n = self.moves.len();
-        let mut z = vec![true; n];
-        loop {
-            let mut z_new = vec![true; n];
-            for i in 0..n_js {
-                let mut y = vec![false; n];
-                loop {
-                    let mut y_new = vec![false; n];
-                    for j in 0..n_je {
-                        let mut x = vec![true; n];
-                        loop {
-                            let x_new = self.cpre(&|s| {
-                                (s.js >> i & 1 == 1 && z[s.next])
-                                    || y[s.next]
-                                    || (s.je >> j & 1 == 0 && x[s.next])
-                            });
-                            if x_new == x {
-                                break;
-                            }
-                            x = x_new;
-                        }
-                        for (a, b) in y_new.iter_mut().zip(&x) {
-                            *a |= *b;
-                        }
-                    }
-                    if y_new == y {
-                        break;
-                    }
-                    y = y_new;
-                }
-                for (a, b) in z_new.iter_mut().zip(&y) {
-                    *a &= *b;
-                }
-            }
-            if z_new == z {
-                return z;
-            }
-            z = z_new;
-        }
-    }
-
-    fn win_at(&self, s: &State) -> bool {
-        self.win[self.index[&(s.inputs, s.cmd, s.cell)]]
-    }
-
-    fn initial(&self, task: &Task) -> Vec<usize> {
-        (0..self.positions.len())
-            .filter(|&v| {
-                let s = &self.positions[v];
-                s.cmd.is_none()
-                    && holds_all(&task.env.init, s, s)
-                    && holds_all(&task.sys.init, s, s)
-            })
-            .collect()
-    }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -448,60 +251,6 @@ fn decode(task: &Task, json: &Value) -> Result<Vec<CState>, String> {
 
 // ---------------------------------------------------------------------------------------------
 // The checks.
-
-/// Iterative Tarjan: the SCC index of every node.
-fn sccs(adj: &[Vec<usize>]) -> Vec<usize> {
-    const UNSEEN: usize = usize::MAX;
-    let n = adj.len();
-    let (mut index, mut low) = (vec![UNSEEN; n], vec![0; n]);
-    let mut on_stack = vec![false; n];
-    let (mut stack, mut comp) = (Vec::new(), vec![UNSEEN; n]);
-    let (mut next, mut ncomp) = (0, 0);
-    for root in 0..n {
-        if index[root] != UNSEEN {
-            continue;
-        }
-        let mut call: Vec<(usize, usize)> = vec![(root, 0)];
-        index[root] = next;
-        low[root] = next;
-        next += 1;
-        stack.push(root);
-        on_stack[root] = true;
-        while let Some(&(v, i)) = call.last() {
-            if i < adj[v].len() {
-                call.last_mut().expect("non-empty").1 += 1;
-                let w = adj[v][i];
-                if index[w] == UNSEEN {
-                    index[w] = next;
-                    low[w] = next;
-                    next += 1;
-                    stack.push(w);
-                    on_stack[w] = true;
-                    call.push((w, 0));
-                } else if on_stack[w] {
-                    low[v] = low[v].min(index[w]);
-                }
-            } else {
-                call.pop();
-                if let Some(&(p, _)) = call.last() {
-                    low[p] = low[p].min(low[v]);
-                }
-                if low[v] == index[v] {
-                    loop {
-                        let w = stack.pop().expect("v is on the stack");
-                        on_stack[w] = false;
-                        comp[w] = ncomp;
-                        if w == v {
-                            break;
-                        }
-                    }
-                    ncomp += 1;
-                }
-            }
-        }
-    }
-    comp
-}
 
 /// (a): initial states and the region.
 fn check_initial(task: &Task, game: &Explicit, cs: &[CState]) -> Vec<Problem> {
@@ -1199,17 +948,6 @@ fn play_mutations_are_detected() {
     let mut t = one_cell();
     t.sys.liveness = vec![];
     assert!(!check_plays(&t, &hand).is_empty());
-}
-
-/// Tarjan on a small graph with a self-loop, a 3-cycle and a sink.
-#[test]
-fn sccs_small_graph() {
-    let adj = vec![vec![1], vec![2], vec![0, 3], vec![3], vec![]];
-    let c = sccs(&adj);
-    assert_eq!(c[0], c[1]);
-    assert_eq!(c[1], c[2]);
-    assert_ne!(c[2], c[3]);
-    assert_ne!(c[3], c[4]);
 }
 
 /// slugs' unrealizable examples (slugs' initial rule, no abstraction): the environment's region

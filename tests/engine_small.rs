@@ -1,10 +1,13 @@
 //! Hand-made games with answers derived by hand, through the public engine API.
 
 use specmend::check::check_game;
-use specmend::logic::{Formula, Game, InitRule, Owner, Variable};
+use specmend::ir::logic::{Formula, Game, InitRule, Owner, Variable};
 
 /// Input `a`, output `b`, `G(b' <-> a')`, sys goal `GF b`, env goals as given.
-fn follower(env_liveness: Vec<specmend::logic::F>, env_safety: Vec<specmend::logic::F>) -> Game {
+fn follower(
+    env_liveness: Vec<specmend::ir::logic::F>,
+    env_safety: Vec<specmend::ir::logic::F>,
+) -> Game {
     Game {
         variables: vec![
             Variable::boolean("a", Owner::Env),

@@ -12,9 +12,9 @@
 
 use biodivine_lib_bdd::BddVariable;
 use specmend::check::{DEFAULT_NODE_BUDGET, check_game};
-use specmend::dddmp::{self, DddmpBdd, Node};
 use specmend::game::SymbolicGame;
-use specmend::logic::{Game, MoveTable};
+use specmend::ir::logic::{Game, MoveTable};
+use specmend::slugs::dddmp::{self, DddmpBdd, Node};
 use specmend::slugs::{self, SlugsError};
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -146,7 +146,11 @@ fn the_import_adds_progress_and_slugs_initial_rule() {
         let motion = game.motion.as_ref().expect("an abstraction");
         assert!(motion.progress, "{spec}");
         assert_eq!(motion.no_command, None, "{spec}");
-        assert_eq!(game.init_rule, specmend::logic::InitRule::Slugs, "{spec}");
+        assert_eq!(
+            game.init_rule,
+            specmend::ir::logic::InitRule::Slugs,
+            "{spec}"
+        );
         let cells = game.variables[motion.cell].domain;
         assert_eq!(motion.free_cells, (0..cells).collect::<Vec<_>>(), "{spec}");
     }

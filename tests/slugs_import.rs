@@ -2,7 +2,7 @@
 //! generated `.structuredslugs` agrees with slugs' own compiled `.slugsin` on random valuations,
 //! targeted semantics and errors, and no input makes the parser panic.
 
-use specmend::logic::{F, Formula, Game, Owner};
+use specmend::ir::logic::{F, Formula, Game, Owner};
 use specmend::slugs::{self, Dialect, SlugsError};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -247,7 +247,7 @@ fn format_example_compiles_like_slugs() {
     assert_eq!(game.sys_init.len(), 2);
     assert_eq!(game.sys_safety.len(), 3);
     assert_eq!((game.env_liveness.len(), game.sys_liveness.len()), (1, 1));
-    assert_eq!(game.init_rule, specmend::logic::InitRule::Slugs);
+    assert_eq!(game.init_rule, specmend::ir::logic::InitRule::Slugs);
     assert!(game.motion.is_none());
     // The limit `pos' <= 2`: pos' = 3 is excluded, pos' = 2 allowed.
     let limit = &game.env_safety[2];

@@ -8,7 +8,7 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use specmend::tui::analysis::analyse;
 use specmend::tui::app::{App, Effect, Key};
-use specmend::tui::theme::{self, Theme};
+use specmend::tui::theme::{self, Glyph, Role, Theme};
 use specmend::tui::view;
 use specmend::tui::worker::Update;
 use std::path::{Path, PathBuf};
@@ -320,9 +320,9 @@ fn highlights_have_their_theme_styles_and_glyphs() {
         let t = &app.theme;
         let mut found = 0;
         for (what, role) in [
-            ("deadlock", "deadlock"),
-            ("committed", "committed"),
-            ("robot", "robot"),
+            (Glyph::Deadlock, Role::Deadlock),
+            (Glyph::Committed, Role::Committed),
+            (Glyph::Robot, Role::Robot),
         ] {
             let glyph = t.glyph(what).to_string();
             let area = buffer.area;
@@ -335,12 +335,12 @@ fn highlights_have_their_theme_styles_and_glyphs() {
                 assert_eq!(
                     cell.bg,
                     t.style(role).bg.unwrap_or(cell.bg),
-                    "{name} {what}"
+                    "{name} {what:?}"
                 );
                 assert_eq!(
                     cell.fg,
                     t.style(role).fg.unwrap_or(cell.fg),
-                    "{name} {what}"
+                    "{name} {what:?}"
                 );
                 found += 1;
             }
@@ -534,7 +534,11 @@ fn continuous_models_show_an_execution_with_the_heading() {
         let glyph = buffer[(x, y)].symbol().to_string();
         match placed.heading {
             Some(_) => assert!("→↗↑↖←↙↓↘".contains(&glyph), "step {step}: {glyph:?}"),
-            None => assert_eq!(glyph, app.theme.glyph("robot").to_string(), "step {step}"),
+            None => assert_eq!(
+                glyph,
+                app.theme.glyph(Glyph::Robot).to_string(),
+                "step {step}"
+            ),
         }
     }
     app.step = 0;
@@ -605,13 +609,13 @@ fn mid_trace_on_the_livelock() {
     let buffer = frame(&app, 100, 30);
     // The path drawn so far uses the trace glyph in one of the two trace styles.
     let t = &app.theme;
-    let trace = t.glyph("trace").to_string();
+    let trace = t.glyph(Glyph::Trace).to_string();
     let styled = (1..6)
         .flat_map(|y| (1..8).map(move |x| (x, y)))
         .filter(|&(x, y)| buffer[(x, y)].symbol() == trace)
         .all(|(x, y)| {
             let fg = buffer[(x, y)].fg;
-            Some(fg) == t.style("trace_on").fg || Some(fg) == t.style("trace_off").fg
+            Some(fg) == t.style(Role::TraceOn).fg || Some(fg) == t.style(Role::TraceOff).fg
         });
     assert!(styled);
     insta::assert_snapshot!(text(&buffer));

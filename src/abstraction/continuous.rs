@@ -1,7 +1,7 @@
 //! The discrete abstraction `S_a(τ, η, μ)` of a continuous model (the paper's Definition 2):
 //! the state grid `[X]η`, the input grid `[U]μ`, and successors from the integrated centre
 //! plus the componentwise growth bound (eq. (abstransFC) with `β` replaced by
-//! [`crate::dynamics::growth::componentwise`]).
+//! [`crate::abstraction::dynamics::growth::componentwise`]).
 //!
 //! Geometry. The workspace is the map's extent, `x` to the right and `y` upwards from the
 //! map's bottom-left corner, in metres. Position cells have width `η` and are centred in the
@@ -21,10 +21,10 @@
 //! map's `#`). Between samples the robot moves at most `b·τ ≤ ε`; obstacles are not inflated
 //! by that margin (regions are, see [`region_cells`]).
 
-use crate::dynamics::growth::componentwise;
-use crate::dynamics::integrate::{STEP, flow};
-use crate::dynamics::{CoordinateKind, Model, model_named};
-use crate::logic::{Factored, Field};
+use crate::abstraction::dynamics::growth::componentwise;
+use crate::abstraction::dynamics::integrate::{STEP, flow};
+use crate::abstraction::dynamics::{CoordinateKind, Model, model_named};
+use crate::ir::logic::{Factored, Field};
 use crate::spec::{ContinuousRobot, Workspace};
 use std::f64::consts::{PI, TAU};
 

@@ -2,7 +2,7 @@
 //! lets a move overshoot, `[robot.moves]` restricts commands per cell, and a command is
 //! available only if every successor is a free cell inside the map.
 
-use crate::logic::MoveTable;
+use crate::ir::logic::MoveTable;
 use crate::spec::{Command, GridRobot, Workspace};
 
 /// The successors of `command` from `cell`, or `None` when the command is not available there

@@ -8,7 +8,7 @@
 //! BDD to the next state an order-preserving relabelling ([`Encoding::prime`]).
 
 use crate::game::GameError;
-use crate::logic::{Owner, Variable};
+use crate::ir::logic::{Owner, Variable};
 use biodivine_lib_bdd::{
     Bdd, BddNode, BddPointer, BddVariable, BddVariableSet, BddVariableSetBuilder,
 };

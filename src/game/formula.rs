@@ -1,10 +1,10 @@
-//! [`crate::logic::Formula`] DAGs → BDDs, memoised per shared node, without recursion (slugs'
+//! [`crate::ir::logic::Formula`] DAGs → BDDs, memoised per shared node, without recursion (slugs'
 //! generated files nest formulas thousands deep).
 
 use crate::game::GameError;
 use crate::game::encoding::Encoding;
 use crate::game::ops::Ops;
-use crate::logic::{F, Formula};
+use crate::ir::logic::{F, Formula};
 use biodivine_lib_bdd::Bdd;
 use std::collections::HashMap;
 

@@ -11,7 +11,7 @@
 use crate::game::GameError;
 use crate::game::encoding::Encoding;
 use crate::game::ops::Ops;
-use crate::logic::{Factored, Motion, MoveTable};
+use crate::ir::logic::{Factored, Motion, MoveTable};
 use biodivine_lib_bdd::{Bdd, BddVariable};
 
 /// `δa(y, u', y')` (masked by availability) and `avail(y, u')` of `motion`.

@@ -8,7 +8,7 @@
 //! of their hyperedges until the total span stops shrinking. A group is one slugs integer
 //! (the bits `x@0.0.5`, `x@1`, … stay together, least significant first) or one Boolean.
 
-use crate::logic::{F, Formula, Game, Owner, VarId};
+use crate::ir::logic::{F, Formula, Game, Owner, VarId};
 use std::collections::{HashMap, HashSet};
 
 /// The game variables in the order their bits should be allocated.

@@ -3,7 +3,7 @@
 
 use crate::game::GameError;
 use crate::game::symbolic::SymbolicGame;
-use crate::logic::InitRule;
+use crate::ir::logic::InitRule;
 use biodivine_lib_bdd::Bdd;
 
 /// The winning region and what the strategy extraction needs from the last pass.

@@ -7,7 +7,7 @@ use crate::game::formula::FormulaCompiler;
 use crate::game::motion;
 use crate::game::ops::Ops;
 use crate::game::partition::Partitioned;
-use crate::logic::{F, Game, InitRule, Owner};
+use crate::ir::logic::{F, Game, InitRule, Owner};
 use biodivine_lib_bdd::{Bdd, BddVariable};
 
 /// The abstraction's part of the game, for tasks with a robot.

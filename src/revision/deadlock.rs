@@ -10,8 +10,8 @@
 //! So the revisions for a deadlock state `q` are `ψ1(q) -> !ψ2(q)'` and `ψ2(q)' -> !ψ1(q)'`,
 //! exactly the paper's eqs. envSafetySimple / sysSafetySimple.
 
-use crate::compile::Layout;
-use crate::logic::Game;
+use crate::ir::logic::Game;
+use crate::ir::lower::Layout;
 use crate::spec::{Command, Robot, Task};
 use crate::strategy::counter::{CounterState, CounterStrategy, OutcomeKind};
 use std::collections::{BTreeMap, BTreeSet, VecDeque};

@@ -7,8 +7,8 @@ use super::{Revision, RevisionKind};
 use crate::game::SymbolicGame;
 use crate::game::solve::ForcedStarts;
 use crate::game::symbolic::Extension;
+use crate::ir::logic::F;
 use crate::load::Loaded;
-use crate::logic::F;
 
 /// Decides whether revisions keep the environment's power to force its assumptions.
 pub(crate) struct Judge<'a> {
@@ -75,6 +75,6 @@ pub(crate) fn lowered(
         return Err(crate::Error::NotATask);
     };
     let located = crate::spec::formula_of(task, &revision.formula)?;
-    let f = crate::compile::lower(task, layout, &located);
+    let f = crate::ir::lower::lower(task, layout, &located);
     Ok((located, f))
 }

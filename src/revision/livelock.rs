@@ -18,8 +18,8 @@
 //! different from the counterstrategy's.
 
 use super::deadlock::{Psi1, cube_next, not_cube_next};
-use crate::compile::Layout;
-use crate::logic::Game;
+use crate::ir::logic::Game;
+use crate::ir::lower::Layout;
 use crate::spec::{Expr, Symbol, Task};
 use crate::strategy::counter::CounterStrategy;
 use crate::strategy::cuts::{Cut, all_inputs};

@@ -20,8 +20,8 @@
 use super::judge::Judge;
 use super::{Cause, Proposal, Revision, RevisionKind};
 use crate::abstraction::continuous::{StateGrid, distance_to_squares};
-use crate::compile::Geometry;
 use crate::game::SymbolicGame;
+use crate::ir::lower::Geometry;
 use crate::load::Loaded;
 use crate::strategy::zones;
 use std::collections::{BTreeMap, BTreeSet, HashSet};

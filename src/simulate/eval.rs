@@ -6,7 +6,7 @@
 //! call stack; the spec parser bounds depth at [`crate::spec::MAX_FORMULA_DEPTH`] anyway.
 
 use crate::abstraction::continuous::{StateGrid, distance_to_squares};
-use crate::logic::Formula;
+use crate::ir::logic::Formula;
 use crate::spec::{Expr, Symbol, Workspace};
 
 /// Slack when a distance exactly equals a `near(...)` bound (as the abstraction uses).
@@ -97,7 +97,7 @@ pub fn names_of(expr: &Expr) -> Vec<(Symbol, bool)> {
 
 /// The meaning of a name that denotes abstract states, at cell `code`: a cell name `xK`
 /// holds when the cell's centre lies in map square `K`; `near(r, d)` when the centre lies
-/// within `d` metres of region `r` (as [`crate::compile`] reads them for continuous models).
+/// within `d` metres of region `r` (as [`crate::ir::lower`] reads them for continuous models).
 /// Other symbols are not abstract and give `None`.
 pub fn abstract_name(ws: &Workspace, grid: &StateGrid, symbol: Symbol, code: u32) -> Option<bool> {
     let centre = grid.centre(code);

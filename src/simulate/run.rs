@@ -10,7 +10,7 @@ use super::start::{self, Start};
 use super::summary::{Final, Summary};
 use super::verify::Verifier;
 use super::{SimulateError, World};
-use crate::dynamics::integrate::{STEP, flow_with};
+use crate::abstraction::dynamics::integrate::{STEP, flow_with};
 
 /// One sample of the closed loop: the game position and the continuous state at `t = kτ`.
 #[derive(Clone, Debug, PartialEq)]

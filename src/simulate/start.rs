@@ -4,7 +4,7 @@
 use super::eval::eval_formula;
 use super::prng::SplitMix64;
 use super::{SimulateError, World};
-use crate::logic::Motion;
+use crate::ir::logic::Motion;
 
 /// Most inputs whose valuations are enumerated to find initial positions.
 pub const MAX_ENUMERATED_INPUTS: usize = 16;

@@ -2,7 +2,7 @@
 //! be perturbed by hand and checked):
 //!
 //! 1. the new cell is one the abstraction predicted ([`Step::predicted`]), and the explicit
-//!    move table ([`crate::logic::MoveTable::successors`]) agrees with that prediction;
+//!    move table ([`crate::ir::logic::MoveTable::successors`]) agrees with that prediction;
 //! 2. at every integration step the state lies in the workspace and off obstacles;
 //! 3. every `[sys] safety` formula holds on the true positions: unprimed regions at the
 //!    sample `ξ(kτ)`, primed regions at every integration step `ξ(t)`, `t ∈ (kτ, (k+1)τ]`;

@@ -5,7 +5,7 @@
 //! The depth lets the readers refuse formulas so deep that dropping or walking them recursively
 //! would overflow the stack ([`MAX_DEPTH`]).
 
-use crate::logic::{F, Formula};
+use crate::ir::logic::{F, Formula};
 
 /// The deepest formula a reader builds (nodes on the longest path from the root).
 pub(super) const MAX_DEPTH: u32 = 10_000;

@@ -14,7 +14,7 @@ use super::lexer::{Keyword, Tok, Token, lex, unknown};
 use super::lines::Section;
 use super::report::{Fault, end_column};
 use super::scope::Scope;
-use crate::logic::F;
+use crate::ir::logic::F;
 
 /// Deepest nesting of brackets accepted, so that parsing cannot overflow the stack.
 pub(super) const MAX_NESTING: usize = 100;

@@ -3,7 +3,7 @@
 
 use super::lines::Section;
 use super::scope::Scope;
-use crate::logic::{F, Formula, Owner, VarId};
+use crate::ir::logic::{F, Formula, Owner, VarId};
 use std::collections::HashMap;
 
 /// One declared integer variable.

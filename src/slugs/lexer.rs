@@ -4,7 +4,7 @@
 use super::integers::Ints;
 use super::report::Fault;
 use super::scope::Scope;
-use crate::logic::VarId;
+use crate::ir::logic::VarId;
 
 /// Reserved words of the structured language (case-sensitive).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

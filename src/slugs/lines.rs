@@ -1,7 +1,7 @@
 //! Source lines and the sections of a slugs file, with the variables each section may use
 //! (SLUGS_FORMAT.md §1.3).
 
-use crate::logic::{F, Game, InitRule, Owner, Variable};
+use crate::ir::logic::{F, Game, InitRule, Owner, Variable};
 
 /// The 1-based numbered lines of `source` (split on `\n`; a trailing `\r` stays in the text
 /// and is trimmed with the other whitespace).

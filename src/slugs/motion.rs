@@ -87,8 +87,8 @@
 use super::SlugsError;
 use super::lines::Section;
 use super::report::Fault;
-use crate::dddmp::{self, DddmpBdd, DddmpError, EnumerateError, Span};
-use crate::logic::{F, Formula, Game, InitRule, Motion, MoveTable, Owner, VarId, Variable};
+use crate::ir::logic::{F, Formula, Game, InitRule, Motion, MoveTable, Owner, VarId, Variable};
+use crate::slugs::dddmp::{self, DddmpBdd, DddmpError, EnumerateError, Span};
 use std::collections::{BTreeMap, HashMap, HashSet};
 
 /// Largest number of `(cell, command, successor)` triples expanded from the BDD.

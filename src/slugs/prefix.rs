@@ -6,7 +6,7 @@ use super::arith::MAX_DEPTH;
 use super::lines::Section;
 use super::report::{Fault, end_column};
 use super::scope::Scope;
-use crate::logic::{F, Formula};
+use crate::ir::logic::{F, Formula};
 
 /// The whitespace-separated tokens of `raw` with their 1-based columns.
 fn tokens(raw: &str) -> Vec<(usize, &str)> {

@@ -1,7 +1,7 @@
 //! The declared Boolean variables of a slugs file, found by their plain and primed names.
 
 use super::lines::Section;
-use crate::logic::{F, Formula, Owner, VarId, Variable};
+use crate::ir::logic::{F, Formula, Owner, VarId, Variable};
 use std::collections::HashMap;
 
 /// Variables in declaration order, each also reachable as `name'` (its next copy).

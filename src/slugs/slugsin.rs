@@ -12,7 +12,7 @@ use super::motion::{self, MotionDecls, MotionSection};
 use super::prefix;
 use super::report::{Fault, locate};
 use super::scope::Scope;
-use crate::logic::{Game, Owner};
+use crate::ir::logic::{Game, Owner};
 
 /// Reads a whole `.slugsin` file; `path` is only used in messages.
 pub(super) fn parse(source: &str, path: &str) -> Result<Game, SlugsError> {

@@ -9,7 +9,7 @@ use super::lines::{HEADERS, Properties, Section, numbered};
 use super::prefix;
 use super::report::{Fault, locate};
 use super::scope::Scope;
-use crate::logic::{Game, Owner};
+use crate::ir::logic::{Game, Owner};
 
 /// Sections the compiler accepts but plain slugs cannot read once they hold a line.
 const COMPILER_ONLY: [&str; 7] = [

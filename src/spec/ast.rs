@@ -1,6 +1,6 @@
 //! A task as written in a TOML spec file, with every name resolved and every formula located
 //! in its source (SPEC_FORMAT.md). Produced by [`crate::spec::parse`]; consumed by
-//! [`crate::compile`].
+//! [`crate::ir::lower`].
 
 use std::collections::BTreeMap;
 
@@ -136,7 +136,7 @@ pub struct GridRobot {
 /// the paper's Definition 2 and the region margin of eq. (epsformula).
 #[derive(Clone, Debug, PartialEq)]
 pub struct ContinuousRobot {
-    /// The model's name, as [`crate::dynamics::model_named`] knows it.
+    /// The model's name, as [`crate::abstraction::dynamics::model_named`] knows it.
     pub model: String,
     /// Sampling time `τ`, seconds.
     pub tau: f64,

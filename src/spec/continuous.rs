@@ -6,7 +6,7 @@ use toml::de::DeTable;
 use super::ast::{ContinuousRobot, Span};
 use super::report::{Diagnostic, clip};
 use super::value::{self, Value};
-use crate::dynamics::{CoordinateKind, model_named};
+use crate::abstraction::dynamics::{CoordinateKind, model_named};
 
 /// Keys of `[robot]` per model, besides `model`.
 const UNICYCLE_KEYS: [&str; 8] = [

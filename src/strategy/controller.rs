@@ -4,7 +4,7 @@
 
 use crate::game::ops::Ops;
 use crate::game::{GameError, Solution, SymbolicGame};
-use crate::logic::{InitRule, Owner};
+use crate::ir::logic::{InitRule, Owner};
 use crate::strategy::valuations::{self, assignments, decode};
 use biodivine_lib_bdd::Bdd;
 use std::collections::HashMap;
@@ -15,7 +15,7 @@ pub struct ControllerState {
     pub id: usize,
     /// Index of the system liveness guarantee being pursued.
     pub rank: usize,
-    /// Current value of every game variable, in [`crate::logic::Game::variables`] order.
+    /// Current value of every game variable, in [`crate::ir::logic::Game::variables`] order.
     pub values: Vec<u32>,
     pub initial: bool,
     pub successors: Vec<usize>,

@@ -1,8 +1,8 @@
 //! The explicit controller as JSON: every state with its labels (inputs, command, cell,
 //! regions; or slugs' variables) and its successors.
 
-use crate::compile::Layout;
-use crate::logic::Game;
+use crate::ir::logic::Game;
+use crate::ir::lower::Layout;
 use crate::spec::Task;
 use crate::strategy::controller::Controller;
 use serde_json::{Value, json};

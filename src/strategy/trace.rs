@@ -3,8 +3,8 @@
 
 use crate::game::SymbolicGame;
 use crate::game::formula::FormulaCompiler;
+use crate::ir::logic::Game;
 use crate::load::Loaded;
-use crate::logic::Game;
 use crate::strategy::counter::{CounterError, CounterStrategy, Explorer};
 use crate::strategy::guide::Guide;
 use crate::strategy::valuations;

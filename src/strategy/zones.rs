@@ -4,7 +4,7 @@
 
 use crate::game::deadlock::DeadlockRegion;
 use crate::game::{GameError, SymbolicGame};
-use crate::logic::VarId;
+use crate::ir::logic::VarId;
 use crate::strategy::valuations::{assignments, decode};
 use biodivine_lib_bdd::Bdd;
 use std::collections::{BTreeMap, BTreeSet};

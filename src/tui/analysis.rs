@@ -9,7 +9,7 @@
 //! fixpoint takes longer than the check itself on the factory unicycle.
 
 use crate::check::{CheckReport, Loaded};
-use crate::compile::Geometry;
+use crate::ir::lower::Geometry;
 use crate::revision::Proposal;
 use crate::session::{Limits, Round, Session};
 use crate::strategy::counter::Explorer;

@@ -3,7 +3,7 @@
 
 mod play;
 
-pub use super::keymap::{Binding, KEYMAP, Key};
+pub use super::keymap::{Action, Binding, KEYMAP, Key, action_of};
 pub use play::{Play, command_label};
 
 use super::analysis::Analysis;
@@ -325,34 +325,43 @@ impl App {
         if let Some(effect) = self.play_key(key) {
             return effect;
         }
+        let Some(action) = action_of(key) else {
+            return Effect::None;
+        };
+        self.act(action)
+    }
+
+    /// Carries out an action of the main view ([`KEYMAP`]).
+    fn act(&mut self, action: Action) -> Effect {
         let entries = self.entries().len();
-        match key {
-            Key::Char('p') => self.start_play(),
-            Key::Char('s') if self.map_size().is_some() => {
-                // Start on the robot's cell, or the top-left corner.
-                let (_, cols) = self.map_size().unwrap_or((1, 1));
-                let at = self
-                    .analysis
-                    .as_ref()
-                    .and_then(|a| a.placed.get(self.step))
-                    .and_then(|p| p.square)
-                    .map_or((0, 0), |k| (k as usize / cols, k as usize % cols));
-                self.cursor = Some(at);
+        match action {
+            Action::Play => self.start_play(),
+            Action::SelectCell => {
+                if let Some((_, cols)) = self.map_size() {
+                    // Start on the robot's cell, or the top-left corner.
+                    let at = self
+                        .analysis
+                        .as_ref()
+                        .and_then(|a| a.placed.get(self.step))
+                        .and_then(|p| p.square)
+                        .map_or((0, 0), |k| (k as usize / cols, k as usize % cols));
+                    self.cursor = Some(at);
+                }
             }
-            Key::Char('q') | Key::CtrlC => return Effect::Quit,
-            Key::Char('?') => self.help = true,
-            Key::Esc => self.expanded = false,
-            Key::Up | Key::Char('k') => self.selected = self.selected.saturating_sub(1),
-            Key::Down | Key::Char('j') => {
+            Action::Quit => return Effect::Quit,
+            Action::Help => self.help = true,
+            Action::Collapse => self.expanded = false,
+            Action::Up => self.selected = self.selected.saturating_sub(1),
+            Action::Down => {
                 self.selected = (self.selected + 1).min(entries.saturating_sub(1));
             }
-            Key::Enter => self.expanded = !self.expanded,
-            Key::Right | Key::Char('l') => {
+            Action::Expand => self.expanded = !self.expanded,
+            Action::NextStep => {
                 self.step = (self.step + 1).min(self.steps().saturating_sub(1));
             }
-            Key::Left | Key::Char('h') => self.step = self.step.saturating_sub(1),
-            Key::Char('0') => self.step = 0,
-            Key::Char('g') => {
+            Action::PreviousStep => self.step = self.step.saturating_sub(1),
+            Action::FirstStep => self.step = 0,
+            Action::Jump => {
                 self.step = match self.analysis.as_ref().and_then(|a| a.trace.as_ref()) {
                     Some(t) => match &t.ending {
                         crate::strategy::trace::Ending::Livelock { cycle_start, .. } => {
@@ -365,19 +374,18 @@ impl App {
                     None => 0,
                 };
             }
-            Key::Char(' ') => return self.toggle(),
-            Key::Char('w') => return Effect::Write,
-            Key::Char('e') if self.embedded => {
+            Action::Toggle => return self.toggle(),
+            Action::Write => return Effect::Write,
+            Action::Edit if self.embedded => {
                 self.message = Some(
                     "the embedded example has no file to edit: open a file with `specmend FILE`"
                         .into(),
                 );
             }
-            Key::Char('e') => return Effect::Edit,
-            Key::Char('r') => return Effect::Synthesize,
-            Key::Char('c') => return self.cancel(),
-            Key::Char('t') => self.next_theme(),
-            _ => {}
+            Action::Edit => return Effect::Edit,
+            Action::Resynthesize => return Effect::Synthesize,
+            Action::Cancel => return self.cancel(),
+            Action::NextTheme => self.next_theme(),
         }
         Effect::None
     }

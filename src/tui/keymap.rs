@@ -1,79 +1,172 @@
 //! The keys the UI understands (independent of the terminal library) and every binding as
-//! data: the help overlay is generated from [`KEYMAP`].
+//! data: the key dispatch and the help overlay both read [`KEYMAP`].
 
-/// One key binding, as the help overlay lists it.
+/// What a key of the main view does.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Action {
+    Quit,
+    Help,
+    Up,
+    Down,
+    Toggle,
+    Expand,
+    Collapse,
+    NextStep,
+    PreviousStep,
+    Jump,
+    FirstStep,
+    Write,
+    Edit,
+    SelectCell,
+    Play,
+    NextTheme,
+    Resynthesize,
+    Cancel,
+}
+
+/// One row of the keymap: the keys that trigger an action (none for a row that only
+/// documents keys of a mode, such as `o` in play mode) and how the help overlay lists it
+/// (`label` empty: the row before it already describes it).
 pub struct Binding {
-    pub keys: &'static str,
+    pub keys: &'static [Key],
+    pub action: Option<Action>,
+    pub label: &'static str,
     pub what: &'static str,
 }
 
-/// Every binding (the help overlay is generated from this list).
-pub const KEYMAP: [Binding; 16] = [
+impl Binding {
+    /// Shown in the help overlay (a row of its own).
+    pub fn listed(&self) -> bool {
+        !self.label.is_empty()
+    }
+}
+
+/// Every binding of the main view: the key dispatch reads it ([`action_of`]) and the help
+/// overlay lists it, so the two cannot disagree.
+pub const KEYMAP: [Binding; 19] = [
     Binding {
-        keys: "q, Ctrl-C",
+        keys: &[Key::Char('q'), Key::CtrlC],
+        action: Some(Action::Quit),
+        label: "q, Ctrl-C",
         what: "quit",
     },
     Binding {
-        keys: "?",
+        keys: &[Key::Char('?')],
+        action: Some(Action::Help),
+        label: "?",
         what: "show or hide this help",
     },
     Binding {
-        keys: "↑ ↓ / k j",
+        keys: &[Key::Up, Key::Char('k')],
+        action: Some(Action::Up),
+        label: "↑ ↓ / k j",
         what: "select a revision",
     },
     Binding {
-        keys: "space",
+        keys: &[Key::Down, Key::Char('j')],
+        action: Some(Action::Down),
+        label: "",
+        what: "",
+    },
+    Binding {
+        keys: &[Key::Char(' ')],
+        action: Some(Action::Toggle),
+        label: "space",
         what: "accept or reject the selected revision (re-synthesizes)",
     },
     Binding {
-        keys: "enter",
+        keys: &[Key::Enter],
+        action: Some(Action::Expand),
+        label: "enter",
         what: "show or hide the selected revision's formulas",
     },
     Binding {
-        keys: "→ ← / l h",
+        keys: &[Key::Esc],
+        action: Some(Action::Collapse),
+        label: "",
+        what: "",
+    },
+    Binding {
+        keys: &[Key::Right, Key::Char('l')],
+        action: Some(Action::NextStep),
+        label: "→ ← / l h",
         what: "next / previous step of the execution",
     },
     Binding {
-        keys: "g",
+        keys: &[Key::Left, Key::Char('h')],
+        action: Some(Action::PreviousStep),
+        label: "",
+        what: "",
+    },
+    Binding {
+        keys: &[Key::Char('g')],
+        action: Some(Action::Jump),
+        label: "g",
         what: "jump to the deadlock, or to the livelock cycle",
     },
     Binding {
-        keys: "0",
+        keys: &[Key::Char('0')],
+        action: Some(Action::FirstStep),
+        label: "0",
         what: "back to the first step",
     },
     Binding {
-        keys: "w",
+        keys: &[Key::Char('w')],
+        action: Some(Action::Write),
+        label: "w",
         what: "write the accepted revisions to FILE.revised.toml",
     },
     Binding {
-        keys: "e",
+        keys: &[Key::Char('e')],
+        action: Some(Action::Edit),
+        label: "e",
         what: "edit the file in $EDITOR, re-synthesize after",
     },
     Binding {
-        keys: "s, click",
+        keys: &[Key::Char('s')],
+        action: Some(Action::SelectCell),
+        label: "s, click",
         what: "select a map cell to see what lives there",
     },
     Binding {
-        keys: "p",
+        keys: &[Key::Char('p')],
+        action: Some(Action::Play),
+        label: "p",
         what: "play the robot from this step: ← → pick, enter or 1-9 take",
     },
     Binding {
-        keys: "o",
+        keys: &[],
+        action: None,
+        label: "o",
         what: "in play: another successor of the last command",
     },
     Binding {
-        keys: "t",
+        keys: &[Key::Char('t')],
+        action: Some(Action::NextTheme),
+        label: "t",
         what: "next theme",
     },
     Binding {
-        keys: "r",
+        keys: &[Key::Char('r')],
+        action: Some(Action::Resynthesize),
+        label: "r",
         what: "re-synthesize",
     },
     Binding {
-        keys: "c",
+        keys: &[Key::Char('c')],
+        action: Some(Action::Cancel),
+        label: "c",
         what: "cancel the running synthesis (the last result stays)",
     },
 ];
+
+/// The action `key` triggers in the main view, from [`KEYMAP`].
+pub fn action_of(key: Key) -> Option<Action> {
+    KEYMAP
+        .iter()
+        .find(|b| b.keys.contains(&key))
+        .and_then(|b| b.action)
+}
 
 /// A key, as the UI understands it (independent of the terminal library).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -86,4 +179,27 @@ pub enum Key {
     Enter,
     CtrlC,
     Esc,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_key_means_one_action_and_every_action_is_documented() {
+        let mut seen: Vec<Key> = Vec::new();
+        for (i, b) in KEYMAP.iter().enumerate() {
+            for &k in b.keys {
+                assert!(!seen.contains(&k), "{k:?} is bound twice");
+                seen.push(k);
+                assert_eq!(action_of(k), b.action, "{k:?}");
+            }
+            // A row the overlay does not list is documented by the listed row before it.
+            if !b.listed() && b.action != Some(Action::Collapse) {
+                assert!(i > 0 && KEYMAP[i - 1].listed(), "row {i} is undocumented");
+            }
+        }
+        assert_eq!(action_of(Key::Char(' ')), Some(Action::Toggle));
+        assert_eq!(action_of(Key::Char('z')), None);
+    }
 }

@@ -16,45 +16,122 @@ pub const BUILT_IN: [(&str, &str); 3] = [
     ),
 ];
 
-const ROLES: [&str; 16] = [
-    "free",
-    "obstacle",
-    "trace_off",
-    "trace_on",
-    "robot",
-    "deadlock",
-    "committed",
-    "cut",
-    "selected",
-    "accepted",
-    "title",
-    "chrome",
-    "error",
-    "good",
-    "bad",
-    "regions",
-];
-const GLYPHS: [&str; 5] = ["robot", "trace", "deadlock", "committed", "cut"];
+/// A semantic role of the UI, styled by the theme (a misspelt role does not compile).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Role {
+    Free,
+    Obstacle,
+    TraceOff,
+    TraceOn,
+    Robot,
+    Deadlock,
+    Committed,
+    Cut,
+    Selected,
+    Accepted,
+    Title,
+    Chrome,
+    Error,
+    Good,
+    Bad,
+}
+
+impl Role {
+    /// Every role, in the order theme files list them.
+    pub const ALL: [Role; 15] = [
+        Role::Free,
+        Role::Obstacle,
+        Role::TraceOff,
+        Role::TraceOn,
+        Role::Robot,
+        Role::Deadlock,
+        Role::Committed,
+        Role::Cut,
+        Role::Selected,
+        Role::Accepted,
+        Role::Title,
+        Role::Chrome,
+        Role::Error,
+        Role::Good,
+        Role::Bad,
+    ];
+
+    /// The role's key in a theme file's `[roles]`.
+    pub fn key(self) -> &'static str {
+        match self {
+            Role::Free => "free",
+            Role::Obstacle => "obstacle",
+            Role::TraceOff => "trace_off",
+            Role::TraceOn => "trace_on",
+            Role::Robot => "robot",
+            Role::Deadlock => "deadlock",
+            Role::Committed => "committed",
+            Role::Cut => "cut",
+            Role::Selected => "selected",
+            Role::Accepted => "accepted",
+            Role::Title => "title",
+            Role::Chrome => "chrome",
+            Role::Error => "error",
+            Role::Good => "good",
+            Role::Bad => "bad",
+        }
+    }
+}
+
+/// A map highlight's glyph, set by the theme.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Glyph {
+    Robot,
+    Trace,
+    Deadlock,
+    Committed,
+    Cut,
+}
+
+impl Glyph {
+    /// Every glyph, in the order theme files list them.
+    pub const ALL: [Glyph; 5] = [
+        Glyph::Robot,
+        Glyph::Trace,
+        Glyph::Deadlock,
+        Glyph::Committed,
+        Glyph::Cut,
+    ];
+
+    /// The glyph's key in a theme file's `[glyphs]`.
+    pub fn key(self) -> &'static str {
+        match self {
+            Glyph::Robot => "robot",
+            Glyph::Trace => "trace",
+            Glyph::Deadlock => "deadlock",
+            Glyph::Committed => "committed",
+            Glyph::Cut => "cut",
+        }
+    }
+}
+
+/// The key of the list of region colours in `[roles]`.
+const REGIONS: &str = "regions";
 
 /// A loaded theme.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Theme {
     pub name: String,
-    styles: BTreeMap<String, Style>,
+    styles: BTreeMap<Role, Style>,
     /// One colour per region, cycled.
     pub regions: Vec<Color>,
-    glyphs: BTreeMap<String, char>,
+    glyphs: BTreeMap<Glyph, char>,
 }
 
 impl Theme {
-    /// The style of a role (`deadlock`, `chrome`, …).
-    pub fn style(&self, role: &str) -> Style {
-        self.styles.get(role).copied().unwrap_or_default()
+    /// The style of a role.
+    pub fn style(&self, role: Role) -> Style {
+        self.styles.get(&role).copied().unwrap_or_default()
     }
 
-    /// The glyph of a map highlight (`deadlock`, `committed`, `cut`, `trace`, `robot`).
-    pub fn glyph(&self, what: &str) -> char {
-        self.glyphs.get(what).copied().unwrap_or('?')
+    /// The glyph of a map highlight.
+    pub fn glyph(&self, what: Glyph) -> char {
+        self.glyphs.get(&what).copied().unwrap_or('?')
     }
 
     /// The colour of region number `index`.
@@ -89,7 +166,7 @@ impl Theme {
             name: "plain".into(),
             styles: BTreeMap::new(),
             regions: Vec::new(),
-            glyphs: GLYPHS.iter().map(|g| ((*g).to_string(), '?')).collect(),
+            glyphs: Glyph::ALL.iter().map(|&g| (g, '?')).collect(),
         })
     }
 }
@@ -121,14 +198,8 @@ pub fn parse(text: &str, origin: &str) -> Result<Theme, String> {
         .ok_or_else(|| bad("needs a [roles] table".into()))?;
     let mut styles = BTreeMap::new();
     let mut regions = Vec::new();
-    for (role, value) in roles {
-        if !ROLES.contains(&role.as_str()) {
-            return Err(bad(format!(
-                "unknown role `{role}` (roles: {})",
-                ROLES.join(", ")
-            )));
-        }
-        if role == "regions" {
+    for (key, value) in roles {
+        if key == REGIONS {
             let list = value
                 .as_array()
                 .ok_or_else(|| bad("`regions` must be a list of colours".into()))?;
@@ -140,11 +211,18 @@ pub fn parse(text: &str, origin: &str) -> Result<Theme, String> {
             }
             continue;
         }
-        styles.insert(role.clone(), style(role, value).map_err(&bad)?);
+        let Some(role) = Role::ALL.into_iter().find(|r| r.key() == key) else {
+            let known: Vec<&str> = Role::ALL.iter().map(|r| r.key()).chain([REGIONS]).collect();
+            return Err(bad(format!(
+                "unknown role `{key}` (roles: {})",
+                known.join(", ")
+            )));
+        };
+        styles.insert(role, style(key, value).map_err(&bad)?);
     }
-    for role in ROLES {
-        if role != "regions" && !styles.contains_key(role) {
-            return Err(bad(format!("role `{role}` is missing")));
+    for role in Role::ALL {
+        if !styles.contains_key(&role) {
+            return Err(bad(format!("role `{}` is missing", role.key())));
         }
     }
     if regions.is_empty() {
@@ -156,24 +234,25 @@ pub fn parse(text: &str, origin: &str) -> Result<Theme, String> {
         .ok_or_else(|| bad("needs a [glyphs] table".into()))?;
     let mut glyphs = BTreeMap::new();
     for (what, value) in glyph_table {
-        if !GLYPHS.contains(&what.as_str()) {
+        let Some(glyph) = Glyph::ALL.into_iter().find(|g| g.key() == what) else {
+            let known: Vec<&str> = Glyph::ALL.iter().map(|g| g.key()).collect();
             return Err(bad(format!(
                 "unknown glyph `{what}` (glyphs: {})",
-                GLYPHS.join(", ")
+                known.join(", ")
             )));
-        }
+        };
         let text = value.as_str().unwrap_or_default();
         let mut chars = text.chars();
         match (chars.next(), chars.next()) {
             (Some(c), None) if !c.is_control() => {
-                glyphs.insert(what.clone(), c);
+                glyphs.insert(glyph, c);
             }
             _ => return Err(bad(format!("glyph `{what}` must be one character"))),
         }
     }
-    for what in GLYPHS {
-        if !glyphs.contains_key(what) {
-            return Err(bad(format!("glyph `{what}` is missing")));
+    for glyph in Glyph::ALL {
+        if !glyphs.contains_key(&glyph) {
+            return Err(bad(format!("glyph `{}` is missing", glyph.key())));
         }
     }
     let distinct: std::collections::BTreeSet<char> = glyphs.values().copied().collect();

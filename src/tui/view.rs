@@ -5,6 +5,7 @@ mod map;
 mod side;
 
 use super::app::{App, KEYMAP};
+use crate::tui::theme::Role;
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
@@ -24,7 +25,7 @@ pub fn draw(frame: &mut Frame<'_>, app: &App) {
         );
         frame.render_widget(
             Paragraph::new(text)
-                .style(app.theme.style("error"))
+                .style(app.theme.style(Role::Error))
                 .wrap(Wrap { trim: true }),
             area,
         );
@@ -84,13 +85,13 @@ pub fn map_cell_at(app: &App, area: Rect, x: u16, y: u16) -> Option<(usize, usiz
 
 fn draw_title(frame: &mut Frame<'_>, app: &App, area: Rect) {
     let title = Line::from(vec![
-        Span::styled(" specmend ", app.theme.style("title")),
-        Span::styled(format!("{}  ", app.name), app.theme.style("chrome")),
+        Span::styled(" specmend ", app.theme.style(Role::Title)),
+        Span::styled(format!("{}  ", app.name), app.theme.style(Role::Chrome)),
         Span::styled(
             format!("round {} of Algorithm 1", app.round),
-            app.theme.style("chrome"),
+            app.theme.style(Role::Chrome),
         ),
-        Span::styled("   ? help  q quit", app.theme.style("chrome")),
+        Span::styled("   ? help  q quit", app.theme.style(Role::Chrome)),
     ]);
     frame.render_widget(Paragraph::new(title), area);
 }
@@ -101,17 +102,17 @@ fn draw_status(frame: &mut Frame<'_>, app: &App, area: Rect) {
     match &app.analysis {
         None => spans.push(Span::styled(
             format!(" synthesizing…{}", stage_text(app)),
-            t.style("chrome"),
+            t.style(Role::Chrome),
         )),
         Some(a) => {
             let (word, style) = match (a.report.realizable, a.report.vacuous) {
-                (true, false) => ("REALIZABLE", t.style("good")),
-                (true, true) => ("REALIZABLE (vacuous)", t.style("bad")),
-                (false, _) => ("UNREALIZABLE", t.style("bad")),
+                (true, false) => ("REALIZABLE", t.style(Role::Good)),
+                (true, true) => ("REALIZABLE (vacuous)", t.style(Role::Bad)),
+                (false, _) => ("UNREALIZABLE", t.style(Role::Bad)),
             };
             spans.push(Span::styled(format!(" {word} "), style));
             if let Some(f) = &app.file_state {
-                spans.push(Span::styled(format!(" {f} "), t.style("error")));
+                spans.push(Span::styled(format!(" {f} "), t.style(Role::Error)));
             }
             let mut facts = format!(
                 " {} positions, winning region {} BDD nodes",
@@ -120,26 +121,26 @@ fn draw_status(frame: &mut Frame<'_>, app: &App, area: Rect) {
             if app.show_times {
                 facts.push_str(&format!(", {:.0} ms", a.elapsed_ms));
             }
-            spans.push(Span::styled(facts, t.style("chrome")));
+            spans.push(Span::styled(facts, t.style(Role::Chrome)));
         }
     }
     if app.busy && app.analysis.is_some() {
         spans.push(Span::styled(
             format!("  re-synthesizing…{} (c cancels)", stage_text(app)),
-            t.style("chrome"),
+            t.style(Role::Chrome),
         ));
     }
     if app.error.is_some() {
         spans.push(Span::styled(
             "  error below: the last good result is shown",
-            t.style("error"),
+            t.style(Role::Error),
         ));
     }
     if app.file_state.is_none() && app.watching {
-        spans.push(Span::styled("  watching the file", t.style("chrome")));
+        spans.push(Span::styled("  watching the file", t.style(Role::Chrome)));
     }
     if let Some(m) = &app.message {
-        spans.push(Span::styled(format!("  {m}"), t.style("chrome")));
+        spans.push(Span::styled(format!("  {m}"), t.style(Role::Chrome)));
     }
     frame.render_widget(Paragraph::new(Line::from(spans)), area);
 }
@@ -153,19 +154,20 @@ fn stage_text(app: &App) -> String {
 
 fn draw_help(frame: &mut Frame<'_>, app: &App, area: Rect) {
     let width = 72.min(area.width);
-    let height = (KEYMAP.len() as u16 + 4).min(area.height);
+    let listed: Vec<_> = KEYMAP.iter().filter(|b| b.listed()).collect();
+    let height = (listed.len() as u16 + 4).min(area.height);
     let popup = Rect {
         x: area.x + (area.width - width) / 2,
         y: area.y + (area.height - height) / 2,
         width,
         height,
     };
-    let lines: Vec<Line<'_>> = KEYMAP
+    let lines: Vec<Line<'_>> = listed
         .iter()
         .map(|b| {
             Line::from(vec![
-                Span::styled(format!("{:>12}  ", b.keys), app.theme.style("title")),
-                Span::styled(b.what, app.theme.style("chrome")),
+                Span::styled(format!("{:>12}  ", b.label), app.theme.style(Role::Title)),
+                Span::styled(b.what, app.theme.style(Role::Chrome)),
             ])
         })
         .collect();
@@ -175,7 +177,7 @@ fn draw_help(frame: &mut Frame<'_>, app: &App, area: Rect) {
             Block::default()
                 .borders(Borders::ALL)
                 .title(" keys (any key closes) ")
-                .style(app.theme.style("chrome")),
+                .style(app.theme.style(Role::Chrome)),
         ),
         popup,
     );

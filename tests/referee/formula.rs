@@ -403,6 +403,22 @@ impl Parser<'_> {
     }
 }
 
+/// Every formula of `fs` holds on the step `cur → nxt`.
+pub fn holds_all(fs: &[Formula], cur: &State, nxt: &State) -> bool {
+    fs.iter().all(|f| f.eval(cur, nxt))
+}
+
+/// Bits of the goals that hold on the step; an empty list is the single goal `true`.
+pub fn goal_bits(fs: &[Formula], cur: &State, nxt: &State) -> u32 {
+    if fs.is_empty() {
+        return 1;
+    }
+    fs.iter()
+        .enumerate()
+        .filter(|(_, f)| f.eval(cur, nxt))
+        .fold(0, |acc, (i, _)| acc | 1 << i)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

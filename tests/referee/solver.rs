@@ -5,7 +5,7 @@
 
 use std::collections::HashMap;
 
-use super::formula::{Cmd, Formula, State};
+use super::formula::{Cmd, State, goal_bits, holds_all};
 use super::generator::Task;
 
 /// The referee's answer for one task.
@@ -72,24 +72,6 @@ struct Game {
     initial: Vec<usize>,
     n_js: usize,
     n_je: usize,
-}
-
-fn holds_all(fs: &[Formula], cur: &State, nxt: &State) -> bool {
-    fs.iter().all(|f| f.eval(cur, nxt))
-}
-
-/// Bits of the goals that hold; an empty list is the single goal `true`.
-fn goal_bits(fs: &[Formula], cur: &State, nxt: &State) -> u32 {
-    if fs.is_empty() {
-        return 1;
-    }
-    let mut bits = 0;
-    for (i, f) in fs.iter().enumerate() {
-        if f.eval(cur, nxt) {
-            bits |= 1 << i;
-        }
-    }
-    bits
 }
 
 fn build(task: &Task) -> Game {

@@ -159,7 +159,7 @@ impl App {
 /// for a slugs file the outputs that are set (`up counter=2`, or `all off`).
 pub fn command_label(
     loaded: &crate::check::Loaded,
-    vars: &[crate::logic::VarId],
+    vars: &[crate::ir::logic::VarId],
     command: &[u32],
 ) -> String {
     if let (Some((task, layout)), Some(&v)) = (&loaded.task, command.first()) {

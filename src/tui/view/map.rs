@@ -5,6 +5,7 @@
 
 use crate::tui::analysis::{Analysis, Mark};
 use crate::tui::app::App;
+use crate::tui::theme::{Glyph, Role};
 use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::style::Style;
@@ -34,7 +35,7 @@ pub fn draw(frame: &mut Frame<'_>, app: &App, area: Rect) {
     let block = Block::default()
         .borders(Borders::ALL)
         .title(" workspace ")
-        .style(app.theme.style("chrome"));
+        .style(app.theme.style(Role::Chrome));
     let lines = match &app.analysis {
         Some(a) => match &a.workspace {
             Some(_) => map_lines(app, a),
@@ -57,7 +58,7 @@ fn map_lines<'a>(app: &'a App, a: &'a Analysis) -> Vec<Line<'a>> {
     let robot_glyph = robot
         .as_ref()
         .and_then(|p| p.heading)
-        .map_or_else(|| t.glyph("robot"), arrow);
+        .map_or_else(|| t.glyph(Glyph::Robot), arrow);
     let robot = robot.and_then(|p| p.square);
     let mut path: std::collections::BTreeMap<u32, bool> = std::collections::BTreeMap::new();
     for p in a.placed.iter().take(app.step + 1) {
@@ -77,22 +78,22 @@ fn map_lines<'a>(app: &'a App, a: &'a Analysis) -> Vec<Line<'a>> {
             let k = u32::try_from(row * ws.cols + col).unwrap_or(u32::MAX);
             let ch = ws.map[row][col];
             let (glyph, style): (char, Style) = if Some(k) == robot {
-                (robot_glyph, t.style("robot"))
+                (robot_glyph, t.style(Role::Robot))
             } else if let Some(mark) = a.marks.get(&k) {
                 match mark {
-                    Mark::Deadlock => (t.glyph("deadlock"), t.style("deadlock")),
-                    Mark::Committed => (t.glyph("committed"), t.style("committed")),
-                    Mark::Cut => (t.glyph("cut"), t.style("cut")),
+                    Mark::Deadlock => (t.glyph(Glyph::Deadlock), t.style(Role::Deadlock)),
+                    Mark::Committed => (t.glyph(Glyph::Committed), t.style(Role::Committed)),
+                    Mark::Cut => (t.glyph(Glyph::Cut), t.style(Role::Cut)),
                 }
             } else if let Some(&on) = path.get(&k) {
-                let role = if on { "trace_on" } else { "trace_off" };
-                (t.glyph("trace"), t.style(role))
+                let role = if on { Role::TraceOn } else { Role::TraceOff };
+                (t.glyph(Glyph::Trace), t.style(role))
             } else if ws.obstacles.binary_search(&k).is_ok() {
-                ('#', t.style("obstacle"))
+                ('#', t.style(Role::Obstacle))
             } else if let Some(r) = region_of(k) {
                 (ch, t.region(r))
             } else {
-                (ch, t.style("free"))
+                (ch, t.style(Role::Free))
             };
             let style = if app.cursor == Some((row, col)) {
                 style.add_modifier(ratatui::style::Modifier::REVERSED)
@@ -108,27 +109,27 @@ fn map_lines<'a>(app: &'a App, a: &'a Analysis) -> Vec<Line<'a>> {
         let chars: String = r.chars.iter().collect();
         lines.push(Line::from(vec![
             Span::styled(format!(" {chars} "), t.region(i)),
-            Span::styled(r.name.clone(), t.style("chrome")),
+            Span::styled(r.name.clone(), t.style(Role::Chrome)),
         ]));
     }
     let legend = [
-        ("robot", "robot", "robot at this step"),
-        ("trace", "trace_off", "path (inputs off)"),
-        ("trace", "trace_on", "path (an input on)"),
-        ("deadlock", "deadlock", "deadlock"),
-        ("committed", "committed", "deadlock-committed"),
-        ("cut", "cut", "cut (livelock)"),
+        (Glyph::Robot, Role::Robot, "robot at this step"),
+        (Glyph::Trace, Role::TraceOff, "path (inputs off)"),
+        (Glyph::Trace, Role::TraceOn, "path (an input on)"),
+        (Glyph::Deadlock, Role::Deadlock, "deadlock"),
+        (Glyph::Committed, Role::Committed, "deadlock-committed"),
+        (Glyph::Cut, Role::Cut, "cut (livelock)"),
     ];
     let heading = a.placed.iter().any(|p| p.heading.is_some());
     for (glyph, role, what) in legend {
-        let (shown, what) = if heading && glyph == "robot" {
+        let (shown, what) = if heading && glyph == Glyph::Robot {
             ('→', "robot and its heading")
         } else {
             (t.glyph(glyph), what)
         };
         lines.push(Line::from(vec![
             Span::styled(format!(" {shown} "), t.style(role)),
-            Span::styled(what, t.style("chrome")),
+            Span::styled(what, t.style(Role::Chrome)),
         ]));
     }
     lines

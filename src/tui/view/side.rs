@@ -4,6 +4,7 @@
 
 use crate::strategy::trace::Ending;
 use crate::tui::app::App;
+use crate::tui::theme::Role;
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
@@ -28,7 +29,7 @@ pub fn draw(frame: &mut Frame<'_>, app: &App, area: Rect) {
     if let Some(e) = &app.error {
         frame.render_widget(
             Paragraph::new(e.as_str())
-                .style(app.theme.style("error"))
+                .style(app.theme.style(Role::Error))
                 .wrap(Wrap { trim: false })
                 .block(Block::default().borders(Borders::ALL).title(" error ")),
             error,
@@ -48,7 +49,7 @@ fn draw_revisions(frame: &mut Frame<'_>, app: &App, area: Rect) {
             ),
             None => "",
         };
-        lines.push(Line::styled(text, t.style("chrome")));
+        lines.push(Line::styled(text, t.style(Role::Chrome)));
     }
     // The rows (of the wrapped text) where the selected entry starts and ends, to scroll it
     // into view (ratatui's own count of wrapped lines).
@@ -69,12 +70,12 @@ fn draw_revisions(frame: &mut Frame<'_>, app: &App, area: Rect) {
             crate::revision::Cause::Livelock => "livelock",
         };
         let mut style = if e.accepted {
-            t.style("accepted")
+            t.style(Role::Accepted)
         } else {
-            t.style("title")
+            t.style(Role::Title)
         };
         if i == app.selected {
-            style = style.patch(t.style("selected"));
+            style = style.patch(t.style(Role::Selected));
         }
         lines.push(Line::from(vec![
             Span::styled(format!("{mark} {cause}: "), style),
@@ -85,7 +86,7 @@ fn draw_revisions(frame: &mut Frame<'_>, app: &App, area: Rect) {
                 let (table, key) = r.kind.section();
                 lines.push(Line::styled(
                     format!("      [{table}] {key}  {}", r.formula),
-                    t.style("chrome"),
+                    t.style(Role::Chrome),
                 ));
             }
         }
@@ -110,7 +111,7 @@ fn draw_revisions(frame: &mut Frame<'_>, app: &App, area: Rect) {
             .wrap(Wrap { trim: false })
             .scroll((u16::try_from(scroll).unwrap_or(u16::MAX), 0))
             .block(Block::default().borders(Borders::ALL).title(title))
-            .style(app.theme.style("chrome")),
+            .style(app.theme.style(Role::Chrome)),
         area,
     );
 }
@@ -132,7 +133,7 @@ fn draw_trace(frame: &mut Frame<'_>, app: &App, area: Rect) {
                     .unwrap_or_else(|| "no execution to show".into()),
                 None => "no execution to show".into(),
             };
-            lines.push(Line::styled(note, t.style("chrome")));
+            lines.push(Line::styled(note, t.style(Role::Chrome)));
         }
         Some(tr) => {
             let step = app.step.min(tr.steps.len().saturating_sub(1));
@@ -145,7 +146,7 @@ fn draw_trace(frame: &mut Frame<'_>, app: &App, area: Rect) {
                 };
                 lines.push(Line::styled(
                     format!("step {} of {}", step, tr.steps.len().saturating_sub(1)),
-                    t.style("title"),
+                    t.style(Role::Title),
                 ));
                 lines.push(Line::from(format!(
                     "cell {}  regions {}  moved by {}",
@@ -194,7 +195,7 @@ fn draw_trace(frame: &mut Frame<'_>, app: &App, area: Rect) {
                     )
                 }
             };
-            lines.push(Line::styled(ending, t.style("bad")));
+            lines.push(Line::styled(ending, t.style(Role::Bad)));
         }
     }
     panel(frame, app, lines, " execution (← → steps) ", area);
@@ -224,7 +225,7 @@ fn draw_cell(frame: &mut Frame<'_>, app: &App, area: Rect) {
         };
         lines.push(Line::styled(
             format!("cell {name} (row {row}, column {col}): {what}"),
-            t.style("title"),
+            t.style(Role::Title),
         ));
         let status = match a.marks.get(&k) {
             Some(crate::tui::analysis::Mark::Deadlock) => {
@@ -332,7 +333,7 @@ fn draw_play(frame: &mut Frame<'_>, app: &App, area: Rect) {
                 play.path.len() - 1,
                 inputs(&current)
             ),
-            t.style("title"),
+            t.style(Role::Title),
         ));
         lines.push(Line::from(format!(
             "the environment sets {} next",
@@ -342,7 +343,7 @@ fn draw_play(frame: &mut Frame<'_>, app: &App, area: Rect) {
             crate::tui::app::command_label(loaded, &cs.command_vars, &m.command)
         };
         match state.moves.get(play.choice) {
-            None => lines.push(Line::styled("no possible system moves", t.style("bad"))),
+            None => lines.push(Line::styled("no possible system moves", t.style(Role::Bad))),
             Some(m) => {
                 let verdict = if m.breaks_safety {
                     "breaks a guarantee"
@@ -370,7 +371,7 @@ fn draw_play(frame: &mut Frame<'_>, app: &App, area: Rect) {
             }
         }
         if let Some(said) = &play.said {
-            lines.push(Line::styled(said.clone(), t.style("bad")));
+            lines.push(Line::styled(said.clone(), t.style(Role::Bad)));
         }
     }
     panel(
@@ -388,7 +389,7 @@ fn panel(frame: &mut Frame<'_>, app: &App, lines: Vec<Line<'_>>, title: &str, ar
         Paragraph::new(lines)
             .wrap(Wrap { trim: false })
             .block(Block::default().borders(Borders::ALL).title(title))
-            .style(app.theme.style("chrome")),
+            .style(app.theme.style(Role::Chrome)),
         area,
     );
 }

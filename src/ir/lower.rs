@@ -1,4 +1,4 @@
-//! A resolved [`crate::spec::Task`] → [`crate::logic::Game`]: variables, the abstraction
+//! A resolved [`crate::spec::Task`] → [`crate::ir::logic::Game`]: variables, the abstraction
 //! (grid moves, or the abstraction of a continuous model) and the formulas with names
 //! replaced by variable predicates.
 //!
@@ -9,7 +9,7 @@
 
 use crate::abstraction::continuous::{self, AbstractionError, Progress, RegionCells, StateGrid};
 use crate::abstraction::grid;
-use crate::logic::{F, Formula, Game, InitRule, Motion, MoveTable, Owner, VarId, Variable};
+use crate::ir::logic::{F, Formula, Game, InitRule, Motion, MoveTable, Owner, VarId, Variable};
 use crate::spec::{ContinuousRobot, Expr, Located, Robot, Symbol, Task};
 use std::sync::Arc;
 

@@ -57,7 +57,7 @@ pub fn flow_with(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::dynamics::{DoubleIntegrator, Unicycle};
+    use crate::abstraction::dynamics::{DoubleIntegrator, Unicycle};
 
     #[test]
     fn unicycle_matches_its_closed_form() {

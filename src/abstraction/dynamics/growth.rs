@@ -31,8 +31,8 @@ pub fn scalar(l: &[f64], r0: &[f64], tau: f64) -> Vec<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::dynamics::integrate::{STEP, flow};
-    use crate::dynamics::{DoubleIntegrator, Model, Unicycle};
+    use crate::abstraction::dynamics::integrate::{STEP, flow};
+    use crate::abstraction::dynamics::{DoubleIntegrator, Model, Unicycle};
 
     #[test]
     fn componentwise_is_never_looser_than_scalar() {
