@@ -15,7 +15,7 @@ pub mod view;
 pub mod watch;
 pub mod worker;
 
-use app::{App, Effect, Key};
+use app::{App, Effect, Key, Msg};
 use crossterm::event::{
     self, Event, KeyCode, KeyEventKind, KeyModifiers, MouseButton, MouseEventKind,
 };
@@ -193,8 +193,9 @@ fn event_loop(
                 Err(_) => return Ok(()),
             },
         };
+        let mut effects = Vec::new();
         while let Ok(done) = worker.results.try_recv() {
-            app.finished(done.generation, done.update);
+            effects.push(app.update(Msg::Worker(done)));
         }
         if let Some(w) = &watch {
             while w.changes.try_recv().is_ok() {
@@ -203,57 +204,65 @@ fn event_loop(
         }
         if reload_at.is_some_and(|at| std::time::Instant::now() >= at) {
             reload_at = None;
-            if app.reload_from_disk() {
-                worker.submit(app.job());
-            }
+            effects.push(app.update(Msg::FileChanged));
         }
-        let Some(Wake::Terminal(event)) = woke else {
-            continue;
-        };
-        let key = match event {
-            Event::Key(k) if k.kind != KeyEventKind::Release => match k.code {
-                KeyCode::Char('c') if k.modifiers.contains(KeyModifiers::CONTROL) => Key::CtrlC,
-                KeyCode::Char(c) => Key::Char(c),
-                KeyCode::Up => Key::Up,
-                KeyCode::Down => Key::Down,
-                KeyCode::Left => Key::Left,
-                KeyCode::Right => Key::Right,
-                KeyCode::Enter => Key::Enter,
-                KeyCode::Esc => Key::Esc,
-                _ => continue,
-            },
-            Event::Mouse(m) => match m.kind {
-                MouseEventKind::Down(MouseButton::Left) => {
-                    let size = terminal.size()?;
-                    let area = ratatui::layout::Rect::new(0, 0, size.width, size.height);
-                    if let Some((row, col)) = view::map_cell_at(app, area, m.column, m.row) {
-                        app.click_cell(row, col);
+        if let Some(Wake::Terminal(event)) = woke
+            && let Some(msg) = message(terminal, app, &event)?
+        {
+            effects.push(app.update(msg));
+        }
+        for effect in effects {
+            match effect {
+                Effect::Quit => return Ok(()),
+                Effect::Synthesize => worker.submit(app.job()),
+                Effect::Cancel => worker.cancel(),
+                Effect::Write => write_revised(app),
+                Effect::Edit => {
+                    input.pause(true);
+                    edit(terminal, app)?;
+                    input.pause(false);
+                    if app.update(Msg::FileChanged) == Effect::Synthesize {
+                        worker.submit(app.job());
                     }
-                    continue;
                 }
-                MouseEventKind::ScrollUp => Key::Up,
-                MouseEventKind::ScrollDown => Key::Down,
-                _ => continue,
-            },
-            // A resize redraws (at the top of the loop).
-            _ => continue,
-        };
-        match app.key(key) {
-            Effect::Quit => return Ok(()),
-            Effect::Synthesize => worker.submit(app.job()),
-            Effect::Cancel => worker.cancel(),
-            Effect::Write => write_revised(app),
-            Effect::Edit => {
-                input.pause(true);
-                edit(terminal, app)?;
-                input.pause(false);
-                if app.reload_from_disk() {
-                    worker.submit(app.job());
-                }
+                Effect::None => {}
             }
-            Effect::None => {}
         }
     }
+}
+
+/// The message a terminal event means, if any (a resize only redraws).
+fn message(
+    terminal: &ratatui::DefaultTerminal,
+    app: &App,
+    event: &Event,
+) -> std::io::Result<Option<Msg>> {
+    let key = match event {
+        Event::Key(k) if k.kind != KeyEventKind::Release => match k.code {
+            KeyCode::Char('c') if k.modifiers.contains(KeyModifiers::CONTROL) => Key::CtrlC,
+            KeyCode::Char(c) => Key::Char(c),
+            KeyCode::Up => Key::Up,
+            KeyCode::Down => Key::Down,
+            KeyCode::Left => Key::Left,
+            KeyCode::Right => Key::Right,
+            KeyCode::Enter => Key::Enter,
+            KeyCode::Esc => Key::Esc,
+            _ => return Ok(None),
+        },
+        Event::Mouse(m) => match m.kind {
+            MouseEventKind::Down(MouseButton::Left) => {
+                let size = terminal.size()?;
+                let area = ratatui::layout::Rect::new(0, 0, size.width, size.height);
+                return Ok(view::map_cell_at(app, area, m.column, m.row)
+                    .map(|(row, col)| Msg::ClickCell { row, col }));
+            }
+            MouseEventKind::ScrollUp => Key::Up,
+            MouseEventKind::ScrollDown => Key::Down,
+            _ => return Ok(None),
+        },
+        _ => return Ok(None),
+    };
+    Ok(Some(Msg::Key(key)))
 }
 
 /// `e`: the user's `$EDITOR` (or `vi`) on the file, with the terminal handed over and taken

@@ -973,3 +973,83 @@ fn cancelling_one_session_leaves_another_running() {
     assert!(!round.report.realizable);
     assert!(!round.proposals.is_empty());
 }
+
+/// Feeds the worker's updates to the app through [`App::update`] until the latest job's
+/// result (and a continuous model's execution) is on screen.
+fn pump(app: &mut App, worker: &specmend::tui::worker::Worker) {
+    use specmend::tui::app::Msg;
+    loop {
+        let done = worker
+            .results
+            .recv_timeout(std::time::Duration::from_secs(600))
+            .expect("the worker answers");
+        assert_eq!(app.update(Msg::Worker(done)), Effect::None);
+        let pending = app.analysis.as_ref().is_some_and(|a| a.pending);
+        if !app.busy && !pending {
+            return;
+        }
+    }
+}
+
+/// A whole session through the one entry point the binary's loop uses, [`App::update`], with
+/// the real worker and the real file watcher (the terminal aside): the first analysis, a
+/// revision accepted by key, a click on the map, and an edit saved on disk, each message
+/// returning the effect the runtime carries out.
+#[test]
+fn a_session_runs_through_update_with_the_real_worker_and_watcher() {
+    use specmend::tui::app::Msg;
+    use specmend::tui::worker::Worker;
+    let dir = std::env::temp_dir().join(format!("specmend-tui-update-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("task.toml");
+    let (source, _) = spec("paper_example1.toml");
+    std::fs::write(&file, &source).unwrap();
+    let mut app = App::new(
+        source.clone(),
+        file.clone(),
+        "task.toml".into(),
+        Theme::default_theme(),
+    );
+    let worker = Worker::start(|| {});
+    let watch = specmend::tui::watch::watch(&file).unwrap();
+    worker.submit(app.job());
+    pump(&mut app, &worker);
+    let first = app.analysis.as_ref().unwrap();
+    assert!(!first.report.realizable);
+    assert!(!first.proposals.is_empty());
+
+    // `space` accepts the selected proposal; the runtime starts the job it asks for.
+    assert_eq!(app.update(Msg::Key(Key::Char(' '))), Effect::Synthesize);
+    worker.submit(app.job());
+    pump(&mut app, &worker);
+    assert_eq!(app.accepted.len(), 1);
+    let second = app.analysis.as_ref().unwrap();
+    assert!(!second.report.realizable, "the livelock round");
+    assert!(second.proposals.iter().all(|p| !app.accepted.contains(p)));
+
+    // A click on the map selects the cell.
+    assert_eq!(app.update(Msg::ClickCell { row: 1, col: 2 }), Effect::None);
+    assert_eq!(app.cursor, Some((1, 2)));
+    assert_eq!(app.update(Msg::Key(Key::Esc)), Effect::None);
+
+    // An edit saved on disk: the watcher reports it, the message asks for a job. Without the
+    // robot's goal the task is realizable, the accepted revision included.
+    let relaxed = source.replace("liveness = [\"r2\"]", "liveness = []");
+    assert_ne!(relaxed, source);
+    std::fs::write(dir.join("task.toml.tmp"), &relaxed).unwrap();
+    std::fs::rename(dir.join("task.toml.tmp"), &file).unwrap();
+    watch
+        .changes
+        .recv_timeout(std::time::Duration::from_secs(10))
+        .expect("the watcher reports the save");
+    assert_eq!(app.update(Msg::FileChanged), Effect::Synthesize);
+    worker.submit(app.job());
+    pump(&mut app, &worker);
+    assert!(app.error.is_none(), "{:?}", app.error);
+    assert_eq!(app.source, relaxed);
+    assert!(app.analysis.as_ref().unwrap().report.realizable);
+    // Nothing changed since: no job.
+    assert_eq!(app.update(Msg::FileChanged), Effect::None);
+    assert_eq!(app.update(Msg::Key(Key::Char('q'))), Effect::Quit);
+    std::fs::remove_dir_all(&dir).unwrap();
+}

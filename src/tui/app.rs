@@ -8,14 +8,31 @@ pub use play::{Play, command_label};
 
 use super::analysis::Analysis;
 use super::theme::Theme;
-use super::worker::{Job, Update};
+use super::worker::{Done, Job, Update};
 use crate::revision::{Proposal, Revision};
 use std::path::PathBuf;
 
 /// The status message while a changed file is re-synthesized.
 const RELOADING: &str = "file changed: re-synthesizing";
 
-/// What the event loop does after a key.
+/// Everything that changes the UI, in one type: the runtime (`tui.rs`) turns terminal input,
+/// worker updates and the file watcher's events into messages, hands each to
+/// [`App::update`] and carries out the [`Effect`] it returns. Tests drive a session through
+/// the same function.
+pub enum Msg {
+    Key(Key),
+    /// A click on the map cell at `(row, col)`.
+    ClickCell {
+        row: usize,
+        col: usize,
+    },
+    /// An update of the worker's job.
+    Worker(Done),
+    /// The watched file changed on disk (debounced), or the editor returned: read it again.
+    FileChanged,
+}
+
+/// What the runtime does after a message.
 #[derive(Debug, PartialEq, Eq)]
 pub enum Effect {
     None,
@@ -303,6 +320,29 @@ impl App {
             .as_ref()
             .and_then(|a| a.trace.as_ref())
             .map_or(0, |t| t.steps.len())
+    }
+
+    /// The one entry point of the UI's state: applies `msg` and says what the runtime must
+    /// do (start a job, write a file, open the editor, quit).
+    pub fn update(&mut self, msg: Msg) -> Effect {
+        match msg {
+            Msg::Key(key) => self.key(key),
+            Msg::ClickCell { row, col } => {
+                self.click_cell(row, col);
+                Effect::None
+            }
+            Msg::Worker(done) => {
+                self.finished(done.generation, done.update);
+                Effect::None
+            }
+            Msg::FileChanged => {
+                if self.reload_from_disk() {
+                    Effect::Synthesize
+                } else {
+                    Effect::None
+                }
+            }
+        }
     }
 
     /// Handles one key.
