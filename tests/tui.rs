@@ -349,15 +349,22 @@ fn highlights_have_their_theme_styles_and_glyphs() {
     }
 }
 
-/// A file edit on disk reaches the app through the real watcher and re-synthesizes; a
-/// broken save shows the error with the last good result; a deleted file is survived.
-#[test]
-fn edits_on_disk_are_watched_and_re_synthesized() {
-    let dir = std::env::temp_dir().join(format!("specmend-tui-watch-{}", std::process::id()));
+/// The paper example written to `task.toml` in a fresh folder of its own (named by `what`):
+/// the folder, the file and the text.
+fn paper_example_on_disk(what: &str) -> (PathBuf, PathBuf, String) {
+    let dir = std::env::temp_dir().join(format!("specmend-tui-{what}-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let file = dir.join("task.toml");
     let (source, _) = spec("paper_example1.toml");
     std::fs::write(&file, &source).unwrap();
+    (dir, file, source)
+}
+
+/// A file edit on disk reaches the app through the real watcher and re-synthesizes; a
+/// broken save shows the error with the last good result; a deleted file is survived.
+#[test]
+fn edits_on_disk_are_watched_and_re_synthesized() {
+    let (dir, file, source) = paper_example_on_disk("watch");
     let mut app = App::new(
         source.clone(),
         file.clone(),

@@ -58,6 +58,17 @@ pub struct Round {
 }
 
 impl Round {
+    /// The proposals read from the symbolic deadlock region, with the map squares of their
+    /// deadlock-committed cells.
+    fn set_zone_proposals(&mut self, proposals: Vec<Proposal>) {
+        let squares: BTreeSet<u32> = proposals
+            .iter()
+            .flat_map(|p| p.cells.iter().filter_map(|c| square_of_name(c)))
+            .collect();
+        self.committed_cells = squares.into_iter().collect();
+        self.proposals = proposals;
+    }
+
     /// Closes the stage that began at `since` (now the start of the next).
     fn lap(&mut self, what: &'static str, since: &mut Instant) {
         self.stages_ms
@@ -131,12 +142,7 @@ impl Session {
                 if proposals.is_empty() && stats.input_zones == 0 {
                     round.why_none = Some(zone::LIVELOCK_ONLY.to_string());
                 }
-                let squares: BTreeSet<u32> = proposals
-                    .iter()
-                    .flat_map(|p| p.cells.iter().filter_map(|c| square_of_name(c)))
-                    .collect();
-                round.committed_cells = squares.into_iter().collect();
-                round.proposals = proposals;
+                round.set_zone_proposals(proposals);
                 round.findings = Findings::Zones(stats);
                 round.lap("deadlock zones and their revisions", &mut lap);
                 self.kept = Some(Kept {
@@ -202,12 +208,7 @@ impl Session {
                 round.findings = Findings::OverStateBudget { budget: n };
                 let (proposals, stats) = zone::zone_proposals(&loaded, &game, solution)?;
                 round.lap("deadlock zones and their revisions", lap);
-                let squares: BTreeSet<u32> = proposals
-                    .iter()
-                    .flat_map(|p| p.cells.iter().filter_map(|c| square_of_name(c)))
-                    .collect();
-                round.committed_cells = squares.into_iter().collect();
-                round.proposals = proposals;
+                round.set_zone_proposals(proposals);
                 if round.proposals.is_empty() {
                     round.why_none = Some(format!(
                         "The counterstrategy has more than {n} states, so its deadlocks were read symbolically{}; livelock revisions need it whole: raise --state-budget.",
