@@ -216,6 +216,11 @@ fn event_loop(
                 Effect::Quit => return Ok(()),
                 Effect::Synthesize => worker.submit(app.job()),
                 Effect::Cancel => worker.cancel(),
+                Effect::Expand(states) => {
+                    if let Some(counter) = app.analysis.as_ref().and_then(|a| a.counter.clone()) {
+                        worker.expand(counter, states);
+                    }
+                }
                 Effect::Write => write_revised(app),
                 Effect::Edit => {
                     input.pause(true);

@@ -51,13 +51,28 @@ fn settle(app: &mut App) {
                 app.finished(job.generation, Update::Execution(execution));
             }
         }
-        Err(e) => app.finished(job.generation, Update::Analysis(Err(e.to_string()))),
+        Err(e) => {
+            app.finished(job.generation, Update::Analysis(Err(e.to_string())));
+        }
     }
 }
 
 fn press(app: &mut App, key: Key) {
-    match app.key(key) {
+    let effect = app.key(key);
+    carry_out(app, effect);
+}
+
+/// Carries out an effect as the runtime would, synchronously: a job, or the play mode's
+/// expansions (what the expander thread does), whose answer may ask for more.
+fn carry_out(app: &mut App, effect: Effect) {
+    match effect {
         Effect::Synthesize => settle(app),
+        Effect::Expand(states) => {
+            let counter = app.analysis.as_ref().unwrap().counter.clone().unwrap();
+            let update = specmend::tui::worker::expand(&counter, &states);
+            let next = app.finished(0, update);
+            carry_out(app, next);
+        }
         Effect::Quit | Effect::Write | Effect::Edit | Effect::Cancel | Effect::None => {}
     }
 }
@@ -259,11 +274,8 @@ fn random_keys_never_break_the_ui() {
                 .wrapping_mul(6364136223846793005)
                 .wrapping_add(1442695040888963407);
             let key = keys[(seed >> 33) as usize % keys.len()];
-            match app.key(key) {
-                Effect::Synthesize => settle(&mut app),
-                Effect::Cancel => {}
-                Effect::Quit | Effect::Write | Effect::Edit | Effect::None => {}
-            }
+            let effect = app.key(key);
+            carry_out(&mut app, effect);
             let (w, h) = sizes[i % sizes.len()];
             let _ = frame(&app, w, h);
         }
@@ -1059,4 +1071,57 @@ fn a_session_runs_through_update_with_the_real_worker_and_watcher() {
     assert_eq!(app.update(Msg::FileChanged), Effect::None);
     assert_eq!(app.update(Msg::Key(Key::Char('q'))), Effect::Quit);
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Play mode never expands on the UI thread: on a walked (continuous) counterstrategy the
+/// states after the current one are asked of the expander ahead; a command taken before the
+/// expander answered waits for it, says so, and is replayed when the expansion comes back.
+#[test]
+fn play_mode_asks_the_expander_for_states_it_has_not_seen() {
+    let mut app = opened("door_double_integrator.toml", "dark");
+    press(&mut app, Key::Char('0'));
+    let Effect::Expand(ahead) = app.key(Key::Char('p')) else {
+        panic!("the states after the start are asked for ahead");
+    };
+    assert!(app.play.as_ref().unwrap().waiting.is_none());
+    // The user is faster than the expander: a step into a state it has not expanded waits.
+    let key = {
+        let counter = app.analysis.as_ref().unwrap().counter.clone().unwrap();
+        let explorer = counter.explorer.lock().unwrap();
+        let cs = explorer.strategy();
+        let at = app.play.as_ref().unwrap().path[0];
+        let index = cs.states[at]
+            .moves
+            .iter()
+            .position(|m| {
+                !m.breaks_safety
+                    && m.successors()
+                        .next()
+                        .is_some_and(|s| !cs.states[s].expanded)
+            })
+            .expect("a safe command into a state not yet expanded");
+        assert!(index < 9, "reachable by a digit");
+        char::from_digit(u32::try_from(index + 1).unwrap(), 10).unwrap()
+    };
+    let Effect::Expand(states) = app.key(Key::Char(key)) else {
+        panic!("a step into a state not yet expanded asks for it");
+    };
+    let play = app.play.as_ref().unwrap();
+    assert_eq!(play.path.len(), 1, "the step waits for the expansion");
+    assert_eq!(play.waiting, Some(Key::Char(key)));
+    assert!(
+        play.said.as_deref().is_some_and(|s| s.contains("choosing")),
+        "{:?}",
+        play.said
+    );
+    assert!(states.iter().all(|s| ahead.contains(s)));
+    let counter = app.analysis.as_ref().unwrap().counter.clone().unwrap();
+    let next = app.finished(0, specmend::tui::worker::expand(&counter, &states));
+    let play = app.play.as_ref().unwrap();
+    assert_eq!(play.path.len(), 2, "the replayed key took the step");
+    assert!(play.waiting.is_none());
+    assert!(!play.said.as_deref().is_some_and(|s| s.contains("choosing")));
+    // The states after the new one are asked for ahead; answering them moves nothing.
+    carry_out(&mut app, next);
+    assert_eq!(app.play.as_ref().unwrap().path.len(), 2);
 }

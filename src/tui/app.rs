@@ -11,6 +11,7 @@ use super::theme::Theme;
 use super::worker::{Done, Job, Update};
 use crate::revision::{Proposal, Revision};
 use std::path::PathBuf;
+use std::sync::Arc;
 
 /// The status message while a changed file is re-synthesized.
 const RELOADING: &str = "file changed: re-synthesizing";
@@ -45,6 +46,8 @@ pub enum Effect {
     Edit,
     /// Stop the running synthesis.
     Cancel,
+    /// Expand these states of the shown counterstrategy, off the UI thread (play mode).
+    Expand(Vec<usize>),
 }
 
 /// An entry of the revisions list: an accepted revision group, or a proposal of this round.
@@ -219,10 +222,19 @@ impl App {
         }
     }
 
-    /// A worker update: shown when it answers the latest job.
-    pub fn finished(&mut self, generation: u64, update: Update) {
+    /// A worker update: shown when it answers the latest job. Play mode's expansions may ask
+    /// for more ([`Effect::Expand`]).
+    pub fn finished(&mut self, generation: u64, update: Update) -> Effect {
+        // Expansions belong to the counterstrategy on screen, whichever job made it.
+        if let Update::Expanded { counter, result } = update {
+            let shown = self.analysis.as_ref().and_then(|a| a.counter.as_ref());
+            if !shown.is_some_and(|c| Arc::ptr_eq(c, &counter)) {
+                return Effect::None;
+            }
+            return self.expanded_states(result);
+        }
         if generation != self.generation {
-            return;
+            return Effect::None;
         }
         match update {
             Update::Stage(what) => {
@@ -250,6 +262,7 @@ impl App {
                     Err(e) => self.error = Some(e),
                 }
             }
+            Update::Expanded { .. } => {}
             Update::Execution(result) => {
                 self.stage = None;
                 if let Some(a) = self.analysis.as_mut().filter(|a| a.pending) {
@@ -263,6 +276,7 @@ impl App {
                 }
             }
         }
+        Effect::None
     }
 
     /// Stops the running job: the last result stays, and a toggle that started the job is
@@ -331,10 +345,7 @@ impl App {
                 self.click_cell(row, col);
                 Effect::None
             }
-            Msg::Worker(done) => {
-                self.finished(done.generation, done.update);
-                Effect::None
-            }
+            Msg::Worker(done) => self.finished(done.generation, done.update),
             Msg::FileChanged => {
                 if self.reload_from_disk() {
                     Effect::Synthesize
@@ -375,7 +386,7 @@ impl App {
     fn act(&mut self, action: Action) -> Effect {
         let entries = self.entries().len();
         match action {
-            Action::Play => self.start_play(),
+            Action::Play => return self.start_play(),
             Action::SelectCell => {
                 if let Some((_, cols)) = self.map_size() {
                     // Start on the robot's cell, or the top-left corner.

@@ -11,7 +11,7 @@
 //! The worker keeps one [`Analyst`] (the library's session of the file's current text)
 //! across jobs: toggling a revision re-solves the game extended in place.
 
-use super::analysis::{Analysis, Analyst, Execution};
+use super::analysis::{Analysis, Analyst, Counter, Execution};
 use crate::game::ops::Control;
 use crate::revision::Proposal;
 use crate::session::Limits;
@@ -41,6 +41,30 @@ pub enum Update {
     Analysis(Result<Box<Analysis>, String>),
     /// The execution of a continuous model (after its analysis).
     Execution(Result<Execution, String>),
+    /// Play mode's states of `counter` are expanded (or why not).
+    Expanded {
+        counter: Arc<Counter>,
+        result: Result<(), String>,
+    },
+}
+
+/// Expands `states` of `counter` (the play mode's next states): what the expander thread
+/// does with an [`crate::tui::app::Effect::Expand`], and the tests' harness too.
+pub fn expand(counter: &Arc<Counter>, states: &[usize]) -> Update {
+    let mut explorer = counter
+        .explorer
+        .lock()
+        .unwrap_or_else(PoisonError::into_inner);
+    let listed = explorer.strategy().states.len();
+    let result = states
+        .iter()
+        .filter(|&&id| id < listed)
+        .try_for_each(|&id| explorer.expand(id).map(|_| ()))
+        .map_err(|e| e.to_string());
+    Update::Expanded {
+        counter: counter.clone(),
+        result,
+    }
 }
 
 /// An update of job `generation`.
@@ -52,9 +76,11 @@ pub struct Done {
 /// The token of the job now running, if any.
 type Running = Arc<Mutex<Option<Control>>>;
 
-/// The worker thread and its channels.
+/// The worker thread and its channels, and the expander thread that expands the play mode's
+/// states (so neither a long synthesis nor the UI thread waits for the other).
 pub struct Worker {
     jobs: Option<Sender<Job>>,
+    expansions: Option<Sender<(Arc<Counter>, Vec<usize>)>>,
     pub results: Receiver<Done>,
     handle: Option<JoinHandle<()>>,
     running: Running,
@@ -66,6 +92,26 @@ impl Worker {
     pub fn start(wake: impl Fn() + Send + Sync + 'static) -> Worker {
         let (job_tx, job_rx) = channel::<Job>();
         let (done_tx, done_rx) = channel::<Done>();
+        let wake = Arc::new(wake);
+        let (expand_tx, expand_rx) = channel::<(Arc<Counter>, Vec<usize>)>();
+        let expanded_tx = done_tx.clone();
+        let expander_wake = wake.clone();
+        std::thread::spawn(move || {
+            while let Ok((counter, states)) = expand_rx.recv() {
+                let update = expand(&counter, &states);
+                // The generation does not matter: the app matches the counterstrategy.
+                if expanded_tx
+                    .send(Done {
+                        generation: 0,
+                        update,
+                    })
+                    .is_err()
+                {
+                    return;
+                }
+                expander_wake();
+            }
+        });
         let running: Running = Arc::default();
         let slot = running.clone();
         let handle = std::thread::spawn(move || {
@@ -100,6 +146,7 @@ impl Worker {
         });
         Worker {
             jobs: Some(job_tx),
+            expansions: Some(expand_tx),
             results: done_rx,
             handle: Some(handle),
             running,
@@ -111,6 +158,13 @@ impl Worker {
         self.cancel();
         if let Some(tx) = &self.jobs {
             let _ = tx.send(job);
+        }
+    }
+
+    /// Expands `states` of `counter` on the expander thread; an [`Update::Expanded`] follows.
+    pub fn expand(&self, counter: Arc<Counter>, states: Vec<usize>) {
+        if let Some(tx) = &self.expansions {
+            let _ = tx.send((counter, states));
         }
     }
 
@@ -219,6 +273,7 @@ fn run_stages(
 impl Drop for Worker {
     fn drop(&mut self) {
         self.jobs = None;
+        self.expansions = None;
         // A running job stops at its next BDD operation; the process may exit before that.
         self.cancel();
         let _ = self.handle.take();

@@ -1,12 +1,18 @@
 //! Play mode: the user is the robot against the environment's counterstrategy (like slugs'
 //! interactive strategy and LTLMoP's Mopsy). The counterstrategy is expanded as the play
-//! reaches its states.
+//! reaches its states, never on the UI thread: a state not yet expanded is asked of the
+//! worker's expander ([`Effect::Expand`]) and the key is replayed when it is; after each step
+//! the next states are asked for ahead, so the play rarely waits.
 
 use super::{App, Effect};
+use crate::strategy::counter::Explorer;
 use crate::tui::keymap::Key;
 
 /// What the play says when the environment's input leaves the robot no safe command.
 const DEADLOCK: &str = "the environment sets its input: no possible system moves (a deadlock)";
+
+/// What the play says while the expander computes the environment's answer.
+const WAITING: &str = "the environment is choosing its answer…";
 
 /// A game of the user (as the robot) against the counterstrategy.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -19,38 +25,104 @@ pub struct Play {
     pub choice: usize,
     /// What happened at the last key (a refused move and why, a deadlock, a goal).
     pub said: Option<String>,
+    /// The key to replay once the states it needs are expanded.
+    pub waiting: Option<Key>,
+}
+
+/// The followed successors of every move at `id` (expanded) that are not expanded yet: what
+/// the next key may need.
+fn ahead(explorer: &Explorer, id: usize) -> Effect {
+    let cs = explorer.strategy();
+    let mut next: Vec<usize> = cs.states[id]
+        .moves
+        .iter()
+        .flat_map(|m| m.successors())
+        .filter(|&s| !cs.states[s].expanded)
+        .collect();
+    next.sort_unstable();
+    next.dedup();
+    if next.is_empty() {
+        Effect::None
+    } else {
+        Effect::Expand(next)
+    }
 }
 
 impl App {
     /// `p`: the user takes over the robot at the execution's current step (or the first
     /// initial state).
-    pub(super) fn start_play(&mut self) {
+    pub(super) fn start_play(&mut self) -> Effect {
         let start = self.analysis.as_ref().and_then(|a| {
             let counter = a.counter.as_ref()?;
-            let mut explorer = counter.explorer.lock().ok()?;
+            let explorer = counter.explorer.lock().ok()?;
             let id = match a.trace.as_ref().and_then(|t| t.steps.get(self.step)) {
                 Some(step) => step.state,
                 None => explorer.strategy().states.iter().find(|s| s.initial)?.id,
             };
-            let deadlock = explorer.expand(id).ok()?.deadlock;
-            Some((id, deadlock))
+            let state = &explorer.strategy().states[id];
+            let effect = if state.expanded {
+                ahead(&explorer, id)
+            } else {
+                Effect::Expand(vec![id])
+            };
+            Some((id, state.expanded.then_some(state.deadlock), effect))
         });
         match start {
-            Some((id, deadlock)) => {
+            Some((id, deadlock, effect)) => {
                 self.play = Some(Play {
                     path: vec![id],
                     moves: Vec::new(),
                     choice: 0,
-                    said: deadlock.then(|| DEADLOCK.into()),
+                    said: match deadlock {
+                        None => Some(WAITING.into()),
+                        Some(true) => Some(DEADLOCK.into()),
+                        Some(false) => None,
+                    },
+                    waiting: None,
                 });
+                effect
             }
             None => {
                 self.message = Some(
                     "nothing to play: the task is realizable, or its counterstrategy is not ready yet"
                         .into(),
                 );
+                Effect::None
             }
         }
+    }
+
+    /// The expander is done with the states the play asked for: the waiting key is replayed
+    /// (or the start state's verdict shown).
+    pub(in crate::tui) fn expanded_states(&mut self, result: Result<(), String>) -> Effect {
+        let Some(play) = self.play.as_mut() else {
+            return Effect::None;
+        };
+        if let Err(e) = result {
+            play.waiting = None;
+            play.said = Some(format!("cannot follow: {e}"));
+            return Effect::None;
+        }
+        if let Some(key) = play.waiting.take() {
+            return self.play_key(key).unwrap_or(Effect::None);
+        }
+        if play.said.as_deref() == Some(WAITING) {
+            let deadlock = self
+                .analysis
+                .as_ref()
+                .and_then(|a| a.counter.as_ref())
+                .and_then(|c| {
+                    let explorer = c.explorer.lock().ok()?;
+                    let s = &explorer.strategy().states[*play.path.last()?];
+                    s.expanded.then_some(s.deadlock)
+                });
+            play.said = match deadlock {
+                Some(true) => Some(DEADLOCK.into()),
+                Some(false) => None,
+                None => Some(WAITING.into()),
+            };
+        }
+        Effect::None
     }
 
     /// Play mode keys: `← →` choose a command and `enter` takes it (`1`–`9` take one
@@ -59,7 +131,7 @@ impl App {
     pub(super) fn play_key(&mut self, key: Key) -> Option<Effect> {
         let play = self.play.as_mut()?;
         let counter = self.analysis.as_ref()?.counter.clone()?;
-        let mut explorer = counter
+        let explorer = counter
             .explorer
             .lock()
             .unwrap_or_else(std::sync::PoisonError::into_inner);
@@ -79,9 +151,10 @@ impl App {
                     .collect();
                 let at = followed.iter().position(|&s| s == now).unwrap_or(0);
                 let next = followed[(at + 1) % followed.len()];
-                if let Err(e) = explorer.expand(next) {
-                    play.said = Some(format!("cannot follow: {e}"));
-                    return Some(Effect::None);
+                if !explorer.strategy().states[next].expanded {
+                    play.waiting = Some(key);
+                    play.said = Some(WAITING.into());
+                    return Some(Effect::Expand(vec![next]));
                 }
                 *play.path.last_mut()? = next;
                 play.said = Some(format!(
@@ -89,7 +162,7 @@ impl App {
                     (at + 1) % followed.len() + 1,
                     followed.len()
                 ));
-                Some(Effect::None)
+                Some(ahead(&explorer, next))
             }
             Key::Left | Key::Right | Key::Char('h' | 'l') => {
                 let at = *play.path.last()?;
@@ -137,17 +210,18 @@ impl App {
                     );
                     return Some(Effect::None);
                 };
-                match explorer.expand(next) {
-                    Ok(s) => {
-                        let deadlock = s.deadlock;
-                        play.path.push(next);
-                        play.moves.push((at, index));
-                        play.choice = 0;
-                        play.said = deadlock.then(|| DEADLOCK.into());
-                    }
-                    Err(e) => play.said = Some(format!("cannot follow: {e}")),
+                let state = &explorer.strategy().states[next];
+                if !state.expanded {
+                    play.waiting = Some(key);
+                    play.said = Some(WAITING.into());
+                    return Some(Effect::Expand(vec![next]));
                 }
-                Some(Effect::None)
+                let deadlock = state.deadlock;
+                play.path.push(next);
+                play.moves.push((at, index));
+                play.choice = 0;
+                play.said = deadlock.then(|| DEADLOCK.into());
+                Some(ahead(&explorer, next))
             }
             Key::Char('q') | Key::CtrlC => None,
             _ => Some(Effect::None),
