@@ -15,6 +15,7 @@
 pub mod abstraction;
 pub mod check;
 pub mod cli;
+pub mod diagnostic;
 pub mod explain;
 pub mod game;
 pub mod ir;
@@ -30,10 +31,9 @@ pub mod tui;
 /// Everything that can go wrong in the library, for the CLI to print.
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
+    /// A spec, slugs or DDDMP file that cannot be read, located in it.
     #[error(transparent)]
-    Spec(#[from] spec::SpecError),
-    #[error(transparent)]
-    Slugs(#[from] slugs::SlugsError),
+    Source(#[from] diagnostic::SourceError),
     #[error("{path}: {source}")]
     Io {
         path: String,

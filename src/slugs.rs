@@ -18,19 +18,9 @@ mod structured;
 use crate::ir::logic::Game;
 use std::path::Path;
 
-/// A slugs file that cannot be read, located in the file.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{rendered}")]
-pub struct SlugsError {
-    pub path: String,
-    /// 1-based.
-    pub line: usize,
-    /// 1-based, in characters.
-    pub column: usize,
-    pub message: String,
-    /// `path:line:column: error: message`, the source line and a caret.
-    pub rendered: String,
-}
+/// A slugs file that cannot be read, located in the file (rendered as every reader's
+/// errors are).
+pub type SlugsError = crate::diagnostic::SourceError;
 
 /// Which slugs dialect a file is in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

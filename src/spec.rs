@@ -18,21 +18,9 @@ use std::path::Path;
 pub use formula::MAX_DEPTH as MAX_FORMULA_DEPTH;
 pub use workspace::MAX_CELLS;
 
-/// A spec file that cannot be read: where, and what was expected.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{rendered}")]
-pub struct SpecError {
-    pub path: String,
-    /// 1-based.
-    pub line: usize,
-    /// 1-based, in characters.
-    pub column: usize,
-    /// One line: what is wrong and what was expected.
-    pub message: String,
-    /// `path:line:column: error: message`, the source line, a caret under the offending
-    /// text, and any notes (known names, ...).
-    pub rendered: String,
-}
+/// A spec file that cannot be read: where, and what was expected (rendered with the line and
+/// a caret, as every reader's errors are).
+pub type SpecError = crate::diagnostic::SourceError;
 
 /// Reads a task from the text of a spec file; `path` is only used in messages.
 ///

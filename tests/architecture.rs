@@ -9,6 +9,7 @@ use std::path::{Path, PathBuf};
 /// the ones each may import (ARCHITECTURE.md).
 fn allowed() -> BTreeMap<&'static str, Vec<&'static str>> {
     let library = vec![
+        "diagnostic",
         "spec",
         "slugs",
         "slugs::dddmp",
@@ -29,10 +30,11 @@ fn allowed() -> BTreeMap<&'static str, Vec<&'static str>> {
     cli.push("tui");
     BTreeMap::from([
         ("ir", vec!["ir::logic", "ir::lower"]),
+        ("diagnostic", vec![]),
         ("ir::logic", vec![]),
-        ("slugs::dddmp", vec![]),
+        ("slugs::dddmp", vec!["diagnostic"]),
         ("abstraction::dynamics", vec![]),
-        ("spec", vec!["abstraction::dynamics"]),
+        ("spec", vec!["diagnostic", "abstraction::dynamics"]),
         (
             "abstraction",
             vec!["spec", "abstraction::dynamics", "ir::logic"],
@@ -41,7 +43,7 @@ fn allowed() -> BTreeMap<&'static str, Vec<&'static str>> {
             "ir::lower",
             vec!["spec", "abstraction", "abstraction::dynamics", "ir::logic"],
         ),
-        ("slugs", vec!["ir::logic", "slugs::dddmp"]),
+        ("slugs", vec!["diagnostic", "ir::logic", "slugs::dddmp"]),
         (
             "load",
             vec!["spec", "slugs", "ir::lower", "abstraction", "ir::logic"],
@@ -100,6 +102,7 @@ fn allowed() -> BTreeMap<&'static str, Vec<&'static str>> {
         (
             "simulate",
             vec![
+                "diagnostic",
                 "spec",
                 "ir::lower",
                 "abstraction",

@@ -423,7 +423,7 @@ fn unknown_names_are_located_and_list_known_names() {
         e.rendered
     );
     assert!(
-        e.rendered.ends_with("req & posx' = 2\n      ^"),
+        e.rendered.ends_with("5 | req & posx' = 2\n  |       ^"),
         "{}",
         e.rendered
     );

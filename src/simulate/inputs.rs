@@ -14,19 +14,8 @@
 //! lines, and every sample after the last line, hold the inputs of the line before. Blank
 //! and comment-only lines are skipped. Every error names `path:line:column`.
 
-/// A problem in a script, located.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{rendered}")]
-pub struct ScriptError {
-    pub path: String,
-    /// 1-based.
-    pub line: usize,
-    /// 1-based, in characters.
-    pub column: usize,
-    pub message: String,
-    /// `path:line:column: error: message`, the line, and a caret.
-    pub rendered: String,
-}
+/// A problem in a script, located (rendered as every reader's errors are).
+pub type ScriptError = crate::diagnostic::SourceError;
 
 /// One line of a script: the inputs from `sample` on.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -202,22 +191,7 @@ fn column_of(text: &str, offset: usize) -> usize {
 }
 
 fn error_at(path: &str, line: usize, text: &str, column: usize, message: String) -> ScriptError {
-    let gutter = " ".repeat(line.to_string().len() + 1);
-    let pad: String = text
-        .chars()
-        .take(column.saturating_sub(1))
-        .map(|c| if c == '\t' { '\t' } else { ' ' })
-        .collect();
-    let rendered = format!(
-        "{path}:{line}:{column}: error: {message}\n{gutter}|\n{line} | {text}\n{gutter}| {pad}^"
-    );
-    ScriptError {
-        path: path.to_string(),
-        line,
-        column,
-        message,
-        rendered,
-    }
+    ScriptError::at(path, line, column, text, message)
 }
 
 #[cfg(test)]

@@ -38,42 +38,14 @@
 
 use std::collections::{HashMap, HashSet};
 
-/// A problem in a DDDMP file, located in it.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{rendered}")]
-pub struct DddmpError {
-    pub path: String,
-    /// 1-based.
-    pub line: usize,
-    /// 1-based, in characters.
-    pub column: usize,
-    pub message: String,
-    /// `path:line:column: error: message`, the source line and a caret.
-    pub rendered: String,
-}
+/// A problem in a DDDMP file, located in it (rendered as every reader's errors are).
+pub type DddmpError = crate::diagnostic::SourceError;
 
 /// Builds the error for `message` at `line:column` (1-based) of `text`.
 #[must_use]
 pub fn error_at(text: &str, path: &str, line: usize, column: usize, message: &str) -> DddmpError {
     let raw = text.split('\n').nth(line.saturating_sub(1)).unwrap_or("");
-    let raw = raw.strip_suffix('\r').unwrap_or(raw);
-    let column = column.max(1);
-    let pad: String = raw
-        .chars()
-        .take(column - 1)
-        .map(|c| if c == '\t' { '\t' } else { ' ' })
-        .collect();
-    let missing = (column - 1).saturating_sub(raw.chars().count());
-    DddmpError {
-        path: path.to_string(),
-        line,
-        column,
-        message: message.to_string(),
-        rendered: format!(
-            "{path}:{line}:{column}: error: {message}\n{raw}\n{pad}{}^",
-            " ".repeat(missing)
-        ),
-    }
+    DddmpError::at(path, line, column, raw, message)
 }
 
 /// An edge to a node: its 1-based id and whether it is complemented.
@@ -1305,7 +1277,7 @@ mod tests {
         assert_eq!(
             e.rendered,
             "bad.bdd:16:7: error: node 5 points to node 6, which is not defined before it; \
-             children must have smaller ids (this also rules out cycles)\n5 9 3 6\n      ^"
+             children must have smaller ids (this also rules out cycles)\n   |\n16 | 5 9 3 6\n   |       ^"
         );
     }
 

@@ -88,7 +88,7 @@ use super::SlugsError;
 use super::lines::Section;
 use super::report::Fault;
 use crate::ir::logic::{F, Formula, Game, InitRule, Motion, MoveTable, Owner, VarId, Variable};
-use crate::slugs::dddmp::{self, DddmpBdd, DddmpError, EnumerateError, Span};
+use crate::slugs::dddmp::{self, DddmpBdd, EnumerateError, Span};
 use std::collections::{BTreeMap, HashMap, HashSet};
 
 /// Largest number of `(cell, command, successor)` triples expanded from the BDD.
@@ -360,17 +360,6 @@ fn substitute(
     memo[&F::as_ptr(root)].clone()
 }
 
-/// A DDDMP error as a slugs error (the same located form).
-fn located(e: DddmpError) -> SlugsError {
-    SlugsError {
-        path: e.path,
-        line: e.line,
-        column: e.column,
-        message: e.message,
-        rendered: e.rendered,
-    }
-}
-
 /// Reads a motion `.slugsin` file and its abstraction (see the module docs); also returns
 /// warnings about the pair (an abstraction over another number of variables than the spec's
 /// bits, whose missing bits the fork, and specmend, leave unconstrained).
@@ -381,8 +370,7 @@ pub(super) fn parse(
     abstraction_path: &str,
 ) -> Result<(Game, Vec<String>), SlugsError> {
     let (plain, decls) = super::slugsin::parse_motion(source, path)?;
-    let in_spec =
-        |line: usize, message: String| located(dddmp::error_at(source, path, line, 1, &message));
+    let in_spec = |line: usize, message: String| dddmp::error_at(source, path, line, 1, &message);
     for (section, bits, most) in [
         (MotionSection::State, decls.state.len(), MAX_STATE_BITS),
         (
@@ -415,15 +403,15 @@ pub(super) fn parse(
     }
     let n = decls.state.len();
     let m = decls.controller.len();
-    let bdd = dddmp::parse(abstraction, abstraction_path).map_err(located)?;
+    let bdd = dddmp::parse(abstraction, abstraction_path)?;
     let in_bdd = |span: Span, message: String| {
-        located(dddmp::error_at(
+        dddmp::error_at(
             abstraction,
             abstraction_path,
             span.line,
             span.column,
             &message,
-        ))
+        )
     };
     let expected = 2 * n + m;
     for (&id, &span) in bdd.ids.iter().zip(&bdd.id_spans) {

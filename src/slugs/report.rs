@@ -27,27 +27,7 @@ pub(super) fn end_column(raw: &str) -> usize {
 
 /// Builds the error for `fault` on line `line` (1-based) whose text is `raw`.
 pub(super) fn locate(path: &str, line: usize, raw: &str, fault: Fault) -> SlugsError {
-    let raw = raw.strip_suffix('\r').unwrap_or(raw);
-    let column = fault.column.max(1);
-    // Keep tabs so the caret lines up under the source whatever the tab width.
-    let pad: String = raw
-        .chars()
-        .take(column - 1)
-        .map(|c| if c == '\t' { '\t' } else { ' ' })
-        .collect();
-    let missing = (column - 1).saturating_sub(raw.chars().count());
-    let rendered = format!(
-        "{path}:{line}:{column}: error: {}\n{raw}\n{pad}{}^",
-        fault.message,
-        " ".repeat(missing)
-    );
-    SlugsError {
-        path: path.to_string(),
-        line,
-        column,
-        message: fault.message,
-        rendered,
-    }
+    SlugsError::at(path, line, fault.column, raw, fault.message)
 }
 
 #[cfg(test)]
@@ -57,13 +37,16 @@ mod tests {
     #[test]
     fn caret_under_column() {
         let e = locate("f.slugsin", 3, "  & a", Fault::new(5, "bad"));
-        assert_eq!(e.rendered, "f.slugsin:3:5: error: bad\n  & a\n    ^");
+        assert_eq!(
+            e.rendered,
+            "f.slugsin:3:5: error: bad\n  |\n3 |   & a\n  |     ^"
+        );
         assert_eq!((e.line, e.column), (3, 5));
     }
 
     #[test]
     fn caret_after_end_and_tabs() {
         let e = locate("f", 1, "\t&", Fault::new(3, "end"));
-        assert_eq!(e.rendered, "f:1:3: error: end\n\t&\n\t ^");
+        assert_eq!(e.rendered, "f:1:3: error: end\n  |\n1 | \t&\n  | \t ^");
     }
 }

@@ -103,17 +103,19 @@ fn render(source: &str, path: &str, severity: &str, d: &Diagnostic) -> (usize, u
         shown.push('…');
     }
     let carets = caret_chars.min((skip + take).saturating_sub(col0).max(1));
-
-    let gutter = line.to_string().len();
-    let blank = " ".repeat(gutter + 1);
-    let mut out = format!(
-        "{path}:{line}:{column}: {severity}: {}\n{blank}|\n{line} | {shown}\n{blank}| {pad}{}",
-        d.message,
-        "^".repeat(carets)
+    let out = crate::diagnostic::render(
+        severity,
+        &d.message,
+        &crate::diagnostic::Caret {
+            path,
+            line,
+            column,
+            shown: &shown,
+            pad: &pad,
+            carets,
+            notes: &d.notes,
+        },
     );
-    for note in &d.notes {
-        out.push_str(&format!("\n{blank}= {note}"));
-    }
     (line, column, out)
 }
 
