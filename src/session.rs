@@ -20,8 +20,9 @@ pub use round::{Execution, Findings, NONE_FOUND, Round};
 
 use crate::check::{self, CheckReport, Loaded};
 use crate::game::ops::{Control, Ops};
+use crate::game::symbolic::Extension;
 use crate::game::{Solution, SymbolicGame};
-use crate::revision::{Proposal, Revision, apply};
+use crate::revision::{Proposal, Revision, RevisionKind, apply};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -60,13 +61,15 @@ impl Default for Limits {
 }
 
 /// The task with the accepted revisions, solved once per change of the accepted set.
-struct Solved {
+#[derive(Clone)]
+pub struct Solved {
     /// The revisions it was built with, in order.
     revisions: Vec<Revision>,
-    loaded: Arc<Loaded>,
-    game: Arc<SymbolicGame>,
-    report: CheckReport,
-    solution: Arc<Solution>,
+    /// The task with the revisions in its sections and its game.
+    pub loaded: Arc<Loaded>,
+    pub game: Arc<SymbolicGame>,
+    pub report: CheckReport,
+    pub solution: Arc<Solution>,
 }
 
 /// One task being debugged (see the module docs).
@@ -205,66 +208,68 @@ impl Session {
     }
 
     /// The task with the accepted revisions, encoded and solved (cached until the accepted
-    /// set changes).
+    /// set changes): its report, the loaded task (its sections with the revisions), the game
+    /// and the solution.
     ///
     /// # Errors
     /// The node budget, or cancellation.
-    pub fn solve(
-        &mut self,
-    ) -> Result<(&CheckReport, Arc<SymbolicGame>, Arc<Solution>), crate::Error> {
+    pub fn solve(&mut self) -> Result<Solved, crate::Error> {
         let revisions = self.accepted_revisions();
-        if self
-            .solved
-            .as_ref()
-            .is_none_or(|s| s.revisions != revisions)
-        {
-            self.solved = None;
-            let (loaded, game) = self.revised(&revisions)?;
-            let (mut report, solution) = check::solve(&loaded.game, &game)?;
-            check::complete_report(&mut report, &loaded);
-            self.solved = Some(Solved {
-                revisions,
-                loaded: Arc::new(loaded),
-                game: Arc::new(game),
-                report,
-                solution: Arc::new(solution),
-            });
+        if let Some(s) = self.solved.as_ref().filter(|s| s.revisions == revisions) {
+            return Ok(s.clone());
         }
-        let s = self.solved.as_ref().ok_or(crate::Error::NotATask)?;
-        Ok((&s.report, s.game.clone(), s.solution.clone()))
+        self.solved = None;
+        let (loaded, game) = self.revised(&revisions)?;
+        let (mut report, solution) = check::solve(&loaded.game, &game)?;
+        check::complete_report(&mut report, &loaded);
+        let solved = Solved {
+            revisions,
+            loaded,
+            game,
+            report,
+            solution: Arc::new(solution),
+        };
+        self.solved = Some(solved.clone());
+        Ok(solved)
     }
 
     /// The loaded task and its game with `revisions` added: the task's sections get the
-    /// formulas (so strategies name the revised guarantees), the game gets their BDDs.
-    fn revised(&self, revisions: &[Revision]) -> Result<(Loaded, SymbolicGame), crate::Error> {
+    /// formulas (so strategies name the revised guarantees), the game gets their BDDs. Without
+    /// revisions, the task as written and its encoded game, shared.
+    fn revised(
+        &self,
+        revisions: &[Revision],
+    ) -> Result<(Arc<Loaded>, Arc<SymbolicGame>), crate::Error> {
         if revisions.is_empty() {
-            return Ok((self.written.as_ref().clone(), self.encoded.as_ref().clone()));
+            return Ok((self.written.clone(), self.encoded.clone()));
         }
-        let extension = crate::revision::judge::extension(&self.written, revisions)?;
-        let game = self.encoded.extended(&extension)?;
         let mut loaded = self.written.as_ref().clone();
+        let mut extension = Extension::default();
         for r in revisions {
             let (located, f) = crate::revision::judge::lowered(&self.written, r)?;
             let (task, _) = loaded.task.as_mut().ok_or(crate::Error::NotATask)?;
-            let (section, list) = match r.kind {
-                crate::revision::RevisionKind::EnvSafety => {
-                    (&mut task.env.safety, &mut loaded.game.env_safety)
-                }
-                crate::revision::RevisionKind::SysSafety => {
-                    (&mut task.sys.safety, &mut loaded.game.sys_safety)
-                }
-                crate::revision::RevisionKind::EnvLiveness => {
-                    (&mut task.env.liveness, &mut loaded.game.env_liveness)
-                }
+            let (section, list, added) = match r.kind {
+                RevisionKind::EnvSafety => (
+                    &mut task.env.safety,
+                    &mut loaded.game.env_safety,
+                    &mut extension.env_safety,
+                ),
+                RevisionKind::SysSafety => (
+                    &mut task.sys.safety,
+                    &mut loaded.game.sys_safety,
+                    &mut extension.sys_safety,
+                ),
+                RevisionKind::EnvLiveness => (
+                    &mut task.env.liveness,
+                    &mut loaded.game.env_liveness,
+                    &mut extension.env_liveness,
+                ),
             };
             section.push(located);
-            list.push(f);
+            list.push(f.clone());
+            added.push(f);
         }
-        Ok((loaded, game))
-    }
-
-    /// The solved task's loaded form (with the accepted revisions), after [`Self::solve`].
-    pub fn solved_loaded(&self) -> Option<Arc<Loaded>> {
-        self.solved.as_ref().map(|s| s.loaded.clone())
+        let game = self.encoded.extended(&extension)?;
+        Ok((Arc::new(loaded), Arc::new(game)))
     }
 }

@@ -140,9 +140,13 @@ impl Prepared {
     /// An unrealizable task, or the node budget.
     pub fn solve(mut session: Session) -> Result<Self, SimulateError> {
         let shown = session.path().display().to_string();
-        let (report, symbolic, solution) = session.solve()?;
-        let report = report.clone();
-        let loaded = session.solved_loaded().ok_or(crate::Error::NotATask)?;
+        let crate::session::Solved {
+            loaded,
+            game: symbolic,
+            report,
+            solution,
+            ..
+        } = session.solve()?;
         if !report.realizable {
             return Err(SimulateError::Unrealizable { path: shown });
         }

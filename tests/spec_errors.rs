@@ -5,7 +5,7 @@ use std::path::Path;
 
 use specmend::spec::{self, Command, Expr, Robot, SpecError, Symbol, Task, Warning};
 
-const EXAMPLE: &str = include_str!("../../shared/specs/paper_example1.toml");
+const EXAMPLE: &str = include_str!("../specs/paper_example1.toml");
 
 /// A spec using every feature of the format.
 const FULL: &str = r#"# Every feature.

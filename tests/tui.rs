@@ -954,15 +954,12 @@ fn a_cancelled_synthesis_stops_and_the_next_one_runs() {
     let newer = worker_analysis(&worker, 5).expect("the newer job runs");
     assert!(!newer.report.realizable);
 
-    // Job 2 finished before the cancels: its counterstrategy still expands (play mode).
-    let mut explorer = counter.explorer.lock().unwrap();
-    let unexpanded =
-        (0..explorer.strategy().states.len()).find(|&id| !explorer.strategy().states[id].expanded);
-    if let Some(id) = unexpanded {
-        explorer
-            .expand(id)
-            .expect("a finished job's token is never cancelled");
-    }
+    // Job 2 finished before the cancels: its game still computes (the play mode's
+    // expansions and broken guarantees run on it), so its token was not cancelled.
+    let game = counter.explorer.lock().unwrap().game();
+    assert!(!game.ops.control.is_cancelled());
+    game.env_can_force()
+        .expect("a finished job's token is never cancelled");
 }
 
 /// Two sessions in one process: cancelling one stops its fixpoint at the next BDD operation

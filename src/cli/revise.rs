@@ -165,7 +165,7 @@ pub fn round_record(round: &Round) -> Value {
     let mut record = json!({
         "round": round.number,
         "realizable": round.report.realizable,
-        "check_ms": round.check_ms,
+        "check_ms": round.report.time_ms,
     });
     match &round.findings {
         Findings::Realizable => record["vacuous"] = json!(round.report.vacuous),

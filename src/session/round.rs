@@ -50,8 +50,7 @@ pub struct Round {
     pub cut_cells: Vec<u32>,
     /// Why an unrealizable task has no proposals.
     pub why_none: Option<String>,
-    /// The solve's milliseconds, and the whole round's.
-    pub check_ms: f64,
+    /// The whole round's milliseconds (the solve's are the report's `time_ms`).
     pub round_ms: f64,
     /// Where the round's time went, stage by stage (milliseconds).
     pub stages_ms: Vec<(&'static str, f64)>,
@@ -115,15 +114,16 @@ impl Session {
         let mut lap = started;
         self.kept = None;
         stage("solving the game");
-        let (report, game, solution) = {
-            let (report, game, solution) = self.solve()?;
-            (report.clone(), game, solution)
-        };
-        let loaded = self.solved_loaded().ok_or(crate::Error::NotATask)?;
+        let super::Solved {
+            loaded,
+            game,
+            report,
+            solution,
+            ..
+        } = self.solve()?;
         self.rounds += 1;
         let mut round = Round {
             number: self.rounds,
-            check_ms: report.time_ms,
             report,
             findings: Findings::Realizable,
             proposals: Vec::new(),
@@ -320,11 +320,7 @@ impl Session {
                 note,
             }));
         }
-        let game = self
-            .solved
-            .as_ref()
-            .map(|s| s.game.clone())
-            .ok_or(crate::Error::NotATask)?;
+        let game = self.solve()?.game;
         let env = Arc::new(game.solve_env()?);
         Ok(Some(walked(loaded, game, env)?))
     }
@@ -337,9 +333,7 @@ impl Session {
     /// # Errors
     /// The node budget, cancellation, or a game without initial positions.
     pub fn trace(&mut self) -> Result<Option<Trace>, crate::Error> {
-        let revisions = self.accepted_revisions();
-        let (loaded, game) = self.revised(&revisions)?;
-        let (loaded, game) = (Arc::new(loaded), Arc::new(game));
+        let (loaded, game) = self.revised(&self.accepted_revisions())?;
         let env = Arc::new(game.solve_env()?);
         let mut explorer = match Explorer::new(game, env, self.limits.state_budget) {
             Ok(e) => e,

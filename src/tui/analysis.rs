@@ -120,8 +120,6 @@ pub struct Analysis {
     pub pending: bool,
     /// Why an unrealizable task has no proposals, when more can be said than "none found".
     pub why_no_revisions: Option<String>,
-    /// The round as `specmend revise --json` reports it (what the equivalence test compares).
-    pub round: Option<Round>,
     pub elapsed_ms: f64,
 }
 
@@ -239,18 +237,18 @@ fn of_round(written: &crate::check::Loaded, round: Round) -> Analysis {
     for &c in &round.cut_cells {
         marks.entry(c).or_insert(Mark::Cut);
     }
+    let pending = !round.report.realizable && written.is_continuous();
     Analysis {
-        report: round.report.clone(),
-        proposals: round.proposals.clone(),
+        pending,
+        report: round.report,
+        proposals: round.proposals,
         trace: None,
         placed: Vec::new(),
         marks,
         note: None,
         workspace: written.task.as_ref().map(|(t, _)| t.workspace.clone()),
         counter: None,
-        pending: !round.report.realizable && written.is_continuous(),
-        why_no_revisions: round.why_none.clone(),
-        round: Some(round),
+        why_no_revisions: round.why_none,
         elapsed_ms: 0.0,
     }
 }

@@ -136,7 +136,10 @@ impl Worker {
                         Err(_) => break control,
                     }
                 };
-                let flow = run_job(&mut analyst, &job, control, &send, &job_rx);
+                // The job leaves the slot before it sends its last update: once the UI holds
+                // the result, a newer job must not cancel the token its counterstrategy uses.
+                let release = || *slot.lock().unwrap_or_else(PoisonError::into_inner) = None;
+                let flow = run_job(&mut analyst, &job, control, &send, &release, &job_rx);
                 *slot.lock().unwrap_or_else(PoisonError::into_inner) = None;
                 match flow {
                     Flow::Next(newer) => waiting = newer,
@@ -196,6 +199,7 @@ fn run_job(
     job: &Job,
     control: Control,
     send: &(dyn Fn(u64, Update) -> bool + Sync),
+    release: &dyn Fn(),
     jobs: &Receiver<Job>,
 ) -> Flow {
     let generation = job.generation;
@@ -226,7 +230,7 @@ fn run_job(
                 }
             }
         });
-        let flow = run_stages(analyst, job, control, &stage, send, jobs);
+        let flow = run_stages(analyst, job, control, &stage, send, release, jobs);
         finished.store(true, std::sync::atomic::Ordering::Relaxed);
         flow
     })
@@ -239,6 +243,7 @@ fn run_stages(
     control: Control,
     stage: &dyn Fn(String),
     send: &(dyn Fn(u64, Update) -> bool + Sync),
+    release: &dyn Fn(),
     jobs: &Receiver<Job>,
 ) -> Flow {
     let generation = job.generation;
@@ -252,6 +257,9 @@ fn run_stages(
         .map(Box::new)
         .map_err(|e| e.to_string());
     let pending = analysis.as_ref().is_ok_and(|a| a.pending);
+    if !pending {
+        release();
+    }
     if !send(generation, Update::Analysis(analysis)) {
         return Flow::Stop;
     }
@@ -263,6 +271,7 @@ fn run_stages(
     }
     stage("solving the environment's side".into());
     let execution = analyst.execution().map_err(|e| e.to_string());
+    release();
     if send(generation, Update::Execution(execution)) {
         Flow::Next(None)
     } else {
