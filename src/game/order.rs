@@ -7,6 +7,15 @@
 //! formula is a hyperedge over the variable groups it mentions; groups move to the mean centre
 //! of their hyperedges until the total span stops shrinking. A group is one slugs integer
 //! (the bits `x@0.0.5`, `x@1`, … stay together, least significant first) or one Boolean.
+//!
+//! A hyperedge over `k` groups weighs `1/(k − 1)`, the clique model of circuit placement: it
+//! pulls as hard as one two-group edge in all. Unweighted, the wide formulas decide the order,
+//! and they say the least about it: LTLMoP's mutual exclusions ("at most one region",
+//! `!a' | !(b' | c' | …)` over every region) are linear in any order, yet with equal weight
+//! they gathered all the `_rc` inputs in one block and all the region outputs in another,
+//! away from the pairs (`r_rc & r -> r_rc'`) whose distance makes the relation blow up: the
+//! `fmr_challenge` spec of jadecastro/LTLMoP had a 338,281-node `ρe` and 260,000-node `X`
+//! sets (58 s; slugs 0.6 s); weighted, 1,715 nodes and 0.08 s.
 
 use crate::ir::logic::{F, Formula, Game, Owner, VarId};
 use std::collections::{HashMap, HashSet};
@@ -86,8 +95,18 @@ pub fn variable_order(game: &Game) -> Vec<VarId> {
         })
         .filter(|b| b.len() > 1)
         .collect();
-    let order = force(blocks.len(), &block_edges);
-    order.into_iter().flat_map(|b| blocks[b].clone()).collect()
+    let order: Vec<VarId> = force(blocks.len(), &block_edges)
+        .into_iter()
+        .flat_map(|b| blocks[b].clone())
+        .collect();
+    if std::env::var_os("SPECMEND_TRACE").is_some() {
+        let names: Vec<&str> = order
+            .iter()
+            .map(|&v| game.variables[v].name.as_str())
+            .collect();
+        eprintln!("variable order: {}", names.join(" "));
+    }
+    order
 }
 
 /// `a@0 b@0 a@1 b@1 …`, the longer one's extra bits last.
@@ -242,17 +261,21 @@ fn support(root: &F) -> HashSet<VarId> {
     out
 }
 
-/// FORCE on `n` groups: returns the groups in their new order, the best (least total span)
-/// of up to 50 rounds, starting from the identity.
+/// FORCE on `n` groups: returns the groups in their new order, the best (least total
+/// weighted span) of up to 50 rounds, starting from the identity. Each group moves to the
+/// weighted mean of its edges' centres.
 fn force(n: usize, edges: &[Vec<usize>]) -> Vec<usize> {
+    // Every edge has at least two groups (single-group formulas are no edge).
+    let weight: Vec<f64> = edges.iter().map(|e| 1.0 / (e.len() - 1) as f64).collect();
     let span = |pos: &[f64]| -> f64 {
         edges
             .iter()
-            .map(|e| {
+            .zip(&weight)
+            .map(|(e, w)| {
                 let (lo, hi) = e.iter().fold((f64::MAX, f64::MIN), |(lo, hi), &g| {
                     (lo.min(pos[g]), hi.max(pos[g]))
                 });
-                hi - lo
+                w * (hi - lo)
             })
             .sum()
     };
@@ -276,7 +299,8 @@ fn force(n: usize, edges: &[Vec<usize>]) -> Vec<usize> {
                 if incident[g].is_empty() {
                     pos[g]
                 } else {
-                    incident[g].iter().map(|&k| cog[k]).sum::<f64>() / incident[g].len() as f64
+                    let pull: f64 = incident[g].iter().map(|&k| weight[k] * cog[k]).sum();
+                    pull / incident[g].iter().map(|&k| weight[k]).sum::<f64>()
                 }
             })
             .collect();
