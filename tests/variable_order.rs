@@ -91,3 +91,31 @@ fn the_ring_is_a_realizable_spec() {
     let report = specmend::check::check_game(&loaded.game, 1 << 24).unwrap();
     assert!(report.realizable);
 }
+
+fn corpus_relation_nodes(file: &str) -> usize {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../shared/corpus/slugs/generated")
+        .join(file);
+    let text = std::fs::read_to_string(&path).unwrap();
+    let loaded = specmend::load::load(&text, &path).unwrap();
+    SymbolicGame::new(&loaded.game, 1 << 26)
+        .unwrap()
+        .relation_nodes
+}
+
+#[test]
+fn each_corpus_family_gets_the_order_that_suits_it() {
+    // One hyperedge per conjunct finds the moving obstacle's two axes (3,471 nodes with one
+    // per formula, 699 split); one per formula keeps cinderella's inputs beside the buckets
+    // they fill (1,482 nodes; 48,254 split). The game keeps the smaller of the two.
+    let obstacle = corpus_relation_nodes("moving_obstacle_16x16_4glitches.structuredslugs");
+    assert!(
+        obstacle <= 1_500,
+        "moving obstacle: {obstacle} relation nodes"
+    );
+    let cinderella = corpus_relation_nodes("cinderella_stepmother_n6c1_15_by_5.structuredslugs");
+    assert!(
+        cinderella <= 3_000,
+        "cinderella: {cinderella} relation nodes"
+    );
+}

@@ -16,12 +16,31 @@
 //! away from the pairs (`r_rc & r -> r_rc'`) whose distance makes the relation blow up: the
 //! `fmr_challenge` spec of jadecastro/LTLMoP had a 338,281-node `ρe` and 260,000-node `X`
 //! sets (58 s; slugs 0.6 s); weighted, 1,715 nodes and 0.08 s.
+//!
+//! Two candidate orders come out, and the game keeps the one whose compiled safety relations
+//! are smaller ([`candidate_orders`]): FORCE with one hyperedge per formula, and FORCE with one
+//! per top-level conjunct (`a & b` is two constraints, and one slugs line often joins
+//! unrelated ones). Neither is right everywhere:
+//! - The moving-obstacle files state the robot's x and y dynamics on one line. As one
+//!   hyperedge it tied the two axes together, and FORCE put the commands `movx`, `movy` after
+//!   every position. Split, FORCE finds the two axes (`movx` `obsx`/`robx` interleaved, then
+//!   `obsmove`, `glitches`, then the y axis), the order CUDD's sifting ends with in slugs. At
+//!   16×16 with 4 glitches the relation shrinks from 3,471 to 699 nodes, the winning region
+//!   from 15,406 to 1,886, and the check from 7.7 s to 1.0 s.
+//! - Cinderella's `x0'+…+x5' <= 5` is a conjunction of carry constraints. Split, they pull the
+//!   inputs together, away from the buckets `y_i' = y_i + x_i'` they fill: `ρs` grows from
+//!   1,482 to 48,254 nodes.
 
 use crate::ir::logic::{F, Formula, Game, Owner, VarId};
 use std::collections::{HashMap, HashSet};
 
-/// The game variables in the order their bits should be allocated.
-pub fn variable_order(game: &Game) -> Vec<VarId> {
+/// The orders worth trying for a game, best guess first: [`SymbolicGame`] compiles the
+/// safety relations in each and keeps the one with the fewest nodes (a measured choice where
+/// the heuristics disagree; both are FORCE, with formulas or with their conjuncts as
+/// hyperedges). Robot games and tiny games have one.
+///
+/// [`SymbolicGame`]: crate::game::SymbolicGame
+pub fn candidate_orders(game: &Game) -> Vec<Vec<VarId>> {
     let declared: Vec<VarId> = (0..game.variables.len()).collect();
     if game.motion.is_some() {
         // Robot games: the command and the cell first, the environment's inputs last. The
@@ -32,81 +51,131 @@ pub fn variable_order(game: &Game) -> Vec<VarId> {
         let owner = |v: &VarId| game.variables[*v].owner == Owner::Env;
         let mut order: Vec<VarId> = declared.iter().copied().filter(|v| !owner(v)).collect();
         order.extend(declared.iter().copied().filter(owner));
-        return order;
+        return vec![order];
     }
     if game.variables.len() < 3 {
-        return declared;
+        return vec![declared];
     }
-    // Groups in declaration order of their first bit.
-    let mut group_of = Vec::with_capacity(game.variables.len());
-    let mut names: HashMap<&str, usize> = HashMap::new();
-    let mut members: Vec<Vec<VarId>> = Vec::new();
-    for (id, v) in game.variables.iter().enumerate() {
-        let base = v.name.split('@').next().unwrap_or(&v.name);
-        let g = *names.entry(base).or_insert_with(|| {
-            members.push(Vec::new());
-            members.len() - 1
-        });
-        members[g].push(id);
-        group_of.push(g);
-    }
-    let mut edges: Vec<Vec<usize>> = Vec::new();
-    for list in formula_lists(game) {
-        for f in list {
-            let mut groups: Vec<usize> = support(f).into_iter().map(|v| group_of[v]).collect();
-            groups.sort_unstable();
-            groups.dedup();
-            if groups.len() > 1 {
-                edges.push(groups);
-            }
-        }
-    }
+    let groups = Groups::of(game);
     // Blocks: pairs of integers compared or added with each other are interleaved bit by bit
     // (`robx@0 obsx@0 robx@1 obsx@1 …`): a comparison or sum of two n-bit numbers is O(n)
     // nodes interleaved and O(2^n) in consecutive blocks.
     let partner = match std::env::var("SPECMEND_ORDER").as_deref() {
-        Ok("groups") => vec![None; members.len()],
-        Ok("declared") => return declared,
-        _ => pair_up(game, &group_of, &members),
+        Ok("groups") => vec![None; groups.members.len()],
+        Ok("declared") => return vec![declared],
+        _ => pair_up(game, &groups.group_of, &groups.members),
     };
-    let mut block_of = vec![usize::MAX; members.len()];
-    let mut blocks: Vec<Vec<VarId>> = Vec::new();
-    for g in 0..members.len() {
-        if block_of[g] != usize::MAX {
-            continue;
+    let blocks = Blocks::of(&groups, &partner);
+    let mut orders: Vec<Vec<VarId>> = Vec::new();
+    for split in [false, true] {
+        let order = blocks.force_order(&groups.edges(game, split));
+        if std::env::var_os("SPECMEND_TRACE").is_some() {
+            let names: Vec<&str> = order
+                .iter()
+                .map(|&v| game.variables[v].name.as_str())
+                .collect();
+            eprintln!("candidate variable order: {}", names.join(" "));
         }
-        let bits = match partner[g] {
-            Some(h) => {
-                block_of[h] = blocks.len();
-                interleave(&members[g], &members[h])
+        if !orders.contains(&order) {
+            orders.push(order);
+        }
+    }
+    orders
+}
+
+/// The variable groups: one slugs integer (its bits `x@0.0.5`, `x@1`, …) or one Boolean, in
+/// declaration order of their first bit.
+struct Groups {
+    group_of: Vec<usize>,
+    members: Vec<Vec<VarId>>,
+}
+
+impl Groups {
+    fn of(game: &Game) -> Groups {
+        let mut group_of = Vec::with_capacity(game.variables.len());
+        let mut names: HashMap<&str, usize> = HashMap::new();
+        let mut members: Vec<Vec<VarId>> = Vec::new();
+        for (id, v) in game.variables.iter().enumerate() {
+            let base = v.name.split('@').next().unwrap_or(&v.name);
+            let g = *names.entry(base).or_insert_with(|| {
+                members.push(Vec::new());
+                members.len() - 1
+            });
+            members[g].push(id);
+            group_of.push(g);
+        }
+        Groups { group_of, members }
+    }
+
+    /// The hyperedges over groups: one per formula, or with `split`, one per top-level
+    /// conjunct of each formula.
+    fn edges(&self, game: &Game, split: bool) -> Vec<Vec<usize>> {
+        let mut edges = Vec::new();
+        for list in formula_lists(game) {
+            for f in list {
+                let parts = if split { conjuncts(f) } else { vec![f.clone()] };
+                for part in parts {
+                    let mut groups: Vec<usize> = support(&part)
+                        .into_iter()
+                        .map(|v| self.group_of[v])
+                        .collect();
+                    groups.sort_unstable();
+                    groups.dedup();
+                    if groups.len() > 1 {
+                        edges.push(groups);
+                    }
+                }
             }
-            None => members[g].clone(),
-        };
-        block_of[g] = blocks.len();
-        blocks.push(bits);
+        }
+        edges
     }
-    let block_edges: Vec<Vec<usize>> = edges
-        .iter()
-        .map(|e| {
-            let mut b: Vec<usize> = e.iter().map(|&g| block_of[g]).collect();
-            b.sort_unstable();
-            b.dedup();
-            b
-        })
-        .filter(|b| b.len() > 1)
-        .collect();
-    let order: Vec<VarId> = force(blocks.len(), &block_edges)
-        .into_iter()
-        .flat_map(|b| blocks[b].clone())
-        .collect();
-    if std::env::var_os("SPECMEND_TRACE").is_some() {
-        let names: Vec<&str> = order
+}
+
+/// Groups with their interleaved partners merged: the units FORCE moves.
+struct Blocks {
+    block_of: Vec<usize>,
+    bits: Vec<Vec<VarId>>,
+}
+
+impl Blocks {
+    fn of(groups: &Groups, partner: &[Option<usize>]) -> Blocks {
+        let members = &groups.members;
+        let mut block_of = vec![usize::MAX; members.len()];
+        let mut bits: Vec<Vec<VarId>> = Vec::new();
+        for g in 0..members.len() {
+            if block_of[g] != usize::MAX {
+                continue;
+            }
+            let block = match partner[g] {
+                Some(h) => {
+                    block_of[h] = bits.len();
+                    interleave(&members[g], &members[h])
+                }
+                None => members[g].clone(),
+            };
+            block_of[g] = bits.len();
+            bits.push(block);
+        }
+        Blocks { block_of, bits }
+    }
+
+    /// FORCE over the blocks with `edges` (over groups), flattened to variables.
+    fn force_order(&self, edges: &[Vec<usize>]) -> Vec<VarId> {
+        let block_edges: Vec<Vec<usize>> = edges
             .iter()
-            .map(|&v| game.variables[v].name.as_str())
+            .map(|e| {
+                let mut b: Vec<usize> = e.iter().map(|&g| self.block_of[g]).collect();
+                b.sort_unstable();
+                b.dedup();
+                b
+            })
+            .filter(|b| b.len() > 1)
             .collect();
-        eprintln!("variable order: {}", names.join(" "));
+        force(self.bits.len(), &block_edges)
+            .into_iter()
+            .flat_map(|b| self.bits[b].clone())
+            .collect()
     }
-    order
 }
 
 /// `a@0 b@0 a@1 b@1 …`, the longer one's extra bits last.
@@ -235,6 +304,23 @@ fn formula_lists(game: &Game) -> [&Vec<F>; 6] {
         &game.env_liveness,
         &game.sys_liveness,
     ]
+}
+
+/// The top-level conjuncts of a formula: `a & (b & c)` is three constraints, each its own
+/// hyperedge (a line of slugs often joins unrelated constraints with `&`).
+fn conjuncts(root: &F) -> Vec<F> {
+    let mut out = Vec::new();
+    let mut stack = vec![root.clone()];
+    while let Some(f) = stack.pop() {
+        match &*f {
+            Formula::And(a, b) => {
+                stack.push(b.clone());
+                stack.push(a.clone());
+            }
+            _ => out.push(f),
+        }
+    }
+    out
 }
 
 /// The variables a formula mentions (iterative walk over the DAG).

@@ -128,22 +128,20 @@ impl SymbolicGame {
     /// # Errors
     /// The node budget, cancellation, or too many variables.
     pub fn with_ops(game: &Game, ops: Ops) -> Result<Self, GameError> {
-        let enc = Encoding::new(&game.variables, &crate::game::order::variable_order(game))?;
+        let Safety {
+            enc,
+            rho_e_list,
+            rho_s_list,
+            rho_e_parts,
+            rho_s_parts,
+        } = Safety::smallest(game, &ops)?;
         let mut fc = FormulaCompiler::new(
             &enc,
             Ops {
-                what: "the safety formulas",
+                what: "the formulas",
                 ..ops.clone()
             },
         );
-        let mut rho_e_list = Vec::with_capacity(game.env_safety.len());
-        for f in &game.env_safety {
-            rho_e_list.push(fc.compile(f)?);
-        }
-        let mut rho_s_list = Vec::with_capacity(game.sys_safety.len());
-        for f in &game.sys_safety {
-            rho_s_list.push(fc.compile(f)?);
-        }
         let mut env_init_list = Vec::with_capacity(game.env_init.len());
         for f in &game.env_init {
             env_init_list.push(fc.compile(f)?);
@@ -190,8 +188,6 @@ impl SymbolicGame {
         let u_next = enc.next_bits_of(Owner::Sys);
         let y_next = enc.next_bits_of(Owner::Abstraction);
         let x_current = enc.current_bits_of(Owner::Env);
-        let rho_e_parts = Partitioned::new(rho_e_list.clone(), &x_next, &ops)?;
-        let rho_s_parts = Partitioned::new(rho_s_list.clone(), &u_next, &ops)?;
         let env_goal_count = env_live.len();
 
         let mut init_rest = valid.clone();
@@ -351,5 +347,92 @@ impl SymbolicGame {
     pub fn count_over(&self, set: &Bdd, over: usize) -> f64 {
         let others = self.enc.num_vars() as usize - over;
         set.cardinality() / 2f64.powi(i32::try_from(others).unwrap_or(i32::MAX))
+    }
+}
+
+/// The encoding and the compiled safety relations of one variable order.
+struct Safety {
+    enc: Encoding,
+    rho_e_list: Vec<Bdd>,
+    rho_s_list: Vec<Bdd>,
+    rho_e_parts: Partitioned,
+    rho_s_parts: Partitioned,
+}
+
+impl Safety {
+    /// The safety relations in the order of [`crate::game::order::candidate_orders`] whose
+    /// clustered relations have the fewest nodes (the first on ties). A later candidate stops
+    /// compiling as soon as one formula outgrows the best total so far.
+    ///
+    /// # Errors
+    /// The node budget in every candidate, cancellation, or too many variables.
+    fn smallest(game: &Game, ops: &Ops) -> Result<Safety, GameError> {
+        let mut best: Option<(usize, Safety)> = None;
+        let mut failure = None;
+        for order in crate::game::order::candidate_orders(game) {
+            let budget = best
+                .as_ref()
+                .map_or(ops.budget, |(n, _)| ops.budget.min(*n));
+            match Safety::compile(game, &order, ops, budget) {
+                Ok(safety) => {
+                    let nodes = safety.rho_e_parts.nodes() + safety.rho_s_parts.nodes();
+                    if std::env::var_os("SPECMEND_TRACE").is_some() {
+                        eprintln!("candidate order: {nodes} relation nodes");
+                    }
+                    if best.as_ref().is_none_or(|(n, _)| nodes < *n) {
+                        best = Some((nodes, safety));
+                    }
+                }
+                Err(GameError::NodeBudget { .. }) if best.is_some() => {}
+                Err(e @ GameError::NodeBudget { .. }) => failure = Some(e),
+                Err(e) => return Err(e),
+            }
+        }
+        match (best, failure) {
+            (Some((_, safety)), _) => Ok(safety),
+            (None, Some(e)) => Err(e),
+            (None, None) => Err(GameError::NodeBudget {
+                what: "the safety formulas".into(),
+                budget: ops.budget,
+            }),
+        }
+    }
+
+    /// Compiles the safety formulas in `order`, each formula under `budget` nodes.
+    fn compile(
+        game: &Game,
+        order: &[usize],
+        ops: &Ops,
+        budget: usize,
+    ) -> Result<Safety, GameError> {
+        let enc = Encoding::new(&game.variables, order)?;
+        let mut fc = FormulaCompiler::new(
+            &enc,
+            Ops {
+                what: "the safety formulas",
+                budget,
+                ..ops.clone()
+            },
+        );
+        let rho_e_list = game
+            .env_safety
+            .iter()
+            .map(|f| fc.compile(f))
+            .collect::<Result<Vec<_>, _>>()?;
+        let rho_s_list = game
+            .sys_safety
+            .iter()
+            .map(|f| fc.compile(f))
+            .collect::<Result<Vec<_>, _>>()?;
+        drop(fc);
+        let rho_e_parts = Partitioned::new(rho_e_list.clone(), &enc.next_bits_of(Owner::Env), ops)?;
+        let rho_s_parts = Partitioned::new(rho_s_list.clone(), &enc.next_bits_of(Owner::Sys), ops)?;
+        Ok(Safety {
+            enc,
+            rho_e_list,
+            rho_s_list,
+            rho_e_parts,
+            rho_s_parts,
+        })
     }
 }

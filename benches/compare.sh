@@ -1,0 +1,155 @@
+#!/usr/bin/env bash
+# Before/after in one run on one machine: builds an earlier commit beside the current tree and
+# times both (and, when given, a slugs binary) on the same files, alternating runs so that load
+# on the machine falls on both sides alike.
+#
+# Usage: benches/compare.sh [options]
+#   --base REV       the earlier commit (default 4a1281f, the start of the speed issue)
+#   --filter REGEX   only files whose path matches (grep -E)
+#   --timeout S      seconds per run (default 200, slugs' own cut-off in verdicts.tsv)
+#   --runs N         runs per file and side; the median is reported (default 3)
+#   --extra DIR      also every .slugsin / .structuredslugs file under DIR (no slugs time known)
+#   --slugs BIN      a slugs binary to time in the same run (every file gets a measured slugs
+#                    time; verdicts.tsv's time is used when absent)
+#   --no-corpus      skip the slugs corpus (only --extra files and the factory unicycle)
+#   --no-factory     skip the factory unicycle rows
+#
+# Prints a Markdown table: slugs s, before s, after s, after/before, after/slugs, the verdicts
+# (a verdict that differs between the two sides is marked DIFFERENT), then geometric means.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+base=4a1281f filter=. limit=200 runs=3 extra="" slugs="" corpus=1 factory=1
+while (($#)); do
+  case $1 in
+    --base) base=$2; shift 2;;
+    --filter) filter=$2; shift 2;;
+    --timeout) limit=$2; shift 2;;
+    --runs) runs=$2; shift 2;;
+    --extra) extra=$2; shift 2;;
+    --slugs) slugs=$2; shift 2;;
+    --no-corpus) corpus=0; shift;;
+    --no-factory) factory=0; shift;;
+    *) echo "unknown option $1" >&2; exit 2;;
+  esac
+done
+
+# The earlier commit, built once per commit in its own worktree and target directory.
+rev=$(git rev-parse --short "$base")
+scratch=${SPECMEND_COMPARE_DIR:-/tmp/specmend-compare}
+mkdir -p "$scratch"
+tree="$scratch/tree-$rev"
+if [[ ! -x "$tree/target/release/specmend" ]]; then
+  rm -rf "$tree"
+  git worktree prune
+  git worktree add --detach --force "$tree" "$rev" >/dev/null
+  (cd "$tree" && cargo build --release --quiet)
+fi
+before="$tree/target/release/specmend"
+cargo build --release --quiet
+after=target/release/specmend
+
+corpus_dir=../shared/corpus/slugs
+declare -A known
+if [[ -f $corpus_dir/verdicts.tsv ]]; then
+  while IFS=$'\t' read -r file _ seconds; do known[$corpus_dir/$file]=$seconds; done \
+    < <(tail -n +2 "$corpus_dir/verdicts.tsv")
+fi
+
+files=()
+if ((corpus)) && [[ -f $corpus_dir/verdicts.tsv ]]; then
+  while IFS=$'\t' read -r file _ _; do files+=("$corpus_dir/$file"); done \
+    < <(tail -n +2 "$corpus_dir/verdicts.tsv")
+fi
+if [[ -n $extra ]]; then
+  while IFS= read -r f; do files+=("$f"); done \
+    < <(find "$extra" -type f \( -name '*.slugsin' -o -name '*.structuredslugs' \) | sort)
+fi
+
+# One timed run: prints "SECONDS VERDICT" (verdict: the exit code's meaning, or timeout).
+run() {
+  local start end code
+  start=$(date +%s.%N)
+  set +e
+  timeout "$limit" "$@" >/dev/null 2>&1
+  code=$?
+  set -e
+  end=$(date +%s.%N)
+  local verdict
+  case $code in 0) verdict=realizable;; 1) verdict=unrealizable;; 124) verdict=timeout;; *) verdict="error$code";; esac
+  echo "$(echo "$end - $start" | bc) $verdict"
+}
+
+median() { sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
+
+# slugs' exit code does not carry the verdict: read it from its output.
+run_slugs() {
+  local start end out
+  start=$(date +%s.%N)
+  set +e
+  out=$(timeout "$limit" "$slugs" "$1" 2>&1 >/dev/null)
+  local code=$?
+  set -e
+  end=$(date +%s.%N)
+  local verdict=unknown
+  ((code == 124)) && verdict=timeout
+  grep -q 'RESULT: Specification is realizable' <<<"$out" && verdict=realizable
+  grep -q 'RESULT: Specification is unrealizable' <<<"$out" && verdict=unrealizable
+  echo "$(echo "$end - $start" | bc) $verdict"
+}
+
+log_sum_ab=0 n_ab=0 log_sum_as=0 n_as=0
+row() { # name, slugs seconds ('' unknown), command args...
+  local name=$1 slugs_s=$2; shift 2
+  local tb=() ta=() vb="" va=""
+  for ((k = 0; k < runs; k++)); do
+    read -r s v < <(run "$before" "$@"); tb+=("$s"); vb=$v
+    read -r s v < <(run "$after" "$@"); ta+=("$s"); va=$v
+    [[ $vb == timeout && $va == timeout ]] && break
+  done
+  local mb ma
+  mb=$(printf '%s\n' "${tb[@]}" | median)
+  ma=$(printf '%s\n' "${ta[@]}" | median)
+  local ab="" as=""
+  if [[ $vb != timeout && $va != timeout ]]; then
+    ab=$(echo "$ma / $mb" | bc -l)
+    log_sum_ab=$(echo "$log_sum_ab + l($ab)" | bc -l); n_ab=$((n_ab + 1))
+  fi
+  if [[ -n $slugs_s && $slugs_s != \>* && $va != timeout ]]; then
+    as=$(echo "$ma / $slugs_s" | bc -l)
+    log_sum_as=$(echo "$log_sum_as + l($as)" | bc -l); n_as=$((n_as + 1))
+  fi
+  local verdicts="$vb / $va"
+  [[ $vb == "$va" ]] && verdicts=$va
+  [[ $vb != "$va" && $vb != timeout && $va != timeout ]] && verdicts="DIFFERENT: $vb / $va"
+  printf '| %s | %s | %.3f | %.3f | %s | %s | %s |\n' "$name" "${slugs_s:-?}" "$mb" "$ma" \
+    "$( [[ -n $ab ]] && printf '%.2f' "$ab" || echo -)" \
+    "$( [[ -n $as ]] && printf '%.2f' "$as" || echo -)" "$verdicts"
+}
+
+echo "before: $rev ($(git log -1 --format=%cs "$rev")), after: $(git rev-parse --short HEAD)$(git diff --quiet || echo '+changes'), $runs runs each, timeout ${limit}s"
+echo
+echo '| file | slugs s | before s | after s | after/before | after/slugs | verdict |'
+echo '|---|---|---|---|---|---|---|'
+for f in "${files[@]}"; do
+  grep -qE "$filter" <<<"$f" || continue
+  slugs_s=${known[$f]:-}
+  if [[ -n $slugs ]]; then
+    read -r s v < <(run_slugs "$f")
+    [[ $v == timeout ]] && slugs_s=">$limit" || slugs_s=$s
+  fi
+  row "${f#"$corpus_dir"/}" "$slugs_s" check "$f"
+done
+if ((factory)); then
+  work=$(mktemp -d)
+  cp specs/factory_unicycle.toml "$work/task.toml"
+  # Without -o, revise writes nothing: every run starts from the same file.
+  row "revise --yes factory_unicycle" "" revise --yes "$work/task.toml"
+  # The revised spec as the current tree writes it, checked by both sides.
+  "$after" revise --yes -o "$work/revised.toml" "$work/task.toml" >/dev/null 2>&1 || true
+  [[ -f $work/revised.toml ]] && row "check factory_unicycle revised" "" check "$work/revised.toml"
+  rm -rf "$work"
+fi
+echo
+[[ $n_ab -gt 0 ]] && printf 'geometric mean after/before over %d rows: %.3f\n' "$n_ab" "$(echo "e($log_sum_ab / $n_ab)" | bc -l)"
+[[ $n_as -gt 0 ]] && printf 'geometric mean after/slugs over %d rows: %.3f\n' "$n_as" "$(echo "e($log_sum_as / $n_as)" | bc -l)"
+exit 0
