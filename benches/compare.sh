@@ -11,6 +11,8 @@
 #   --extra DIR      also every .slugsin / .structuredslugs file under DIR (no slugs time known)
 #   --slugs BIN      a slugs binary to time in the same run (every file gets a measured slugs
 #                    time; verdicts.tsv's time is used when absent)
+#   --max-slugs S    only corpus files slugs decides within S seconds (verdicts.tsv)
+#   --unknown        only corpus files slugs did not decide in its 200 s (verdicts.tsv)
 #   --no-corpus      skip the slugs corpus (only --extra files and the factory unicycle)
 #   --no-factory     skip the factory unicycle rows
 #
@@ -18,7 +20,7 @@
 # (a verdict that differs between the two sides is marked DIFFERENT), then geometric means.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-base=4a1281f filter=. limit=200 runs=3 extra="" slugs="" corpus=1 factory=1
+base=4a1281f filter=. limit=200 runs=3 extra="" slugs="" corpus=1 factory=1 max_slugs="" unknown=0
 while (($#)); do
   case $1 in
     --base) base=$2; shift 2;;
@@ -27,6 +29,8 @@ while (($#)); do
     --runs) runs=$2; shift 2;;
     --extra) extra=$2; shift 2;;
     --slugs) slugs=$2; shift 2;;
+    --max-slugs) max_slugs=$2; shift 2;;
+    --unknown) unknown=1; shift;;
     --no-corpus) corpus=0; shift;;
     --no-factory) factory=0; shift;;
     *) echo "unknown option $1" >&2; exit 2;;
@@ -57,8 +61,15 @@ fi
 
 files=()
 if ((corpus)) && [[ -f $corpus_dir/verdicts.tsv ]]; then
-  while IFS=$'\t' read -r file _ _; do files+=("$corpus_dir/$file"); done \
-    < <(tail -n +2 "$corpus_dir/verdicts.tsv")
+  while IFS=$'\t' read -r file _ seconds; do
+    if ((unknown)); then
+      [[ $seconds == \>* ]] || continue
+    elif [[ -n $max_slugs ]]; then
+      [[ $seconds == \>* ]] && continue
+      (($(echo "$seconds > $max_slugs" | bc))) && continue
+    fi
+    files+=("$corpus_dir/$file")
+  done < <(tail -n +2 "$corpus_dir/verdicts.tsv")
 fi
 if [[ -n $extra ]]; then
   while IFS= read -r f; do files+=("$f"); done \
@@ -81,12 +92,19 @@ run() {
 
 median() { sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 
-# slugs' exit code does not carry the verdict: read it from its output.
+# slugs' exit code does not carry the verdict: read it from its output. slugs reads only
+# `.slugsin`; a `.structuredslugs` file is timed through the `.slugsin` beside it (the corpus
+# ships both), and prints "unknown" when there is none.
 run_slugs() {
+  local input=$1
+  if [[ $input == *.structuredslugs ]]; then
+    input=${input%.structuredslugs}.slugsin
+    [[ -f $input ]] || { echo "0 unknown"; return; }
+  fi
   local start end out
   start=$(date +%s.%N)
   set +e
-  out=$(timeout "$limit" "$slugs" "$1" 2>&1 >/dev/null)
+  out=$(timeout "$limit" "$slugs" "$input" 2>&1 >/dev/null)
   local code=$?
   set -e
   end=$(date +%s.%N)
@@ -105,6 +123,8 @@ row() { # name, slugs seconds ('' unknown), command args...
     read -r s v < <(run "$before" "$@"); tb+=("$s"); vb=$v
     read -r s v < <(run "$after" "$@"); ta+=("$s"); va=$v
     [[ $vb == timeout && $va == timeout ]] && break
+    # Long rows are timed once: their ratio does not need a median to be read.
+    (($(echo "${tb[0]} > 30 && ${ta[0]} > 30" | bc))) && break
   done
   local mb ma
   mb=$(printf '%s\n' "${tb[@]}" | median)
@@ -135,7 +155,11 @@ for f in "${files[@]}"; do
   slugs_s=${known[$f]:-}
   if [[ -n $slugs ]]; then
     read -r s v < <(run_slugs "$f")
-    [[ $v == timeout ]] && slugs_s=">$limit" || slugs_s=$s
+    case $v in
+      timeout) slugs_s=">$limit";;
+      realizable | unrealizable) slugs_s=$(printf '%.3f' "$s");;
+      *) ;; # no verdict from slugs: keep verdicts.tsv's time, if any
+    esac
   fi
   row "${f#"$corpus_dir"/}" "$slugs_s" check "$f"
 done

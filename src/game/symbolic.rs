@@ -362,7 +362,8 @@ struct Safety {
 impl Safety {
     /// The safety relations in the order of [`crate::game::order::candidate_orders`] whose
     /// clustered relations have the fewest nodes (the first on ties). A later candidate stops
-    /// compiling as soon as one formula outgrows the best total so far.
+    /// compiling as soon as it outgrows the best total so far, so a bad candidate costs about
+    /// as much as the good one.
     ///
     /// # Errors
     /// The node budget in every candidate, cancellation, or too many variables.
@@ -370,10 +371,8 @@ impl Safety {
         let mut best: Option<(usize, Safety)> = None;
         let mut failure = None;
         for order in crate::game::order::candidate_orders(game) {
-            let budget = best
-                .as_ref()
-                .map_or(ops.budget, |(n, _)| ops.budget.min(*n));
-            match Safety::compile(game, &order, ops, budget) {
+            let limit = best.as_ref().map(|(n, _)| *n);
+            match Safety::compile(game, &order, ops, limit) {
                 Ok(safety) => {
                     let nodes = safety.rho_e_parts.nodes() + safety.rho_s_parts.nodes();
                     if std::env::var_os("SPECMEND_TRACE").is_some() {
@@ -398,22 +397,23 @@ impl Safety {
         }
     }
 
-    /// Compiles the safety formulas in `order`, each formula under `budget` nodes.
+    /// Compiles the safety formulas in `order` and clusters them. With a `limit` (the best
+    /// candidate's total), it gives up with the node budget's error as soon as one BDD or the
+    /// clusters' total outgrow it.
     fn compile(
         game: &Game,
         order: &[usize],
         ops: &Ops,
-        budget: usize,
+        limit: Option<usize>,
     ) -> Result<Safety, GameError> {
+        let budget = limit.map_or(ops.budget, |l| l.min(ops.budget));
         let enc = Encoding::new(&game.variables, order)?;
-        let mut fc = FormulaCompiler::new(
-            &enc,
-            Ops {
-                what: "the safety formulas",
-                budget,
-                ..ops.clone()
-            },
-        );
+        let within = Ops {
+            what: "the safety formulas",
+            budget,
+            ..ops.clone()
+        };
+        let mut fc = FormulaCompiler::new(&enc, within.clone());
         let rho_e_list = game
             .env_safety
             .iter()
@@ -425,8 +425,16 @@ impl Safety {
             .map(|f| fc.compile(f))
             .collect::<Result<Vec<_>, _>>()?;
         drop(fc);
-        let rho_e_parts = Partitioned::new(rho_e_list.clone(), &enc.next_bits_of(Owner::Env), ops)?;
-        let rho_s_parts = Partitioned::new(rho_s_list.clone(), &enc.next_bits_of(Owner::Sys), ops)?;
+        let env_next = enc.next_bits_of(Owner::Env);
+        let sys_next = enc.next_bits_of(Owner::Sys);
+        let rho_e_parts = Partitioned::new(rho_e_list.clone(), &env_next, &within)?;
+        let rho_s_parts = Partitioned::new(rho_s_list.clone(), &sys_next, &within)?;
+        if limit.is_some() && rho_e_parts.nodes() + rho_s_parts.nodes() > budget {
+            return Err(GameError::NodeBudget {
+                what: within.what.into(),
+                budget,
+            });
+        }
         Ok(Safety {
             enc,
             rho_e_list,
