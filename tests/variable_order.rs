@@ -107,7 +107,7 @@ fn corpus_relation_nodes(file: &str) -> usize {
 fn each_corpus_family_gets_the_order_that_suits_it() {
     // One hyperedge per conjunct finds the moving obstacle's two axes (3,471 nodes with one
     // per formula, 699 split); one per formula keeps cinderella's inputs beside the buckets
-    // they fill (1,482 nodes; 48,254 split). The game keeps the smaller of the two.
+    // they fill (1,482 nodes; 48,254 split). The game keeps the smallest candidate.
     let obstacle = corpus_relation_nodes("moving_obstacle_16x16_4glitches.structuredslugs");
     assert!(
         obstacle <= 1_500,
@@ -118,4 +118,7 @@ fn each_corpus_family_gets_the_order_that_suits_it() {
         cinderella <= 3_000,
         "cinderella: {cinderella} relation nodes"
     );
+    // The factory files keep unweighted FORCE: 8,315 nodes, 11,041 weighted.
+    let factory = corpus_relation_nodes("factory_assembly_5x3_1_0errors.structuredslugs");
+    assert!(factory <= 9_500, "factory: {factory} relation nodes");
 }

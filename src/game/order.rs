@@ -17,8 +17,8 @@
 //! `fmr_challenge` spec of jadecastro/LTLMoP had a 338,281-node `ρe` and 260,000-node `X`
 //! sets (58 s; slugs 0.6 s); weighted, 1,715 nodes and 0.08 s.
 //!
-//! Two candidate orders come out, and the game keeps the one whose compiled safety relations
-//! are smaller ([`candidate_orders`]): FORCE with one hyperedge per formula, and FORCE with one
+//! Candidate orders come out, and the game keeps the one whose compiled safety relations are
+//! smaller ([`candidate_orders`]): FORCE with one hyperedge per formula, and FORCE with one
 //! per top-level conjunct (`a & b` is two constraints, and one slugs line often joins
 //! unrelated ones). Neither is right everywhere:
 //! - The moving-obstacle files state the robot's x and y dynamics on one line. As one
@@ -30,6 +30,10 @@
 //! - Cinderella's `x0'+…+x5' <= 5` is a conjunction of carry constraints. Split, they pull the
 //!   inputs together, away from the buckets `y_i' = y_i + x_i'` they fill: `ρs` grows from
 //!   1,482 to 48,254 nodes.
+//!
+//! A third candidate is FORCE unweighted, as published: on most factory files it gives the
+//! smaller relation and the faster solve (5x3_1_0errors: 8,381 nodes against 11,107, 55 ms
+//! against 93 ms).
 
 use crate::ir::logic::{F, Formula, Game, Owner, VarId};
 use std::collections::{HashMap, HashSet};
@@ -67,8 +71,10 @@ pub fn candidate_orders(game: &Game) -> Vec<Vec<VarId>> {
     };
     let blocks = Blocks::of(&groups, &partner);
     let mut orders: Vec<Vec<VarId>> = Vec::new();
-    for split in [false, true] {
-        let order = blocks.force_order(&groups.edges(game, split));
+    // (split into conjuncts, weighted): the weighted orders first; the unweighted one is
+    // FORCE as published, which still suits the factory files best (see the module doc).
+    for (split, weighted) in [(false, true), (true, true), (false, false)] {
+        let order = blocks.force_order(&groups.edges(game, split), weighted);
         if std::env::var_os("SPECMEND_TRACE").is_some() {
             let names: Vec<&str> = order
                 .iter()
@@ -160,7 +166,7 @@ impl Blocks {
     }
 
     /// FORCE over the blocks with `edges` (over groups), flattened to variables.
-    fn force_order(&self, edges: &[Vec<usize>]) -> Vec<VarId> {
+    fn force_order(&self, edges: &[Vec<usize>], weighted: bool) -> Vec<VarId> {
         let block_edges: Vec<Vec<usize>> = edges
             .iter()
             .map(|e| {
@@ -171,7 +177,7 @@ impl Blocks {
             })
             .filter(|b| b.len() > 1)
             .collect();
-        force(self.bits.len(), &block_edges)
+        force(self.bits.len(), &block_edges, weighted)
             .into_iter()
             .flat_map(|b| self.bits[b].clone())
             .collect()
@@ -349,10 +355,19 @@ fn support(root: &F) -> HashSet<VarId> {
 
 /// FORCE on `n` groups: returns the groups in their new order, the best (least total
 /// weighted span) of up to 50 rounds, starting from the identity. Each group moves to the
-/// weighted mean of its edges' centres.
-fn force(n: usize, edges: &[Vec<usize>]) -> Vec<usize> {
+/// weighted mean of its edges' centres; unweighted, every edge weighs 1.
+fn force(n: usize, edges: &[Vec<usize>], weighted: bool) -> Vec<usize> {
     // Every edge has at least two groups (single-group formulas are no edge).
-    let weight: Vec<f64> = edges.iter().map(|e| 1.0 / (e.len() - 1) as f64).collect();
+    let weight: Vec<f64> = edges
+        .iter()
+        .map(|e| {
+            if weighted {
+                1.0 / (e.len() - 1) as f64
+            } else {
+                1.0
+            }
+        })
+        .collect();
     let span = |pos: &[f64]| -> f64 {
         edges
             .iter()
