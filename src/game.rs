@@ -29,4 +29,11 @@ pub mod solve;
 pub mod symbolic;
 
 pub use solve::{InitialVerdict, Solution};
+
+/// `SPECMEND_TRACE=1` prints the engine's choices and progress on stderr (the candidate
+/// variable orders, the fixpoint's sizes and times), for profiling.
+pub(crate) fn trace() -> bool {
+    static TRACE: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *TRACE.get_or_init(|| std::env::var_os("SPECMEND_TRACE").is_some())
+}
 pub use symbolic::SymbolicGame;

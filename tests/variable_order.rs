@@ -87,6 +87,7 @@ fn ltlmop_region_rings_keep_a_small_relation() {
 fn the_ring_is_a_realizable_spec() {
     // The generator is meant to write a spec that is realizable (the robot follows the
     // completions around the ring): a broken generator would make the size test vacuous.
+    // slugs, run by hand on `ring(6)`, `ring(8)` and `ring(12)`, says realizable too.
     let loaded = specmend::load::load(&ring(6), Path::new("ring.slugsin")).unwrap();
     let report = specmend::check::check_game(&loaded.game, 1 << 24).unwrap();
     assert!(report.realizable);

@@ -18,7 +18,7 @@
 //! sets (58 s; slugs 0.6 s); weighted, 1,715 nodes and 0.08 s.
 //!
 //! Candidate orders come out, and the game keeps the one whose compiled safety relations are
-//! smaller ([`candidate_orders`]): FORCE with one hyperedge per formula, and FORCE with one
+//! smallest ([`candidate_orders`]): FORCE with one hyperedge per formula, and FORCE with one
 //! per top-level conjunct (`a & b` is two constraints, and one slugs line often joins
 //! unrelated ones). Neither is right everywhere:
 //! - The moving-obstacle files state the robot's x and y dynamics on one line. As one
@@ -40,8 +40,8 @@ use std::collections::{HashMap, HashSet};
 
 /// The orders worth trying for a game, best guess first: [`SymbolicGame`] compiles the
 /// safety relations in each and keeps the one with the fewest nodes (a measured choice where
-/// the heuristics disagree; both are FORCE, with formulas or with their conjuncts as
-/// hyperedges). Robot games and tiny games have one.
+/// the heuristics disagree: weighted FORCE with formulas or with their conjuncts as
+/// hyperedges, and unweighted FORCE with formulas). Robot games and tiny games have one.
 ///
 /// [`SymbolicGame`]: crate::game::SymbolicGame
 pub fn candidate_orders(game: &Game) -> Vec<Vec<VarId>> {
@@ -71,11 +71,13 @@ pub fn candidate_orders(game: &Game) -> Vec<Vec<VarId>> {
     };
     let blocks = Blocks::of(&groups, &partner);
     let mut orders: Vec<Vec<VarId>> = Vec::new();
-    // (split into conjuncts, weighted): the weighted orders first; the unweighted one is
-    // FORCE as published, which still suits the factory files best (see the module doc).
-    for (split, weighted) in [(false, true), (true, true), (false, false)] {
-        let order = blocks.force_order(&groups.edges(game, split), weighted);
-        if std::env::var_os("SPECMEND_TRACE").is_some() {
+    // The weighted orders first; the unweighted one is FORCE as published, which still suits
+    // the factory files best (see the module doc).
+    let whole = groups.edges(game, false);
+    let split = groups.edges(game, true);
+    for (edges, weighted) in [(&whole, true), (&split, true), (&whole, false)] {
+        let order = blocks.force_order(edges, weighted);
+        if crate::game::trace() {
             let names: Vec<&str> = order
                 .iter()
                 .map(|&v| game.variables[v].name.as_str())

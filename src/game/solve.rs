@@ -1,8 +1,8 @@
 //! The GR(1) fixpoint, the environment's forcing fixpoint (vacuity) and the initial-position
 //! rules (SEMANTICS.md "Winning", "Vacuity", "Initial positions").
 
-use crate::game::GameError;
 use crate::game::symbolic::SymbolicGame;
+use crate::game::{GameError, trace};
 use crate::ir::logic::InitRule;
 use biodivine_lib_bdd::Bdd;
 
@@ -376,12 +376,6 @@ pub struct InitialVerdict {
     pub realizable: bool,
     pub initial_positions: f64,
     pub winning_initial: f64,
-}
-
-/// `SPECMEND_TRACE=1` prints the fixpoint's progress on stderr (for profiling).
-fn trace() -> bool {
-    static TRACE: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
-    *TRACE.get_or_init(|| std::env::var_os("SPECMEND_TRACE").is_some())
 }
 
 impl SymbolicGame {

@@ -368,38 +368,37 @@ impl Safety {
     /// # Errors
     /// The node budget in every candidate, cancellation, or too many variables.
     fn smallest(game: &Game, ops: &Ops) -> Result<Safety, GameError> {
-        let mut best: Option<(usize, Safety)> = None;
-        let mut failure = None;
+        // Before any candidate: none fits (`candidate_orders` always has one).
+        let mut best: Result<Safety, GameError> = Err(GameError::NodeBudget {
+            what: "the safety formulas".into(),
+            budget: ops.budget,
+        });
         for order in crate::game::order::candidate_orders(game) {
-            let limit = best.as_ref().map(|(n, _)| *n);
+            let limit = best.as_ref().ok().map(Safety::nodes);
             match Safety::compile(game, &order, ops, limit) {
+                // Under a limit, `compile` fails rather than return a candidate as large.
                 Ok(safety) => {
-                    let nodes = safety.rho_e_parts.nodes() + safety.rho_s_parts.nodes();
-                    if std::env::var_os("SPECMEND_TRACE").is_some() {
-                        eprintln!("candidate order: {nodes} relation nodes");
+                    if crate::game::trace() {
+                        eprintln!("candidate order: {} relation nodes", safety.nodes());
                     }
-                    if best.as_ref().is_none_or(|(n, _)| nodes < *n) {
-                        best = Some((nodes, safety));
-                    }
+                    best = Ok(safety);
                 }
-                Err(GameError::NodeBudget { .. }) if best.is_some() => {}
-                Err(e @ GameError::NodeBudget { .. }) => failure = Some(e),
+                Err(GameError::NodeBudget { .. }) if best.is_ok() => {}
+                Err(e @ GameError::NodeBudget { .. }) => best = Err(e),
                 Err(e) => return Err(e),
             }
         }
-        match (best, failure) {
-            (Some((_, safety)), _) => Ok(safety),
-            (None, Some(e)) => Err(e),
-            (None, None) => Err(GameError::NodeBudget {
-                what: "the safety formulas".into(),
-                budget: ops.budget,
-            }),
-        }
+        best
+    }
+
+    /// The clustered relations' nodes, by which candidates compare.
+    fn nodes(&self) -> usize {
+        self.rho_e_parts.nodes() + self.rho_s_parts.nodes()
     }
 
     /// Compiles the safety formulas in `order` and clusters them. With a `limit` (the best
-    /// candidate's total), it gives up with the node budget's error as soon as one BDD or the
-    /// clusters' total outgrow it.
+    /// candidate's total), it gives up with the node budget's error as soon as one BDD
+    /// outgrows it, or when the clusters' total does not stay below it.
     fn compile(
         game: &Game,
         order: &[usize],
@@ -429,18 +428,20 @@ impl Safety {
         let sys_next = enc.next_bits_of(Owner::Sys);
         let rho_e_parts = Partitioned::new(rho_e_list.clone(), &env_next, &within)?;
         let rho_s_parts = Partitioned::new(rho_s_list.clone(), &sys_next, &within)?;
-        if limit.is_some() && rho_e_parts.nodes() + rho_s_parts.nodes() > budget {
-            return Err(GameError::NodeBudget {
-                what: within.what.into(),
-                budget,
-            });
-        }
-        Ok(Safety {
+        let safety = Safety {
             enc,
             rho_e_list,
             rho_s_list,
             rho_e_parts,
             rho_s_parts,
-        })
+        };
+        // A later candidate must be strictly smaller: the first wins ties.
+        if limit.is_some_and(|l| safety.nodes() >= l) {
+            return Err(GameError::NodeBudget {
+                what: within.what.into(),
+                budget,
+            });
+        }
+        Ok(safety)
     }
 }
