@@ -24,6 +24,7 @@ pub mod motion;
 pub mod ops;
 pub mod order;
 pub mod partition;
+mod relprod;
 mod restrict;
 pub mod solve;
 pub mod symbolic;

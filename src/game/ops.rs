@@ -4,6 +4,7 @@
 //! it no longer needs between two BDD operations.
 
 use crate::game::GameError;
+use crate::game::relprod;
 use biodivine_lib_bdd::{Bdd, BddVariable, op_function};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
@@ -122,7 +123,11 @@ impl Ops {
         if vars.is_empty() {
             return self.and(a, b);
         }
-        self.check(Bdd::binary_op_with_exists(a, b, op_function::and, vars))
+        if a.num_vars() > relprod::MAX_RECURSIVE_VARS {
+            return self.check(Bdd::binary_op_with_exists(a, b, op_function::and, vars));
+        }
+        let product = relprod::and_exists(a, b, vars, self.store_limit());
+        self.check(product.ok_or_else(|| self.over())?)
     }
 
     /// `∀ vars. a → b` in one pass.
@@ -130,7 +135,17 @@ impl Ops {
         if vars.is_empty() {
             return self.imp(a, b);
         }
-        self.check(Bdd::binary_op_with_for_all(a, b, imp, vars))
+        if a.num_vars() > relprod::MAX_RECURSIVE_VARS {
+            return self.check(Bdd::binary_op_with_for_all(a, b, imp, vars));
+        }
+        let product = relprod::imp_for_all(a, b, vars, self.store_limit());
+        self.check(product.ok_or_else(|| self.over())?)
+    }
+
+    /// Nodes a relational product may build, reachable or not, before it is given up: four
+    /// times the budget (the result itself must still fit the budget).
+    fn store_limit(&self) -> usize {
+        self.budget.saturating_mul(4)
     }
 
     /// `∃ vars. a`.
