@@ -26,7 +26,18 @@ impl SymbolicGame {
     /// # Errors
     /// The node budget.
     pub fn solve(&self) -> Result<Solution, GameError> {
-        self.fixpoint(false).map(|(solution, _)| solution)
+        self.fixpoint(&self.objective(), false)
+            .map(|(solution, _)| solution)
+    }
+
+    /// The system's objective of eq. (5): its goals against the environment's assumptions,
+    /// the environment choosing the inputs.
+    fn objective(&self) -> Objective {
+        Objective {
+            goals: self.sys_live.clone(),
+            not_fair: self.env_live.iter().map(Bdd::not).collect(),
+            inputs: Inputs::Adversarial,
+        }
     }
 
     /// Whether the game is realizable, stopping as soon as an initial position leaves `Z`
@@ -37,15 +48,20 @@ impl SymbolicGame {
     /// # Errors
     /// The node budget, or cancellation.
     pub fn decide(&self) -> Result<bool, GameError> {
-        let (solution, stopped) = self.fixpoint(true)?;
+        let (solution, stopped) = self.fixpoint(&self.objective(), true)?;
         Ok(!stopped && self.initial_verdict(&solution.win)?.realizable)
     }
 
-    /// The fixpoint of [`Self::solve`]; with `early`, it stops (returning `true`) at the
-    /// first `Z` iterate under which the initial rule already fails.
-    fn fixpoint(&self, early: bool) -> Result<(Solution, bool), GameError> {
+    /// `νZ. ∧i μY. ∨j νX. Pre((G_i ∧ Z') ∨ Y' ∨ (¬A_j ∧ X'))` for `objective`'s goals `G`,
+    /// assumptions `A` and predecessor (eq. (5) for [`Self::solve`]; the cooperative game of
+    /// [`Self::cooperative_win`]). With `early`, it stops (returning `true`) at the first `Z`
+    /// iterate under which the initial rule already fails.
+    pub(crate) fn fixpoint(
+        &self,
+        objective: &Objective,
+        early: bool,
+    ) -> Result<(Solution, bool), GameError> {
         let ops = &self.ops;
-        let not_je: Vec<Bdd> = self.env_live.iter().map(Bdd::not).collect();
         let mut cpre_calls = 0;
         if trace() {
             eprintln!(
@@ -58,23 +74,23 @@ impl SymbolicGame {
         let mut z = self.enc.set.mk_true();
         // Fixed-point recycling: the `X` sets of the previous `Z` pass bound this pass's from
         // above (everything is monotone in `Z` and `Y`, and `Z` only shrinks), so each `νX`
-        // starts there instead of at `Z`. `previous[i]` = (X per ring, X of the final pass).
-        let mut previous: Vec<Option<RecycledXs>> = vec![None; self.sys_live.len()];
+        // starts there instead of at `Z`. `previous[i]` = (X per sub-step, the last X per `j`).
+        let mut previous: Vec<Option<RecycledXs>> = vec![None; objective.goals.len()];
         loop {
             let z_next = self.enc.prime(&z);
             // Within a pass every goal's `μY` reads the same `Z`: they are independent and run
             // on the machine's cores (the BDDs are plain data; each thread builds its own).
-            let passes = parallel_map(self.sys_live.len(), |i| {
-                self.goal_pass(i, &z, &z_next, &not_je, previous[i].as_ref())
+            let passes = parallel_map(objective.goals.len(), |i| {
+                self.goal_pass(objective, i, &z, &z_next, previous[i].as_ref())
             });
             let mut new_z = self.valid.clone();
-            let mut all_rings = Vec::with_capacity(self.sys_live.len());
-            let mut all_xs = Vec::with_capacity(self.sys_live.len());
+            let mut all_rings = Vec::with_capacity(objective.goals.len());
+            let mut all_xs = Vec::with_capacity(objective.goals.len());
             for (i, pass) in passes.into_iter().enumerate() {
                 let pass = pass?;
                 cpre_calls += pass.cpre_calls;
                 new_z = ops.and(&new_z, &pass.y)?;
-                previous[i] = Some((pass.xs_of_rings.clone(), pass.last_xs));
+                previous[i] = Some((pass.xs_of_steps, pass.last_xs));
                 all_rings.push(pass.rings);
                 all_xs.push(pass.xs_of_rings);
             }
@@ -93,83 +109,108 @@ impl SymbolicGame {
     }
 
     /// One goal's `μY. ∨j νX. CPre((Js_i ∧ Z') ∨ Y' ∨ (¬Je_j ∧ X'))` for the current `Z`.
+    ///
+    /// Chained (Gauss–Seidel) rather than all `j` at once: sub-step `s` solves the `νX` of
+    /// `j = s mod J` against the `Y` that already holds every earlier sub-step's `X`, so a
+    /// robot that must climb a workspace gains up to `J` layers per `J` predecessor steps
+    /// instead of one. The least fixpoint is the same (any fair chaotic iteration of a
+    /// monotone operator reaches it); the iteration stops after `J` sub-steps in a row add
+    /// nothing. Each sub-step that grows `Y` is a ring, and its `X` is that ring's set for `j`
+    /// (the other `j` of the ring are empty), which is what the controller reads: from ring
+    /// `r`'s new positions, reach ring `r-1`, or the goal, or stay in `X` while `¬Je_j`.
     fn goal_pass(
         &self,
+        objective: &Objective,
         i: usize,
         z: &Bdd,
         z_next: &Bdd,
-        not_je: &[Bdd],
         previous: Option<&RecycledXs>,
     ) -> Result<GoalPass, GameError> {
         let ops = &self.ops;
+        let not_je = &objective.not_fair;
         let mut cpre_calls = 0;
-        let goal = ops.and(&self.sys_live[i], z_next)?;
-        let mut y = self.enc.set.mk_false();
+        let goal = ops.and(&objective.goals[i], z_next)?;
+        let empty = self.enc.set.mk_false();
+        let mut y = empty.clone();
         let mut rings = Vec::new();
         let mut xs_of_rings = Vec::new();
-        loop {
+        let mut xs_of_steps = Vec::new();
+        let mut last_xs = vec![empty.clone(); not_je.len()];
+        let mut quiet = 0;
+        for step in 0.. {
+            let j = step % not_je.len();
+            let nje = &not_je[j];
             let base = ops.or(&goal, &self.enc.prime(&y))?;
             // Without an abstraction the system step distributes over `∨`: its part for
-            // `(Js_i ∧ Z') ∨ Y'` is computed once per `Y` iterate, not per `X`.
+            // `(Js_i ∧ Z') ∨ Y'` is computed once per sub-step, not per `X` iterate.
             let base_system = match self.motion {
                 None => Some(self.system_step(&base)?),
                 Some(_) => None,
             };
-            let mut union = self.enc.set.mk_false();
-            let mut xs = Vec::with_capacity(not_je.len());
-            for (j, nje) in not_je.iter().enumerate() {
-                let bound = previous.map(|(per_ring, last)| {
-                    per_ring.get(rings.len()).map_or(&last[j], |ring| &ring[j])
-                });
-                let mut x = match bound {
-                    Some(b) => ops.and(b, z)?,
-                    None => z.clone(),
+            // Fixed-point recycling: the same sub-step of the previous `Z` pass, or the
+            // previous pass's final `X` for this `j`, bounds this `X` from above.
+            let bound = previous.map(|(per_step, last)| per_step.get(step).unwrap_or(&last[j]));
+            let mut x = match bound {
+                Some(b) => ops.and(b, z)?,
+                None => z.clone(),
+            };
+            loop {
+                let stay = ops.and(nje, &self.enc.prime(&x))?;
+                let t0 = std::time::Instant::now();
+                let system = match &base_system {
+                    Some(b) => ops.or(b, &self.system_step(&stay)?)?,
+                    None => self.system_step(&ops.or(&base, &stay)?)?,
                 };
-                loop {
-                    let stay = ops.and(nje, &self.enc.prime(&x))?;
-                    let t0 = std::time::Instant::now();
-                    let system = match &base_system {
-                        Some(b) => ops.or(b, &self.system_step(&stay)?)?,
-                        None => self.system_step(&ops.or(&base, &stay)?)?,
-                    };
-                    let t1 = t0.elapsed();
-                    let new_x = ops.and(&self.environment_step(&system)?, z)?;
-                    cpre_calls += 1;
-                    if trace() {
-                        eprintln!(
-                            "cpre (goal {i}) #{cpre_calls}: X' {} nodes, system step {} nodes in {:?}, X {} nodes in {:?}",
-                            stay.size(),
-                            system.size(),
-                            t1,
-                            new_x.size(),
-                            t0.elapsed() - t1
-                        );
-                    }
-                    // With `Je_j = true` the target does not depend on `X`: one step is the
-                    // fixpoint (slugs files without env liveness halve their calls).
-                    if new_x == x || nje.is_false() {
-                        x = new_x;
-                        break;
-                    }
-                    x = new_x;
+                let t1 = t0.elapsed();
+                let before_inputs = match objective.inputs {
+                    Inputs::Adversarial => self.environment_step(&system)?,
+                    Inputs::Cooperative => self.rho_e_parts.and_exists(&system, ops)?,
+                };
+                let new_x = ops.and(&before_inputs, z)?;
+                cpre_calls += 1;
+                if trace() {
+                    eprintln!(
+                        "cpre (goal {i}) #{cpre_calls}: X' {} nodes, system step {} nodes in {:?}, X {} nodes in {:?}",
+                        stay.size(),
+                        system.size(),
+                        t1,
+                        new_x.size(),
+                        t0.elapsed() - t1
+                    );
                 }
-                union = ops.or(&union, &x)?;
-                xs.push(x);
+                // With `Je_j = true` the target does not depend on `X`: one step is the
+                // fixpoint (slugs files without env liveness halve their calls).
+                if new_x == x || nje.is_false() {
+                    x = new_x;
+                    break;
+                }
+                x = new_x;
             }
-            let new_y = ops.or(&y, &union)?;
+            let new_y = ops.or(&y, &x)?;
+            xs_of_steps.push(x.clone());
             if new_y == y {
-                return Ok(GoalPass {
-                    y,
-                    rings,
-                    xs_of_rings,
-                    last_xs: xs,
-                    cpre_calls,
-                });
+                last_xs[j] = x;
+                quiet += 1;
+                if quiet == not_je.len() {
+                    break;
+                }
+                continue;
             }
+            quiet = 0;
             y = new_y;
             rings.push(y.clone());
-            xs_of_rings.push(xs);
+            let mut ring_xs = vec![empty.clone(); not_je.len()];
+            ring_xs[j] = x;
+            xs_of_rings.push(ring_xs);
         }
+        Ok(GoalPass {
+            y,
+            rings,
+            xs_of_rings,
+            xs_of_steps,
+            last_xs,
+            cpre_calls,
+        })
     }
 
     /// Where the environment can force all its liveness assumptions while keeping its safety:
@@ -314,15 +355,34 @@ impl SymbolicGame {
 /// ([`SymbolicGame::forced_starts`]), kept to judge revisions of that game.
 pub struct ForcedStarts(Bdd);
 
-/// The `X` sets of one system goal from the last `Z` pass: per ring, and of the final
-/// (non-growing) `Y` iteration.
-type RecycledXs = (Vec<Vec<Bdd>>, Vec<Bdd>);
+/// The goals, assumptions and input player of one [`SymbolicGame::fixpoint`].
+pub(crate) struct Objective {
+    /// `G_i`, each must recur (at least one).
+    pub goals: Vec<Bdd>,
+    /// `¬A_j` (at least one; `false` when there is no assumption).
+    pub not_fair: Vec<Bdd>,
+    pub inputs: Inputs,
+}
+
+/// Who picks the next inputs in a predecessor step.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Inputs {
+    /// The environment, against the system ([`SymbolicGame::cpre`]: `∀x'. ρe → …`).
+    Adversarial,
+    /// The two players together ([`SymbolicGame::cooperative_win`]: `∃x'. ρe ∧ …`).
+    Cooperative,
+}
+
+/// A goal's `X` sets of one `Z` pass, per sub-step, and per `j` the last one (computed
+/// against the pass's final `Y`).
+type RecycledXs = (Vec<Bdd>, Vec<Bdd>);
 
 /// One goal's result of a `Z` pass.
 struct GoalPass {
     y: Bdd,
     rings: Vec<Bdd>,
     xs_of_rings: Vec<Vec<Bdd>>,
+    xs_of_steps: Vec<Bdd>,
     last_xs: Vec<Bdd>,
     cpre_calls: usize,
 }
