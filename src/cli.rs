@@ -2,6 +2,7 @@
 //! Exit codes: 0 realizable, 1 unrealizable, 2 error (message on stderr).
 
 mod check;
+mod export;
 mod revise;
 mod simulate;
 mod trace;
@@ -57,6 +58,10 @@ enum Command {
     /// environment let the robot win?), a minimal set of conflicting lines, and what
     /// dropping each gives.
     Why(why::WhyArgs),
+    /// Write a task for another tool: `--paper-code DIR` writes the `.slugsin` and the DDDMP
+    /// abstraction that the paper authors' slugs fork (`slugs --nonDeterministicMotion`)
+    /// reads, so it can play the same game.
+    Export(export::ExportArgs),
 }
 
 /// Runs the CLI on the process arguments and returns the exit code.
@@ -76,6 +81,7 @@ pub fn run() -> i32 {
         Some(Command::Revise(a)) => revise::run(&a),
         Some(Command::Simulate(a)) => simulate::run(&a),
         Some(Command::Why(a)) => why::run(&a),
+        Some(Command::Export(a)) => export::run(&a),
         None => open_ui(
             args.file.as_ref(),
             args.theme.as_deref(),

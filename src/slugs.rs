@@ -4,6 +4,7 @@
 
 mod arith;
 pub mod dddmp;
+pub mod export;
 mod infix;
 mod integers;
 mod lexer;

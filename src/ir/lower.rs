@@ -69,6 +69,25 @@ impl Layout {
         }
     }
 
+    /// The named bit fields of a cell's code, least significant first: `(coordinate, bits)`
+    /// for a continuous model (internal coordinates such as `theta` first, then `x`, `y`);
+    /// empty on a grid, where the cell is one number.
+    pub fn cell_fields(&self) -> Vec<(String, u32)> {
+        match &self.geometry {
+            Geometry::Grid => Vec::new(),
+            Geometry::Continuous(grid) => {
+                let mut fields: Vec<(u32, String, u32)> = grid
+                    .axes
+                    .iter()
+                    .zip(&grid.fields)
+                    .map(|(a, f)| (f.shift, a.name.to_string(), f.width))
+                    .collect();
+                fields.sort_unstable();
+                fields.into_iter().map(|(_, name, w)| (name, w)).collect()
+            }
+        }
+    }
+
     /// The regions a cell is in: on a grid its square's; for a continuous model those
     /// holding the cell's centre (the plain regions, without the ε margins).
     pub fn regions_at(&self, task: &Task, cell: u32) -> Vec<String> {

@@ -1,5 +1,7 @@
 //! A reader for BDDs stored in DDDMP text format (`.mode A`), as CUDD's `dddmp` package writes
-//! them for Pessoa and SCOTS, and an enumerator of their satisfying assignments.
+//! them for Pessoa and SCOTS, and an enumerator of their satisfying assignments; and the way
+//! back: [`Builder`] makes a BDD in CUDD's complement-edge form and [`write()`] stores it in
+//! the same format (`specmend export --paper-code`).
 //!
 //! The format, as `dddmp-2.0`'s `DddmpCuddDdArrayLoad` and `DddmpBddReadHeader` read it:
 //!
@@ -37,11 +39,15 @@
 //! line and column, with a caret, in the style of specmend's other readers. No input panics.
 
 mod bdd;
+mod builder;
 mod header;
 mod nodes;
 mod tokens;
+mod write;
 
 pub use bdd::{DddmpBdd, Edge, EnumerateError, Node, Span};
+pub use builder::{Builder, Ref, View};
+pub use write::write;
 
 use header::{Header, finish_header, header_line, positions};
 use nodes::node_line;

@@ -1,7 +1,8 @@
 //! Import of the paper authors' own input: a `.slugsin` file with motion sections plus the
 //! abstraction `δa` as a DDDMP BDD, read as the paper's slugs fork reads them
 //! (`slugs --nonDeterministicMotion SPEC.slugsin ABSTRACTION.bdd`), into a [`Game`] with an
-//! explicit [`MoveTable`].
+//! explicit [`MoveTable`]. The way back, a TOML task written in this format, is
+//! [`super::export`] (`specmend export --paper-code`).
 //!
 //! # What the fork does (and the sources)
 //!
@@ -122,7 +123,7 @@ impl MotionSection {
         }
     }
 
-    fn header(self) -> &'static str {
+    pub(super) fn header(self) -> &'static str {
         match self {
             Self::State => "[MOTION STATE OUTPUT]",
             Self::Controller => "[MOTION CONTROLLER OUTPUT]",
@@ -142,7 +143,7 @@ impl MotionSection {
 
 /// What a variable of a motion file is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Kind {
+pub(super) enum Kind {
     Input,
     State,
     Controller,
@@ -150,7 +151,7 @@ enum Kind {
 }
 
 impl Kind {
-    fn describe(self) -> &'static str {
+    pub(super) fn describe(self) -> &'static str {
         match self {
             Kind::Input => "input",
             Kind::State => "motion state bit",
@@ -162,7 +163,7 @@ impl Kind {
 
 /// Whether `section` may use the current (`primed == false`) or next copy of a `kind` bit:
 /// the fork's `allowedTypes` (table in the module docs), with `y'` refused in `[ENV_TRANS]`.
-fn allows(section: Section, kind: Kind, primed: bool) -> bool {
+pub(super) fn allows(section: Section, kind: Kind, primed: bool) -> bool {
     use Kind::{Controller, Input, Other, State};
     match section {
         Section::EnvInit => !primed && kind != Controller,
@@ -178,7 +179,7 @@ fn allows(section: Section, kind: Kind, primed: bool) -> bool {
 }
 
 /// [`allows`] in words.
-fn allowed(section: Section) -> &'static str {
+pub(super) fn allowed(section: Section) -> &'static str {
     match section {
         Section::EnvInit => "unprimed inputs, motion state bits and other outputs",
         Section::SysInit => {
@@ -297,7 +298,7 @@ impl MotionDecls {
 }
 
 /// Calls `visit(var, primed)` for every `In` leaf of a formula DAG (each shared node once).
-fn for_each_leaf(root: &F, mut visit: impl FnMut(VarId, bool)) {
+pub(super) fn for_each_leaf(root: &F, mut visit: impl FnMut(VarId, bool)) {
     let mut seen: HashSet<*const Formula> = HashSet::new();
     let mut stack: Vec<&F> = vec![root];
     while let Some(f) = stack.pop() {
