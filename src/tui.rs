@@ -22,7 +22,7 @@ use app::{App, Effect, Key, Msg};
 use crossterm::event::{
     self, Event, KeyCode, KeyEventKind, KeyModifiers, MouseButton, MouseEventKind,
 };
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 /// Runs the UI on the terminal; the exit code is 0, or 2 when the terminal fails.
@@ -225,6 +225,13 @@ fn event_loop(
                     }
                 }
                 Effect::Write => write_revised(app),
+                Effect::WriteAlternative => write_alternative(app),
+                Effect::WriteAndQuit => {
+                    write_revised(app);
+                    if app.unwritten() == 0 {
+                        return Ok(());
+                    }
+                }
                 Effect::Edit { line } => {
                     input.pause(true);
                     edit(terminal, app, line)?;
@@ -302,9 +309,23 @@ fn edit(
 
 /// Writes the accepted revisions into a copy of the file (`FILE.revised.toml`), never over
 /// the user's file. A copy that exists with other contents, not written in this session, is
-/// only replaced after a second `w` (it may hold the user's own edits).
+/// only replaced after a second `w` (it may hold the user's own edits); `n` then writes to a
+/// free name beside it instead ([`write_alternative`]).
 pub fn write_revised(app: &mut App) {
     let target = app.revised_path();
+    let ours = app.written.as_ref() == Some(&target);
+    let may_replace = ours || app.overwrite_armed;
+    write_to(app, target, may_replace);
+}
+
+/// Writes the accepted revisions to the free name [`write_revised`] offered.
+pub fn write_alternative(app: &mut App) {
+    if let Some(target) = app.alternative.take() {
+        write_to(app, target, false);
+    }
+}
+
+fn write_to(app: &mut App, target: PathBuf, may_replace: bool) {
     let text = match crate::revision::apply::with_revisions(&app.source, &app.accepted_revisions())
     {
         Ok(t) => t,
@@ -313,25 +334,40 @@ pub fn write_revised(app: &mut App) {
             return;
         }
     };
-    let ours = app.written.as_ref() == Some(&target);
     if let Ok(existing) = std::fs::read_to_string(&target)
         && existing != text
-        && !ours
-        && !app.overwrite_armed
+        && !may_replace
     {
+        let alternative = free_name(&target);
         app.overwrite_armed = true;
         app.message = Some(format!(
-            "{} exists and was not written by this session: press w again to replace it",
-            target.display()
+            "{} exists and was not written by this session: w replaces it, n writes {} instead",
+            target.display(),
+            alternative.display()
         ));
+        app.alternative = Some(alternative);
         return;
     }
     app.overwrite_armed = false;
+    app.alternative = None;
     app.message = Some(match std::fs::write(&target, text) {
         Ok(()) => {
             app.written = Some(target.clone());
+            app.written_accepted = Some(app.accepted.clone());
             format!("written to {}", target.display())
         }
         Err(e) => format!("not written to {}: {e}", target.display()),
     });
+}
+
+/// `task.revised.toml` → the first of `task.revised-2.toml`, `task.revised-3.toml`, … that
+/// does not exist.
+fn free_name(target: &Path) -> PathBuf {
+    let stem = target
+        .file_stem()
+        .map_or_else(|| "task".into(), |s| s.to_string_lossy().into_owned());
+    (2..10_000)
+        .map(|k| target.with_file_name(format!("{stem}-{k}.toml")))
+        .find(|p| !p.exists())
+        .unwrap_or_else(|| target.to_path_buf())
 }

@@ -70,7 +70,13 @@ fn carry_out(app: &mut App, effect: Effect) {
             let next = app.finished(0, update);
             carry_out(app, next);
         }
-        Effect::Quit | Effect::Write | Effect::Edit { .. } | Effect::Cancel | Effect::None => {}
+        Effect::Quit
+        | Effect::Write
+        | Effect::WriteAlternative
+        | Effect::WriteAndQuit
+        | Effect::Edit { .. }
+        | Effect::Cancel
+        | Effect::None => {}
     }
 }
 
@@ -804,7 +810,7 @@ fn writing_the_revised_copy_never_loses_the_users_text() {
     assert_eq!(app.key(Key::Char('w')), Effect::Write);
     specmend::tui::write_revised(&mut app);
     assert_eq!(std::fs::read_to_string(&copy).unwrap(), "# my own notes\n");
-    assert!(app.message.as_deref().unwrap().contains("press w again"));
+    assert!(app.message.as_deref().unwrap().contains("w replaces it"));
     // Another key takes the question back.
     press(&mut app, Key::Right);
     assert_eq!(app.key(Key::Char('w')), Effect::Write);
@@ -1077,7 +1083,9 @@ fn a_session_runs_through_update_with_the_real_worker_and_watcher() {
     assert!(app.analysis.as_ref().unwrap().report.realizable);
     // Nothing changed since: no job.
     assert_eq!(app.update(Msg::FileChanged), Effect::None);
-    assert_eq!(app.update(Msg::Key(Key::Char('q'))), Effect::Quit);
+    // The accepted revision was never written: `q` asks, `d` discards it and quits.
+    assert_eq!(app.update(Msg::Key(Key::Char('q'))), Effect::None);
+    assert_eq!(app.update(Msg::Key(Key::Char('d'))), Effect::Quit);
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -1400,6 +1408,13 @@ fn the_why_view_when_the_robot_is_to_blame() {
     assert_eq!(app.why, Some(0));
     press(&mut app, Key::Char('y'));
     assert_eq!(app.why, None, "y closes it too");
+    press(&mut app, Key::Char('y'));
+    assert_eq!(
+        app.key(Key::Char('q')),
+        Effect::None,
+        "q leaves the view, not the app"
+    );
+    assert_eq!(app.why, None);
 }
 
 /// The environment is to blame but nothing is proposed: the door grid without `stay`, its
@@ -1481,4 +1496,115 @@ safety = ["x15 & E -> door_open'", "x16 & E -> door_open'"]"#,
         "{:?}",
         app.message
     );
+}
+
+/// A temporary folder holding the paper's example as `task.toml`, and its text.
+fn example_in_temp(what: &str) -> (PathBuf, PathBuf, String) {
+    let dir = std::env::temp_dir().join(format!("specmend-{what}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("task.toml");
+    let (source, _) = spec("paper_example1.toml");
+    std::fs::write(&file, &source).unwrap();
+    (dir, file, source)
+}
+
+/// `q` with accepted revisions no write holds asks first, as editors do; `d` discards, `w`
+/// writes and quits, any other key keeps working. Once written, `q` quits at once.
+#[test]
+fn quitting_with_unwritten_revisions_asks_first() {
+    let (dir, file, source) = example_in_temp("quit");
+    let mut app = opened_with(source, file, "dark");
+    assert_eq!(
+        app.key(Key::Char('q')),
+        Effect::Quit,
+        "nothing accepted yet"
+    );
+    press(&mut app, Key::Char(' '));
+    assert_eq!(app.unwritten(), 1);
+    assert_eq!(app.key(Key::Char('q')), Effect::None);
+    let asked = app.message.clone().unwrap();
+    assert!(
+        asked.contains("1 accepted revision is not written"),
+        "{asked}"
+    );
+    assert!(asked.contains("task.revised.toml"), "{asked}");
+    assert_eq!(app.key(Key::Esc), Effect::None, "esc keeps working");
+    assert_eq!(app.accepted.len(), 1);
+    assert_eq!(app.key(Key::CtrlC), Effect::None, "Ctrl-C asks too");
+    assert_eq!(
+        app.key(Key::Char('d')),
+        Effect::Quit,
+        "d discards and quits"
+    );
+    assert_eq!(app.key(Key::Char('q')), Effect::None);
+    assert_eq!(app.key(Key::Char('w')), Effect::WriteAndQuit);
+    specmend::tui::write_revised(&mut app);
+    assert_eq!(app.unwritten(), 0, "{:?}", app.message);
+    assert!(
+        std::fs::read_to_string(dir.join("task.revised.toml"))
+            .unwrap()
+            .contains("x1 -> !sen'")
+    );
+    assert_eq!(
+        app.key(Key::Char('q')),
+        Effect::Quit,
+        "written: nothing to lose"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `q` inside the help, the cell selection, play mode and the why view leaves that mode,
+/// not the app.
+#[test]
+fn q_leaves_a_mode_not_the_app() {
+    let mut app = opened("paper_example1.toml", "dark");
+    press(&mut app, Key::Char('?'));
+    assert!(app.help);
+    assert_eq!(app.key(Key::Char('q')), Effect::None);
+    assert!(!app.help);
+    press(&mut app, Key::Char('s'));
+    assert!(app.cursor.is_some());
+    assert_eq!(app.key(Key::Char('q')), Effect::None);
+    assert!(app.cursor.is_none());
+    press(&mut app, Key::Char('p'));
+    assert!(app.play.is_some(), "{:?}", app.message);
+    assert_eq!(app.key(Key::Char('q')), Effect::None);
+    assert!(app.play.is_none());
+    // The why view: `the_why_view_when_the_robot_is_to_blame`.
+    assert_eq!(app.key(Key::Char('q')), Effect::Quit, "the main view quits");
+}
+
+/// A revised copy's name taken by a file this session did not write: `w` says where it
+/// would write and offers a free name, which `n` takes; the user's file stays as it was.
+#[test]
+fn a_taken_revised_name_offers_another() {
+    let (dir, file, source) = example_in_temp("taken");
+    std::fs::write(dir.join("task.revised.toml"), "# mine\n").unwrap();
+    std::fs::write(dir.join("task.revised-2.toml"), "# mine too\n").unwrap();
+    let mut app = opened_with(source, file, "dark");
+    press(&mut app, Key::Char(' '));
+    assert_eq!(app.key(Key::Char('w')), Effect::Write);
+    specmend::tui::write_revised(&mut app);
+    let said = app.message.clone().unwrap();
+    assert!(said.contains("task.revised.toml exists"), "{said}");
+    assert!(said.contains("n writes"), "{said}");
+    assert!(said.contains("task.revised-3.toml"), "{said}");
+    assert_eq!(app.key(Key::Char('n')), Effect::WriteAlternative);
+    specmend::tui::write_alternative(&mut app);
+    assert!(
+        std::fs::read_to_string(dir.join("task.revised-3.toml"))
+            .unwrap()
+            .contains("x1 -> !sen'")
+    );
+    assert_eq!(
+        std::fs::read_to_string(dir.join("task.revised.toml")).unwrap(),
+        "# mine\n"
+    );
+    assert_eq!(
+        std::fs::read_to_string(dir.join("task.revised-2.toml")).unwrap(),
+        "# mine too\n"
+    );
+    assert_eq!(app.unwritten(), 0);
+    let _ = std::fs::remove_dir_all(&dir);
 }

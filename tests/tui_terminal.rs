@@ -151,7 +151,16 @@ fn the_binary_runs_in_a_real_terminal_and_restores_it() {
     assert!(done.contains("[x] livelock:"), "{done}");
     t.keys("?");
     t.wait_for("keys (any key closes)");
+    // `q` closes the help; in the main view it asks, since two accepted revisions are not
+    // written; `d` discards them and quits.
     t.keys("q");
+    t.wait("the help to close", |s| {
+        !s.contains("keys (any key closes)")
+    });
+    t.keys("q");
+    let asked = t.wait_for("2 accepted revisions are not written.");
+    assert!(asked.contains("discard them and quit"), "{asked}");
+    t.keys("d");
     let after = t.wait_for("EXITED:");
     assert!(after.contains("EXITED:0"), "{after}");
     assert!(!t.mouse_on(), "mouse reporting is off after quitting");
@@ -261,6 +270,9 @@ fn the_why_view_quotes_the_lines_at_fault_and_edits_at_one() {
         format!("+{goal_line}\n{}\n", spec.display()),
         "the editor opens the file at the selected line"
     );
+    // `q` leaves the why view; in the main view it quits (nothing accepted to lose).
+    t.keys("q");
+    t.wait("the why view to close", |s| !s.contains("┌ why: "));
     t.keys("q");
     let after = t.wait_for("EXITED:");
     assert!(after.contains("EXITED:0"), "{after}");

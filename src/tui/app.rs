@@ -2,6 +2,7 @@
 //! returns what the event loop must do, so scripted sessions drive it headlessly.
 
 mod play;
+mod quit;
 mod why;
 
 pub use super::keymap::{Action, Binding, KEYMAP, Key, action_of};
@@ -43,6 +44,11 @@ pub enum Effect {
     Synthesize,
     /// Write the revised spec.
     Write,
+    /// Write the revised spec next to the file under another name (`w` found the usual one
+    /// taken by a file this session did not write).
+    WriteAlternative,
+    /// Write the revised spec, then quit if that succeeded ([`App::unwritten`] is 0).
+    WriteAndQuit,
     /// Open the file in `$EDITOR`, at `line` (1-based) when given.
     Edit {
         line: Option<usize>,
@@ -106,8 +112,15 @@ pub struct App {
     pub shown_accepted: Vec<Proposal>,
     /// The revised copy this session wrote (it may be replaced without asking).
     pub written: Option<PathBuf>,
-    /// The next `w` replaces a revised copy this session did not write.
+    /// The next `w` replaces a revised copy this session did not write (and `n` writes
+    /// [`Self::alternative`] instead).
     pub overwrite_armed: bool,
+    /// A free name beside the file, offered when the revised copy's name is taken.
+    pub alternative: Option<PathBuf>,
+    /// The accepted revisions as of the last successful write (`None`: never written).
+    pub written_accepted: Option<Vec<Proposal>>,
+    /// `q` asked whether to write the unwritten revisions first.
+    pub quit_asked: bool,
     /// Largest BDD a synthesis may build (`--node-budget`).
     pub node_budget: usize,
     /// Largest counterstrategy extracted whole (`--state-budget`).
@@ -147,6 +160,9 @@ impl App {
             shown_accepted: Vec::new(),
             written: None,
             overwrite_armed: false,
+            alternative: None,
+            written_accepted: None,
+            quit_asked: false,
             node_budget: crate::check::DEFAULT_NODE_BUDGET,
             state_budget: crate::session::DEFAULT_STATE_BUDGET,
         }
@@ -177,7 +193,7 @@ impl App {
             Key::Down | Key::Char('j') => ((row + 1).min(rows - 1), col),
             Key::Left | Key::Char('h') => (row, col.saturating_sub(1)),
             Key::Right | Key::Char('l') => (row, (col + 1).min(cols - 1)),
-            Key::Esc | Key::Char('s') => {
+            Key::Esc | Key::Char('s') | Key::Char('q') => {
                 self.cursor = None;
                 return Some(Effect::None);
             }
@@ -366,16 +382,23 @@ impl App {
 
     /// Handles one key.
     pub fn key(&mut self, key: Key) -> Effect {
+        if let Some(effect) = self.quit_key(key) {
+            return effect;
+        }
+        if self.overwrite_armed && key == Key::Char('n') {
+            self.overwrite_armed = false;
+            return Effect::WriteAlternative;
+        }
         if key != Key::Char('w') {
             self.overwrite_armed = false;
         }
         if self.help {
+            // Any key closes the help; Ctrl-C still quits (asking first when work would be
+            // lost), `q` and esc only leave the overlay.
+            self.help = false;
             return match key {
-                Key::Char('q') | Key::CtrlC => Effect::Quit,
-                _ => {
-                    self.help = false;
-                    Effect::None
-                }
+                Key::CtrlC => self.request_quit(),
+                _ => Effect::None,
             };
         }
         if let Some(effect) = self.why_key(key) {
@@ -410,7 +433,7 @@ impl App {
                     self.cursor = Some(at);
                 }
             }
-            Action::Quit => return Effect::Quit,
+            Action::Quit => return self.request_quit(),
             Action::Help => self.help = true,
             Action::Collapse => self.expanded = false,
             Action::Up => self.selected = self.selected.saturating_sub(1),

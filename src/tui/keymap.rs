@@ -49,7 +49,7 @@ pub const KEYMAP: [Binding; 20] = [
         keys: &[Key::Char('q'), Key::CtrlC],
         action: Some(Action::Quit),
         label: "q, Ctrl-C",
-        what: "quit",
+        what: "quit (asks first when accepted revisions are not written)",
     },
     Binding {
         keys: &[Key::Char('?')],

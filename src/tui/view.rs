@@ -42,6 +42,9 @@ pub fn draw(frame: &mut Frame<'_>, app: &App) {
     map::draw(frame, app, left);
     side::draw(frame, app, right);
     draw_status(frame, app, status);
+    if app.quit_asked {
+        draw_quit_question(frame, app, area);
+    }
     if app.help {
         draw_help(frame, app, area);
     }
@@ -159,6 +162,53 @@ fn stage_text(app: &App) -> String {
     app.stage
         .as_ref()
         .map_or_else(String::new, |s| format!(" ({s})"))
+}
+
+/// The question `q` asks when accepted revisions are not written, in a box of its own (the
+/// status bar could cut it), wrapped to the terminal.
+fn draw_quit_question(frame: &mut Frame<'_>, app: &App, area: Rect) {
+    let unwritten = app.unwritten();
+    let copy = app.revised_path();
+    let copy = copy.file_name().map_or_else(
+        || copy.display().to_string(),
+        |n| n.to_string_lossy().into(),
+    );
+    let what = if unwritten == 1 {
+        "1 accepted revision is not written.".to_string()
+    } else {
+        format!("{unwritten} accepted revisions are not written.")
+    };
+    let key = |k: &'static str, what: String| {
+        Line::from(vec![
+            Span::styled(format!("{k:>5}  "), app.theme.style(Role::Title)),
+            Span::styled(what, app.theme.style(Role::Chrome)),
+        ])
+    };
+    let lines = vec![
+        Line::from(Span::styled(what, app.theme.style(Role::Chrome))),
+        Line::from(""),
+        key("w", format!("write them to {copy} and quit")),
+        key("d", "discard them and quit".into()),
+        key("esc", "keep working".into()),
+    ];
+    let width = 60.min(area.width);
+    let height = 9.min(area.height);
+    let popup = Rect {
+        x: area.x + (area.width - width) / 2,
+        y: area.y + (area.height - height) / 2,
+        width,
+        height,
+    };
+    frame.render_widget(Clear, popup);
+    frame.render_widget(
+        Paragraph::new(lines).wrap(Wrap { trim: false }).block(
+            Block::default()
+                .borders(Borders::ALL)
+                .title(" quit? ")
+                .style(app.theme.style(Role::Chrome)),
+        ),
+        popup,
+    );
 }
 
 fn draw_help(frame: &mut Frame<'_>, app: &App, area: Rect) {

@@ -136,7 +136,7 @@ impl App {
             .lock()
             .unwrap_or_else(std::sync::PoisonError::into_inner);
         match key {
-            Key::Esc | Key::Char('p') => {
+            Key::Esc | Key::Char('p') | Key::Char('q') => {
                 self.play = None;
                 Some(Effect::None)
             }
@@ -223,7 +223,7 @@ impl App {
                 play.said = deadlock.then(|| DEADLOCK.into());
                 Some(ahead(&explorer, next))
             }
-            Key::Char('q') | Key::CtrlC => None,
+            Key::CtrlC => None,
             _ => Some(Effect::None),
         }
     }

@@ -47,8 +47,8 @@ impl App {
     }
 
     /// Why view keys: `↑ ↓` (`k j`) select a line of the core, `e` opens the editor at it,
-    /// `esc` or `y` close the view. `q`, `?` and `t` keep it open and do what they do in
-    /// the main view; any other key closes it, then does what it does in the main view.
+    /// `esc`, `q` or `y` close the view. `?`, `t` and Ctrl-C keep it open and do what they do
+    /// in the main view; any other key closes it, then does what it does in the main view.
     pub(super) fn why_key(&mut self, key: Key) -> Option<Effect> {
         let (why, line) = self.why_shown()?;
         let last = why.diagnosis.core.len().saturating_sub(1);
@@ -62,8 +62,8 @@ impl App {
             Key::Up | Key::Char('k') => self.why = Some(line.saturating_sub(1)),
             Key::Down | Key::Char('j') => self.why = Some((line + 1).min(last)),
             Key::Char('e') => return Some(self.edit(file_line)),
-            Key::Esc | Key::Char('y') => self.why = None,
-            Key::Char('q' | '?' | 't') | Key::CtrlC => return None,
+            Key::Esc | Key::Char('y') | Key::Char('q') => self.why = None,
+            Key::Char('?' | 't') | Key::CtrlC => return None,
             _ => {
                 self.why = None;
                 return None;

@@ -1,0 +1,54 @@
+//! Quitting without losing work: with accepted revisions that no write holds, `q` asks first
+//! (write them and quit, discard them and quit, or keep working), as editors do with an
+//! unsaved buffer.
+
+use super::{App, Effect, Key};
+
+impl App {
+    /// How many accepted revisions the last successful write does not hold (0: quitting
+    /// loses nothing).
+    pub fn unwritten(&self) -> usize {
+        if self.written_accepted.as_ref() == Some(&self.accepted) {
+            0
+        } else {
+            self.accepted.len()
+        }
+    }
+
+    /// `q` or Ctrl-C in the main view: quits at once when nothing would be lost, otherwise
+    /// opens the question.
+    pub(super) fn request_quit(&mut self) -> Effect {
+        let unwritten = self.unwritten();
+        if unwritten == 0 {
+            return Effect::Quit;
+        }
+        self.quit_asked = true;
+        let what = if unwritten == 1 {
+            "1 accepted revision is".to_string()
+        } else {
+            format!("{unwritten} accepted revisions are")
+        };
+        self.message = Some(format!(
+            "{what} not written. w: write {} and quit · d: discard and quit · esc: keep working",
+            self.revised_path().display()
+        ));
+        Effect::None
+    }
+
+    /// A key while the question of [`Self::request_quit`] is open: `w` writes and quits
+    /// (when the write succeeds), `d` quits, any other key takes the question back.
+    pub(super) fn quit_key(&mut self, key: Key) -> Option<Effect> {
+        if !self.quit_asked {
+            return None;
+        }
+        self.quit_asked = false;
+        Some(match key {
+            Key::Char('w') => Effect::WriteAndQuit,
+            Key::Char('d') => Effect::Quit,
+            _ => {
+                self.message = Some("not quitting: the accepted revisions are kept".into());
+                Effect::None
+            }
+        })
+    }
+}
