@@ -15,10 +15,13 @@ pub struct CheckReport {
     /// initial position (SEMANTICS.md "Vacuity"). Always false when unrealizable.
     pub vacuous: bool,
     /// Number of initial positions (TOML tasks) or allowed initial input valuations (slugs).
+    #[serde(serialize_with = "crate::game::count::serialize")]
     pub initial_positions: f64,
     /// How many of them are winning.
+    #[serde(serialize_with = "crate::game::count::serialize")]
     pub winning_initial: f64,
     /// Number of positions (valid current-state valuations) in the game.
+    #[serde(serialize_with = "crate::game::count::serialize")]
     pub positions: f64,
     /// Node count of the winning region's BDD.
     pub winning_region_nodes: usize,

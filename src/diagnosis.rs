@@ -162,10 +162,13 @@ pub enum Dropping {
 /// The initial positions and how many lose.
 #[derive(Clone, Debug, Default, Serialize)]
 pub struct Starts {
+    #[serde(serialize_with = "crate::game::count::serialize")]
     pub total: f64,
     /// Losing in the game as written.
+    #[serde(serialize_with = "crate::game::count::serialize")]
     pub losing: f64,
     /// Losing even when the environment helps.
+    #[serde(serialize_with = "crate::game::count::serialize")]
     pub losing_together: f64,
     /// Robot tasks: the cells of the starts that lose even when the environment helps (if
     /// any), else of those that lose.

@@ -15,6 +15,7 @@ pub enum GameError {
 }
 
 pub mod cooperative;
+pub mod count;
 pub mod counter_solve;
 mod cpre;
 pub mod deadlock;

@@ -379,3 +379,70 @@ fn a_closed_stdout_is_not_a_panic() {
     assert!(!stderr.contains("panicked"), "{stderr}");
     assert!(matches!(status.code(), Some(0 | 141)), "{status:?}");
 }
+
+/// Every count of positions a `--json` report holds, wherever it sits: `(key, value)`.
+fn counts(v: &serde_json::Value, out: &mut Vec<(String, serde_json::Value)>) {
+    const COUNT_KEYS: [&str; 8] = [
+        "initial_positions",
+        "winning_initial",
+        "positions",
+        "total",
+        "losing",
+        "losing_together",
+        "deadlock_positions",
+        "committed_positions",
+    ];
+    match v {
+        serde_json::Value::Object(map) => {
+            for (key, value) in map {
+                if COUNT_KEYS.contains(&key.as_str()) && !value.is_object() {
+                    out.push((key.clone(), value.clone()));
+                }
+                counts(value, out);
+            }
+        }
+        serde_json::Value::Array(items) => items.iter().for_each(|i| counts(i, out)),
+        _ => {}
+    }
+}
+
+/// Counts are integers in every `--json` report (they were `32.0`), from `check`, `why`
+/// and `revise` (whose continuous rounds count deadlock positions).
+#[test]
+fn json_counts_are_integers() {
+    let runs: [&[&str]; 4] = [
+        &["check", "--json", "specs/patrol_grid.toml"],
+        &["check", "--json", "specs/paper_example1.toml"],
+        &["why", "--json", "specs/paper_example1.toml"],
+        &[
+            "revise",
+            "--yes",
+            "--json",
+            "specs/door_double_integrator.toml",
+        ],
+    ];
+    let mut seen = Vec::new();
+    for args in runs {
+        let out = specmend(args);
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout)
+            .unwrap_or_else(|e| panic!("{args:?}: {e}: {}", String::from_utf8_lossy(&out.stdout)));
+        let mut found = Vec::new();
+        counts(&v, &mut found);
+        assert!(!found.is_empty(), "{args:?} reports no count: {v}");
+        for (key, value) in found {
+            assert!(
+                value.is_u64(),
+                "{args:?}: {key} = {value} is not an integer"
+            );
+            seen.push(key);
+        }
+    }
+    for key in [
+        "initial_positions",
+        "positions",
+        "total",
+        "deadlock_positions",
+    ] {
+        assert!(seen.iter().any(|k| k == key), "no run reported {key}");
+    }
+}

@@ -239,6 +239,11 @@ fn weaken(
     Ok(true)
 }
 
+/// A count of positions as JSON: an integer while exact ([`crate::game::count`]).
+fn count_json(count: f64) -> Value {
+    crate::game::count::serialize(&count, serde_json::value::Serializer).unwrap_or(Value::Null)
+}
+
 /// A round as `--json` reports it (its proposals are added by the caller, with the
 /// answers).
 pub fn round_record(round: &Round) -> Value {
@@ -257,8 +262,8 @@ pub fn round_record(round: &Round) -> Value {
             record["deadlock_states"] = json!(deadlock_states);
         }
         Findings::Zones(stats) => {
-            record["deadlock_positions"] = json!(stats.deadlock_positions);
-            record["committed_positions"] = json!(stats.committed_positions);
+            record["deadlock_positions"] = count_json(stats.deadlock_positions);
+            record["committed_positions"] = count_json(stats.committed_positions);
             record["input_zones"] = json!(stats.input_zones);
         }
         Findings::OverStateBudget { budget } => {

@@ -32,7 +32,9 @@ const MAX_PAIRS: usize = 2_000_000;
 /// How large the deadlock region of a round was (positions of the game).
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
 pub struct ZoneStats {
+    #[serde(serialize_with = "crate::game::count::serialize")]
     pub deadlock_positions: f64,
+    #[serde(serialize_with = "crate::game::count::serialize")]
     pub committed_positions: f64,
     /// Input literals whose value the environment uses to force a deadlock somewhere it had
     /// a choice (0: no deadlock is the environment's doing; the dynamics alone doom the
