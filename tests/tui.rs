@@ -1608,3 +1608,46 @@ fn a_taken_revised_name_offers_another() {
     assert_eq!(app.unwritten(), 0);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The status bar tells the truth: a file broken from the start has "no result yet" (not
+/// "synthesizing…" forever), a cancel's message goes once a later result is shown, and the
+/// verdict counts winning starts, not BDD nodes.
+#[test]
+fn the_status_bar_shows_the_state_truly() {
+    let (source, _) = spec("door_grid.toml");
+    let broken = source.replace("liveness = [\"A\", \"B\"]", "liveness = [\"A\", \"B & \"]");
+    let app = opened_with(broken, PathBuf::from("specs/broken.toml"), "dark");
+    assert!(app.error.is_some());
+    let bar = status_line(&frame(&app, 120, 30));
+    assert!(bar.contains("no result yet"), "{bar}");
+    assert!(!bar.contains("synthesizing"), "{bar}");
+
+    let mut app = opened("paper_example1.toml", "dark");
+    let bar = status_line(&frame(&app, 120, 30));
+    let report = &app.analysis.as_ref().unwrap().report;
+    let starts = format!(
+        "{} of {} starts winning",
+        report.winning_initial, report.initial_positions
+    );
+    assert!(bar.contains(&starts), "{bar}");
+    assert!(!bar.contains("BDD nodes"), "{bar}");
+
+    // A toggle starts a job; cancelling it says so, and the next result clears the word.
+    assert_eq!(app.key(Key::Char(' ')), Effect::Synthesize);
+    let _running = app.job();
+    assert_eq!(app.key(Key::Char('c')), Effect::Cancel);
+    assert!(status_line(&frame(&app, 120, 30)).contains("cancelled"));
+    press(&mut app, Key::Char('r'));
+    let bar = status_line(&frame(&app, 120, 30));
+    assert!(!bar.contains("cancelled"), "{bar}");
+}
+
+/// The last non-empty line of a frame: the status bar.
+fn status_line(buffer: &Buffer) -> String {
+    text(buffer)
+        .lines()
+        .rev()
+        .find(|l| !l.trim().is_empty())
+        .unwrap_or_default()
+        .to_string()
+}

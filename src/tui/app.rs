@@ -17,6 +17,8 @@ use std::sync::Arc;
 
 /// The status message while a changed file is re-synthesized.
 const RELOADING: &str = "file changed: re-synthesizing";
+/// The status message after a cancel; a later result replaces it.
+const CANCELLED: &str = "cancelled: the last result is shown";
 
 /// Everything that changes the UI, in one type: the runtime (`tui.rs`) turns terminal input,
 /// worker updates and the file watcher's events into messages, hands each to
@@ -270,7 +272,7 @@ impl App {
             Update::Analysis(result) => {
                 self.busy = false;
                 self.stage = None;
-                if self.message.as_deref() == Some(RELOADING) {
+                if matches!(self.message.as_deref(), Some(RELOADING | CANCELLED)) {
                     self.message = None;
                 }
                 match result {
@@ -323,7 +325,7 @@ impl App {
             a.pending = false;
             a.note = Some("cancelled: press r to compute it again".into());
         }
-        self.message = Some("cancelled: the last result is shown".into());
+        self.message = Some(CANCELLED.into());
         Effect::Cancel
     }
 

@@ -112,10 +112,11 @@ fn draw_status(frame: &mut Frame<'_>, app: &App, area: Rect) {
     let t = &app.theme;
     let mut spans = Vec::new();
     match &app.analysis {
-        None => spans.push(Span::styled(
+        None if app.busy => spans.push(Span::styled(
             format!(" synthesizing…{}", stage_text(app)),
             t.style(Role::Chrome),
         )),
+        None => spans.push(Span::styled(" no result yet", t.style(Role::Chrome))),
         Some(a) => {
             let (word, style) = match (a.report.realizable, a.report.vacuous) {
                 (true, false) => ("REALIZABLE", t.style(Role::Good)),
@@ -127,8 +128,10 @@ fn draw_status(frame: &mut Frame<'_>, app: &App, area: Rect) {
                 spans.push(Span::styled(format!(" {f} "), t.style(Role::Error)));
             }
             let mut facts = format!(
-                " {} positions, winning region {} BDD nodes",
-                a.report.positions, a.report.winning_region_nodes
+                " {} of {} starts winning, {} positions",
+                count(a.report.winning_initial),
+                count(a.report.initial_positions),
+                count(a.report.positions)
             );
             if app.show_times {
                 facts.push_str(&format!(", {:.0} ms", a.elapsed_ms));
@@ -155,6 +158,15 @@ fn draw_status(frame: &mut Frame<'_>, app: &App, area: Rect) {
         spans.push(Span::styled(format!("  {m}"), t.style(Role::Chrome)));
     }
     frame.render_widget(Paragraph::new(Line::from(spans)), area);
+}
+
+/// A count of positions as people write it: `32`, or `1.2e24` past what digits can show.
+fn count(x: f64) -> String {
+    if x < 1e15 {
+        format!("{x:.0}")
+    } else {
+        format!("{x:.1e}")
+    }
 }
 
 /// " (solving the game)": what the worker is computing, when it said.
