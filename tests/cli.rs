@@ -446,3 +446,43 @@ fn json_counts_are_integers() {
         assert!(seen.iter().any(|k| k == key), "no run reported {key}");
     }
 }
+
+/// `revise` on a task that is already realizable says so and writes nothing, not even with
+/// `--in-place` or `-o` (it claimed "Revised specification written" for a copy equal to the
+/// input).
+#[test]
+fn revise_of_a_realizable_task_writes_nothing() {
+    let dir = std::env::temp_dir().join(format!("specmend-already-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("patrol.toml");
+    let text = std::fs::read_to_string("specs/patrol_grid.toml").unwrap();
+    std::fs::write(&file, &text).unwrap();
+    let copy = dir.join("copy.toml");
+    for extra in [&["--in-place"][..], &["-o", copy.to_str().unwrap()][..]] {
+        let mut args = vec!["revise", "--yes"];
+        args.extend_from_slice(extra);
+        args.push(file.to_str().unwrap());
+        let out = specmend(&args);
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        assert_eq!(out.status.code(), Some(0), "{stdout}");
+        assert!(
+            stdout.contains("already realizable: nothing to revise"),
+            "{stdout}"
+        );
+        assert!(!stdout.contains("written to"), "{stdout}");
+        assert!(stdout.contains("no file was written"), "{stdout}");
+    }
+    assert!(!copy.exists(), "-o wrote a copy equal to the input");
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), text);
+    let json = specmend(&[
+        "revise",
+        "--yes",
+        "--json",
+        "--in-place",
+        file.to_str().unwrap(),
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
+    assert_eq!(v["written"], serde_json::Value::Null);
+    let _ = std::fs::remove_dir_all(&dir);
+}

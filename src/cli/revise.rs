@@ -147,7 +147,14 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
             break;
         }
     }
-    if realizable {
+    let already = realizable && rounds.len() == 1;
+    if already {
+        say(if vacuous {
+            "The specification is already realizable, but VACUOUSLY: the robot can make the environment break its assumptions. Nothing to revise."
+        } else {
+            "The specification is already realizable: nothing to revise."
+        });
+    } else if realizable {
         say(if vacuous {
             "The specification is now realizable, but VACUOUSLY: the robot can make the environment break its assumptions."
         } else {
@@ -160,7 +167,15 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
         ));
     }
     let text = session.revised_text()?;
-    let written = write_out(args, &original, &text)?;
+    // A "revised" copy equal to the input is not a revision: nothing is written.
+    let written = if text == original {
+        if args.output.is_some() || args.in_place {
+            say("Nothing was revised, so no file was written.");
+        }
+        None
+    } else {
+        write_out(args, &original, &text)?
+    };
     if let Some(out) = &written {
         say(&format!(
             "Revised specification written to {}.",
@@ -369,9 +384,7 @@ fn write_out(
                 ),
             });
         }
-        if text != original {
-            std::fs::write(file, text).map_err(io(file))?;
-        }
+        std::fs::write(file, text).map_err(io(file))?;
         return Ok(Some(file.clone()));
     }
     Ok(None)
