@@ -1651,3 +1651,56 @@ fn status_line(buffer: &Buffer) -> String {
         .unwrap_or_default()
         .to_string()
 }
+
+/// Whitespace collapsed to single spaces, so text wrapped across rows reads as one line.
+fn collapsed(text: &str) -> String {
+    text.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+/// Nothing cut off at 80×24: a long status message wraps whole, the title keeps its keys
+/// with a long name, the help lists every binding in full, and the message log (`m`) keeps
+/// every message of the session.
+#[test]
+fn messages_and_help_are_never_cut_at_80_by_24() {
+    let (source, _) = spec("paper_example1.toml");
+    let long_name = PathBuf::from(
+        "/a/very/long/folder/name/that/does/not/fit/in/the/title/bar/paper_example1.toml",
+    );
+    let mut app = opened_with(source, long_name, "dark");
+    app.embedded = true;
+    press(&mut app, Key::Char('e'));
+    let message = app.message.clone().unwrap();
+    assert!(message.contains("no file to edit"), "{message}");
+    let shown = text(&frame(&app, 80, 24));
+    let rows: Vec<&str> = shown.lines().collect();
+    assert!(
+        rows[0].contains("? help  m messages  q quit"),
+        "{}",
+        rows[0]
+    );
+    assert!(rows[0].contains("paper_example1.toml"), "{}", rows[0]);
+    let bottom = collapsed(&rows[rows.len() - 4..].join(" "));
+    assert!(bottom.contains(&collapsed(&message)), "{bottom}");
+
+    press(&mut app, Key::Char('?'));
+    let help = collapsed(&text(&frame(&app, 80, 24)));
+    for binding in specmend::tui::app::KEYMAP.iter().filter(|b| b.listed()) {
+        assert!(
+            help.contains(&collapsed(binding.what)),
+            "help at 80×24 cuts `{}`:\n{help}",
+            binding.what
+        );
+    }
+    press(&mut app, Key::Esc);
+
+    press(&mut app, Key::Char('c'));
+    assert_eq!(app.message.as_deref(), Some("nothing to cancel"));
+    press(&mut app, Key::Char('m'));
+    assert!(app.log_open);
+    let log = collapsed(&text(&frame(&app, 80, 24)).replace('│', " "));
+    assert!(log.contains(&collapsed(&message)), "{log}");
+    assert!(log.contains("nothing to cancel"), "{log}");
+    assert_eq!(app.log.len(), 2, "{:?}", app.log);
+    assert_eq!(app.key(Key::Char('j')), Effect::None);
+    assert!(!app.log_open, "any key closes the log");
+}

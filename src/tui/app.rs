@@ -1,6 +1,7 @@
 //! The UI's state and what each key does. No terminal here: [`App::key`] takes a key and
 //! returns what the event loop must do, so scripted sessions drive it headlessly.
 
+mod log;
 mod play;
 mod quit;
 mod why;
@@ -123,6 +124,10 @@ pub struct App {
     pub written_accepted: Option<Vec<Proposal>>,
     /// `q` asked whether to write the unwritten revisions first.
     pub quit_asked: bool,
+    /// Every status message of the session, oldest first ([`Self::log_message`]).
+    pub log: Vec<String>,
+    /// The message log is open (`m`).
+    pub log_open: bool,
     /// Largest BDD a synthesis may build (`--node-budget`).
     pub node_budget: usize,
     /// Largest counterstrategy extracted whole (`--state-budget`).
@@ -165,6 +170,8 @@ impl App {
             alternative: None,
             written_accepted: None,
             quit_asked: false,
+            log: Vec::new(),
+            log_open: false,
             node_budget: crate::check::DEFAULT_NODE_BUDGET,
             state_budget: crate::session::DEFAULT_STATE_BUDGET,
         }
@@ -250,6 +257,13 @@ impl App {
     /// A worker update: shown when it answers the latest job. Play mode's expansions may ask
     /// for more ([`Effect::Expand`]).
     pub fn finished(&mut self, generation: u64, update: Update) -> Effect {
+        let before = self.message.clone();
+        let effect = self.finished_update(generation, update);
+        self.log_message(before.as_deref());
+        effect
+    }
+
+    fn finished_update(&mut self, generation: u64, update: Update) -> Effect {
         // Expansions belong to the counterstrategy on screen, whichever job made it.
         if let Update::Expanded { counter, result } = update {
             let shown = self.analysis.as_ref().and_then(|a| a.counter.as_ref());
@@ -373,7 +387,10 @@ impl App {
             }
             Msg::Worker(done) => self.finished(done.generation, done.update),
             Msg::FileChanged => {
-                if self.reload_from_disk() {
+                let before = self.message.clone();
+                let changed = self.reload_from_disk();
+                self.log_message(before.as_deref());
+                if changed {
                     Effect::Synthesize
                 } else {
                     Effect::None
@@ -384,6 +401,16 @@ impl App {
 
     /// Handles one key.
     pub fn key(&mut self, key: Key) -> Effect {
+        let before = self.message.clone();
+        let effect = self.key_effect(key);
+        self.log_message(before.as_deref());
+        effect
+    }
+
+    fn key_effect(&mut self, key: Key) -> Effect {
+        if let Some(effect) = self.log_key(key) {
+            return effect;
+        }
         if let Some(effect) = self.quit_key(key) {
             return effect;
         }
@@ -437,6 +464,7 @@ impl App {
             }
             Action::Quit => return self.request_quit(),
             Action::Help => self.help = true,
+            Action::Messages => self.log_open = true,
             Action::Collapse => self.expanded = false,
             Action::Up => self.selected = self.selected.saturating_sub(1),
             Action::Down => {

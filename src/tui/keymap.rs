@@ -6,6 +6,7 @@
 pub enum Action {
     Quit,
     Help,
+    Messages,
     Up,
     Down,
     Toggle,
@@ -44,7 +45,7 @@ impl Binding {
 
 /// Every binding of the main view: the key dispatch reads it ([`action_of`]) and the help
 /// overlay lists it, so the two cannot disagree.
-pub const KEYMAP: [Binding; 20] = [
+pub const KEYMAP: [Binding; 21] = [
     Binding {
         keys: &[Key::Char('q'), Key::CtrlC],
         action: Some(Action::Quit),
@@ -56,6 +57,12 @@ pub const KEYMAP: [Binding; 20] = [
         action: Some(Action::Help),
         label: "?",
         what: "show or hide this help",
+    },
+    Binding {
+        keys: &[Key::Char('m')],
+        action: Some(Action::Messages),
+        label: "m",
+        what: "every message of this session, in full",
     },
     Binding {
         keys: &[Key::Up, Key::Char('k')],

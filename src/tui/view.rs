@@ -2,15 +2,16 @@
 //! bar, and the help overlay. Pure: the same state draws the same frame (snapshot tests rely on it).
 
 mod map;
+mod overlay;
 mod side;
 mod why;
 
-use super::app::{App, KEYMAP};
+use super::app::App;
 use crate::tui::theme::Role;
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Borders, Clear, Paragraph, Wrap};
+use ratatui::widgets::{Paragraph, Wrap};
 
 /// The smallest terminal the layout works in.
 pub const MIN_WIDTH: u16 = 80;
@@ -42,11 +43,14 @@ pub fn draw(frame: &mut Frame<'_>, app: &App) {
     map::draw(frame, app, left);
     side::draw(frame, app, right);
     draw_status(frame, app, status);
+    if app.log_open {
+        overlay::draw_log(frame, app, area);
+    }
     if app.quit_asked {
-        draw_quit_question(frame, app, area);
+        overlay::draw_quit_question(frame, app, area);
     }
     if app.help {
-        draw_help(frame, app, area);
+        overlay::draw_help(frame, app, area);
     }
 }
 
@@ -59,10 +63,15 @@ struct Areas {
 }
 
 fn areas(app: &App, area: Rect) -> Areas {
+    // The status bar wraps rather than cut a message: up to three rows.
+    let status_rows = Paragraph::new(status_line(app))
+        .wrap(Wrap { trim: false })
+        .line_count(area.width)
+        .clamp(1, 3) as u16;
     let [title, body, status] = Layout::vertical([
         Constraint::Length(1),
         Constraint::Min(10),
-        Constraint::Length(1),
+        Constraint::Length(status_rows),
     ])
     .areas(area);
     let map_width = map::width(app).clamp(30, body.width / 2);
@@ -95,20 +104,42 @@ pub fn map_cell_at(app: &App, area: Rect, x: u16, y: u16) -> Option<(usize, usiz
     (row < rows && col < cols).then_some((row, col))
 }
 
+/// The title bar. The keys at its end always show: a name too long for the terminal is
+/// shortened from the left (`…/specs/door.toml`), then the round.
 fn draw_title(frame: &mut Frame<'_>, app: &App, area: Rect) {
+    const KEYS: &str = "   ? help  m messages  q quit";
+    let round = format!("round {} of Algorithm 1", app.round);
+    let fixed = " specmend ".chars().count() + 2 + KEYS.chars().count();
+    let room = usize::from(area.width).saturating_sub(fixed);
+    let (name, round) = if app.name.chars().count() + round.chars().count() <= room {
+        (app.name.clone(), round)
+    } else {
+        let short_round = format!("round {}", app.round);
+        let room = room.saturating_sub(short_round.chars().count());
+        (shorten_left(&app.name, room), short_round)
+    };
     let title = Line::from(vec![
         Span::styled(" specmend ", app.theme.style(Role::Title)),
-        Span::styled(format!("{}  ", app.name), app.theme.style(Role::Chrome)),
-        Span::styled(
-            format!("round {} of Algorithm 1", app.round),
-            app.theme.style(Role::Chrome),
-        ),
-        Span::styled("   ? help  q quit", app.theme.style(Role::Chrome)),
+        Span::styled(format!("{name}  "), app.theme.style(Role::Chrome)),
+        Span::styled(round, app.theme.style(Role::Chrome)),
+        Span::styled(KEYS, app.theme.style(Role::Chrome)),
     ]);
     frame.render_widget(Paragraph::new(title), area);
 }
 
-fn draw_status(frame: &mut Frame<'_>, app: &App, area: Rect) {
+/// `text` in at most `width` characters, its end kept: `…` replaces what is cut.
+fn shorten_left(text: &str, width: usize) -> String {
+    let count = text.chars().count();
+    if count <= width {
+        return text.to_string();
+    }
+    let kept: String = text.chars().skip(count + 1 - width.max(1)).collect();
+    format!("…{kept}")
+}
+
+/// The status bar's text: the verdict and its counts, what runs, the file's state, the
+/// message.
+fn status_line(app: &App) -> Line<'_> {
     let t = &app.theme;
     let mut spans = Vec::new();
     match &app.analysis {
@@ -157,7 +188,14 @@ fn draw_status(frame: &mut Frame<'_>, app: &App, area: Rect) {
     if let Some(m) = &app.message {
         spans.push(Span::styled(format!("  {m}"), t.style(Role::Chrome)));
     }
-    frame.render_widget(Paragraph::new(Line::from(spans)), area);
+    Line::from(spans)
+}
+
+fn draw_status(frame: &mut Frame<'_>, app: &App, area: Rect) {
+    frame.render_widget(
+        Paragraph::new(status_line(app)).wrap(Wrap { trim: false }),
+        area,
+    );
 }
 
 /// A count of positions as people write it: `32`, or `1.2e24` past what digits can show.
@@ -174,83 +212,4 @@ fn stage_text(app: &App) -> String {
     app.stage
         .as_ref()
         .map_or_else(String::new, |s| format!(" ({s})"))
-}
-
-/// The question `q` asks when accepted revisions are not written, in a box of its own (the
-/// status bar could cut it), wrapped to the terminal.
-fn draw_quit_question(frame: &mut Frame<'_>, app: &App, area: Rect) {
-    let unwritten = app.unwritten();
-    let copy = app.revised_path();
-    let copy = copy.file_name().map_or_else(
-        || copy.display().to_string(),
-        |n| n.to_string_lossy().into(),
-    );
-    let what = if unwritten == 1 {
-        "1 accepted revision is not written.".to_string()
-    } else {
-        format!("{unwritten} accepted revisions are not written.")
-    };
-    let key = |k: &'static str, what: String| {
-        Line::from(vec![
-            Span::styled(format!("{k:>5}  "), app.theme.style(Role::Title)),
-            Span::styled(what, app.theme.style(Role::Chrome)),
-        ])
-    };
-    let lines = vec![
-        Line::from(Span::styled(what, app.theme.style(Role::Chrome))),
-        Line::from(""),
-        key("w", format!("write them to {copy} and quit")),
-        key("d", "discard them and quit".into()),
-        key("esc", "keep working".into()),
-    ];
-    let width = 60.min(area.width);
-    let height = 9.min(area.height);
-    let popup = Rect {
-        x: area.x + (area.width - width) / 2,
-        y: area.y + (area.height - height) / 2,
-        width,
-        height,
-    };
-    frame.render_widget(Clear, popup);
-    frame.render_widget(
-        Paragraph::new(lines).wrap(Wrap { trim: false }).block(
-            Block::default()
-                .borders(Borders::ALL)
-                .title(" quit? ")
-                .style(app.theme.style(Role::Chrome)),
-        ),
-        popup,
-    );
-}
-
-fn draw_help(frame: &mut Frame<'_>, app: &App, area: Rect) {
-    // Wide enough for the longest row at the smallest terminal, 80 columns.
-    let width = 76.min(area.width);
-    let listed: Vec<_> = KEYMAP.iter().filter(|b| b.listed()).collect();
-    let height = (listed.len() as u16 + 4).min(area.height);
-    let popup = Rect {
-        x: area.x + (area.width - width) / 2,
-        y: area.y + (area.height - height) / 2,
-        width,
-        height,
-    };
-    let lines: Vec<Line<'_>> = listed
-        .iter()
-        .map(|b| {
-            Line::from(vec![
-                Span::styled(format!("{:>12}  ", b.label), app.theme.style(Role::Title)),
-                Span::styled(b.what, app.theme.style(Role::Chrome)),
-            ])
-        })
-        .collect();
-    frame.render_widget(Clear, popup);
-    frame.render_widget(
-        Paragraph::new(lines).block(
-            Block::default()
-                .borders(Borders::ALL)
-                .title(" keys (any key closes) ")
-                .style(app.theme.style(Role::Chrome)),
-        ),
-        popup,
-    );
 }
