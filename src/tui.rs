@@ -326,6 +326,12 @@ pub fn write_alternative(app: &mut App) {
 }
 
 fn write_to(app: &mut App, target: PathBuf, may_replace: bool) {
+    let before = app.message.clone();
+    write_file(app, target, may_replace);
+    app.log_message(before.as_deref());
+}
+
+fn write_file(app: &mut App, target: PathBuf, may_replace: bool) {
     let text = match crate::revision::apply::with_revisions(&app.source, &app.accepted_revisions())
     {
         Ok(t) => t,

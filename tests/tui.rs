@@ -1606,6 +1606,17 @@ fn a_taken_revised_name_offers_another() {
         "# mine too\n"
     );
     assert_eq!(app.unwritten(), 0);
+    // Both answers are in the message log.
+    assert!(
+        app.log.iter().any(|m| m.contains("n writes")),
+        "{:?}",
+        app.log
+    );
+    assert!(
+        app.log.iter().any(|m| m.starts_with("written to")),
+        "{:?}",
+        app.log
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
