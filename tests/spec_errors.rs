@@ -686,3 +686,22 @@ fn never_panics_on_huge_input() {
     let (task, _) = parse(&src).unwrap();
     assert_eq!(task.workspace.rows * task.workspace.cols, 1_000_000);
 }
+
+/// An error that sends the user to the format's description names a place this project
+/// has (the README's section), not a design file outside it.
+#[test]
+fn errors_point_to_the_projects_own_format_description() {
+    let e = err("name = \"no workspace\"\n");
+    assert!(
+        e.rendered.contains("README, \"The task file\""),
+        "{}",
+        e.rendered
+    );
+    assert!(!e.rendered.contains("SPEC_FORMAT"), "{}", e.rendered);
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md"))
+        .expect("the README");
+    assert!(
+        readme.contains("## The task file"),
+        "the section the errors name"
+    );
+}

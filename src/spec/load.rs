@@ -31,7 +31,7 @@ pub(crate) fn task(source: &str) -> Result<(Task, Vec<Diagnostic>), Diagnostic> 
     let start = Span::default();
     let (ws_table, ws_header) = section_table(top, "workspace")?.ok_or_else(|| {
         Diagnostic::new(start, "missing [workspace]")
-            .note("a spec needs [workspace] with `cell` and `map` (SPEC_FORMAT.md)")
+            .note("a spec needs [workspace] with `cell` and `map` (the format: README, \"The task file\"; `specs/` has examples)")
     })?;
     let (workspace, region_names) = workspace::read(source, ws_table, ws_header)?;
     let cells = workspace.rows * workspace.cols;
