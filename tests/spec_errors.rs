@@ -705,3 +705,17 @@ fn errors_point_to_the_projects_own_format_description() {
         "the section the errors name"
     );
 }
+
+/// Users of LTL tools write `G F goal` or `[]<>goal`; the error says the entry already
+/// means that, at the operator's place.
+#[test]
+fn ltl_operators_get_a_hint() {
+    for (written, needle) in [("G F r2", "G F"), ("[]<>r2", "[]<>"), ("GF r2", "GF")] {
+        let source = example_with(
+            r#"liveness = ["r2"]"#,
+            &format!(r#"liveness = ["{written}"]"#),
+        );
+        let e = assert_error(&source, needle, 0, &["each liveness entry already means"]);
+        assert!(e.rendered.contains("postfix `'`"), "{}", e.rendered);
+    }
+}

@@ -14,6 +14,9 @@ use super::value::Origin;
 /// The deepest formula tree accepted (also bounds open parentheses and `!` chains).
 pub const MAX_DEPTH: usize = 256;
 
+/// The hint for LTL's temporal operators, which a GR(1) section's entries already imply.
+pub(crate) const LTL_OPERATORS: &str = "temporal operators are not written: each liveness entry already means `G F` (always eventually, `[]<>`), each safety entry `G` (always, `[]`), and next is a postfix `'` (`r2'`)";
+
 const OPERATORS: &str = "`!`, `&`, `|`, `->`, `<->`, `(`, `)`, `'`";
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -182,6 +185,8 @@ impl<'a> Lexer<'a> {
         );
         let hint = match c {
             '-' => Some("implication is written `->`"),
+            '<' if self.text[start..].starts_with("<>") => Some(LTL_OPERATORS),
+            '[' if self.text[start..].starts_with("[]") => Some(LTL_OPERATORS),
             '<' => Some("equivalence is written `<->`"),
             '=' => Some("implication is written `->`, equivalence `<->`"),
             '~' => Some("negation is written `!`"),
@@ -475,13 +480,19 @@ pub(crate) fn parse(
                     });
                 }
                 Tok::Not | Tok::LParen | Tok::Name(_) | Tok::Near(..) => {
-                    return Err(Diagnostic::new(
+                    let d = Diagnostic::new(
                         span,
                         format!(
                             "expected an operator (`&`, `|`, `->`, `<->`) or `)`, found {}",
                             describe(tok)
                         ),
-                    ));
+                    );
+                    return Err(match tok {
+                        Tok::Name("U" | "W" | "R") => d.note(
+                            "until, weak until and release are not GR(1): a formula here is one step; write the goal as a liveness entry",
+                        ),
+                        _ => d,
+                    });
                 }
             }
         }
@@ -602,6 +613,10 @@ mod tests {
         assert!(err("i1 && i2").notes[0].contains("not `&&`"));
         assert!(err("i1 => i2").message.contains("unexpected character `=`"));
         assert!(err("i1 i2").message.contains("expected an operator"));
+        assert!(err("[]<>i1").notes[0].contains("each liveness entry already means"));
+        assert!(err("<>i1").notes[0].contains("each liveness entry already means"));
+        assert!(err("i1 <- i2").notes[0].contains("`<->`"));
+        assert!(err("i1 U i2").notes[0].contains("not GR(1)"));
         assert_eq!(err("i1 & bad").span, Span { start: 6, end: 9 });
         assert!(err("é").message.contains('é'));
     }

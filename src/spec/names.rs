@@ -148,7 +148,14 @@ impl Names {
         } else {
             format!("unknown name `{}`", clip(name))
         };
-        Err(Diagnostic::new(span, message).note(self.known()))
+        let d = Diagnostic::new(span, message);
+        let d = match name {
+            "G" | "F" | "X" | "GF" | "FG" | "always" | "eventually" | "next" => {
+                d.note(crate::spec::formula::LTL_OPERATORS)
+            }
+            _ => d,
+        };
+        Err(d.note(self.known()))
     }
 
     /// "expected one of: inputs sen; regions r2, r1; commands N, S, E, W; cells x1..x16".
