@@ -1715,3 +1715,16 @@ fn messages_and_help_are_never_cut_at_80_by_24() {
     assert_eq!(app.key(Key::Char('j')), Effect::None);
     assert!(!app.log_open, "any key closes the log");
 }
+
+/// The map's legend explains `#` when the map has obstacles, and only then.
+#[test]
+fn the_legend_explains_obstacles() {
+    let walls = opened("door_grid.toml", "dark");
+    assert!(
+        text(&frame(&walls, 120, 40)).contains(" # obstacle"),
+        "{}",
+        text(&frame(&walls, 120, 40))
+    );
+    let open = opened("paper_example1.toml", "dark");
+    assert!(!text(&frame(&open, 120, 40)).contains("obstacle"));
+}

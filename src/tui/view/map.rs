@@ -117,6 +117,12 @@ fn map_lines<'a>(app: &'a App, a: &'a Analysis) -> Vec<Line<'a>> {
             Span::styled(r.name.clone(), t.style(Role::Chrome)),
         ]));
     }
+    if !ws.obstacles.is_empty() {
+        lines.push(Line::from(vec![
+            Span::styled(" # ", t.style(Role::Obstacle)),
+            Span::styled("obstacle", t.style(Role::Chrome)),
+        ]));
+    }
     let mut legend = vec![
         (Glyph::Robot, Role::Robot, "robot at this step"),
         (Glyph::Trace, Role::TraceOff, "path (inputs off)"),
