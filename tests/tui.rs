@@ -382,6 +382,7 @@ fn highlights_have_their_theme_styles_and_glyphs() {
 /// the folder, the file and the text.
 fn paper_example_on_disk(what: &str) -> (PathBuf, PathBuf, String) {
     let dir = std::env::temp_dir().join(format!("specmend-tui-{what}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     let file = dir.join("task.toml");
     let (source, _) = spec("paper_example1.toml");
@@ -1498,22 +1499,11 @@ safety = ["x15 & E -> door_open'", "x16 & E -> door_open'"]"#,
     );
 }
 
-/// A temporary folder holding the paper's example as `task.toml`, and its text.
-fn example_in_temp(what: &str) -> (PathBuf, PathBuf, String) {
-    let dir = std::env::temp_dir().join(format!("specmend-{what}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    let file = dir.join("task.toml");
-    let (source, _) = spec("paper_example1.toml");
-    std::fs::write(&file, &source).unwrap();
-    (dir, file, source)
-}
-
 /// `q` with accepted revisions no write holds asks first, as editors do; `d` discards, `w`
 /// writes and quits, any other key keeps working. Once written, `q` quits at once.
 #[test]
 fn quitting_with_unwritten_revisions_asks_first() {
-    let (dir, file, source) = example_in_temp("quit");
+    let (dir, file, source) = paper_example_on_disk("quit");
     let mut app = opened_with(source, file, "dark");
     assert_eq!(
         app.key(Key::Char('q')),
@@ -1579,7 +1569,7 @@ fn q_leaves_a_mode_not_the_app() {
 /// would write and offers a free name, which `n` takes; the user's file stays as it was.
 #[test]
 fn a_taken_revised_name_offers_another() {
-    let (dir, file, source) = example_in_temp("taken");
+    let (dir, file, source) = paper_example_on_disk("taken");
     std::fs::write(dir.join("task.revised.toml"), "# mine\n").unwrap();
     std::fs::write(dir.join("task.revised-2.toml"), "# mine too\n").unwrap();
     let mut app = opened_with(source, file, "dark");

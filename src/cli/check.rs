@@ -202,9 +202,5 @@ pub fn render(name: &str, r: &CheckReport) -> String {
 }
 
 fn count(x: f64) -> String {
-    if x < 1e15 {
-        format!("{x:.0}")
-    } else {
-        format!("{x:.3e}")
-    }
+    crate::game::count::display(x)
 }

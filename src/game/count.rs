@@ -19,6 +19,15 @@ pub fn serialize<S: serde::Serializer>(count: &f64, s: S) -> Result<S::Ok, S::Er
     }
 }
 
+/// A count as people read it: `32`, or `1.209e24` past what digits can show.
+pub fn display(count: f64) -> String {
+    if count < 1e15 {
+        format!("{count:.0}")
+    } else {
+        format!("{count:.3e}")
+    }
+}
+
 #[cfg(test)]
 mod tests {
     #[derive(serde::Serialize)]

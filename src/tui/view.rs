@@ -7,6 +7,7 @@ mod side;
 mod why;
 
 use super::app::App;
+use crate::game::count::display;
 use crate::tui::theme::Role;
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -160,9 +161,9 @@ fn status_line(app: &App) -> Line<'_> {
             }
             let mut facts = format!(
                 " {} of {} starts winning, {} positions",
-                count(a.report.winning_initial),
-                count(a.report.initial_positions),
-                count(a.report.positions)
+                display(a.report.winning_initial),
+                display(a.report.initial_positions),
+                display(a.report.positions)
             );
             if app.show_times {
                 facts.push_str(&format!(", {:.0} ms", a.elapsed_ms));
@@ -196,15 +197,6 @@ fn draw_status(frame: &mut Frame<'_>, app: &App, area: Rect) {
         Paragraph::new(status_line(app)).wrap(Wrap { trim: false }),
         area,
     );
-}
-
-/// A count of positions as people write it: `32`, or `1.2e24` past what digits can show.
-fn count(x: f64) -> String {
-    if x < 1e15 {
-        format!("{x:.0}")
-    } else {
-        format!("{x:.1e}")
-    }
 }
 
 /// " (solving the game)": what the worker is computing, when it said.

@@ -15,6 +15,14 @@ impl App {
         }
     }
 
+    /// "2 accepted revisions are not written." (the quit question's first line).
+    pub fn unwritten_sentence(&self) -> String {
+        match self.unwritten() {
+            1 => "1 accepted revision is not written.".to_string(),
+            n => format!("{n} accepted revisions are not written."),
+        }
+    }
+
     /// `q` or Ctrl-C in the main view: quits at once when nothing would be lost, otherwise
     /// opens the question.
     pub(super) fn request_quit(&mut self) -> Effect {
@@ -23,13 +31,9 @@ impl App {
             return Effect::Quit;
         }
         self.quit_asked = true;
-        let what = if unwritten == 1 {
-            "1 accepted revision is".to_string()
-        } else {
-            format!("{unwritten} accepted revisions are")
-        };
         self.message = Some(format!(
-            "{what} not written. w: write {} and quit · d: discard and quit · esc: keep working",
+            "{} w: write {} and quit · d: discard and quit · esc: keep working",
+            self.unwritten_sentence(),
             self.revised_path().display()
         ));
         Effect::None

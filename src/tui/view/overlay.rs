@@ -57,17 +57,12 @@ pub(super) fn draw_log(frame: &mut Frame<'_>, app: &App, area: Rect) {
 /// The question `q` asks when accepted revisions are not written, in a box of its own (the
 /// status bar could cut it), wrapped to the terminal.
 pub(super) fn draw_quit_question(frame: &mut Frame<'_>, app: &App, area: Rect) {
-    let unwritten = app.unwritten();
     let copy = app.revised_path();
     let copy = copy.file_name().map_or_else(
         || copy.display().to_string(),
         |n| n.to_string_lossy().into(),
     );
-    let what = if unwritten == 1 {
-        "1 accepted revision is not written.".to_string()
-    } else {
-        format!("{unwritten} accepted revisions are not written.")
-    };
+    let what = app.unwritten_sentence();
     let key = |k: &'static str, what: String| {
         Line::from(vec![
             Span::styled(format!("{k:>5}  "), app.theme.style(Role::Title)),
