@@ -262,6 +262,8 @@ fn message(
             KeyCode::Right => Key::Right,
             KeyCode::Enter => Key::Enter,
             KeyCode::Esc => Key::Esc,
+            KeyCode::Home => Key::Home,
+            KeyCode::End => Key::End,
             _ => return Ok(None),
         },
         Event::Mouse(m) => match m.kind {

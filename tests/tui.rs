@@ -354,18 +354,23 @@ fn highlights_have_their_theme_styles_and_glyphs() {
             (Glyph::Robot, Role::Robot),
         ] {
             let glyph = t.glyph(what).to_string();
-            let area = buffer.area;
-            // Inside the map panel, left of the legend text.
-            let hit = (1..area.height.min(12))
-                .flat_map(|y| (1..20).map(move |x| (x, y)))
+            let ws = app.analysis.as_ref().unwrap().workspace.clone().unwrap();
+            let hit = (0..ws.rows)
+                .flat_map(|row| (0..ws.cols).map(move |col| (row, col)))
+                .filter_map(|(row, col)| view::map_cell_position(&app, buffer.area, row, col))
                 .find(|&(x, y)| buffer[(x, y)].symbol() == glyph);
             if let Some((x, y)) = hit {
                 let cell = &buffer[(x, y)];
-                assert_eq!(
-                    cell.bg,
-                    t.style(role).bg.unwrap_or(cell.bg),
-                    "{name} {what:?}"
-                );
+                // The robot on a highlight keeps it visible: underlined, on its colour.
+                let on_a_mark = cell.modifier.contains(ratatui::style::Modifier::UNDERLINED);
+                assert!(what == Glyph::Robot || !on_a_mark, "{name} {what:?}");
+                if !on_a_mark {
+                    assert_eq!(
+                        cell.bg,
+                        t.style(role).bg.unwrap_or(cell.bg),
+                        "{name} {what:?}"
+                    );
+                }
                 assert_eq!(
                     cell.fg,
                     t.style(role).fg.unwrap_or(cell.fg),
@@ -566,8 +571,8 @@ fn continuous_models_show_an_execution_with_the_heading() {
         let placed = app.analysis.as_ref().unwrap().placed[step].clone();
         let k = placed.square.expect("on the map") as usize;
         let buffer = frame(&app, 110, 36);
-        // Below the title bar, inside the map's border, after a space.
-        let (x, y) = (2 + (k % ws.cols) as u16, 2 + (k / ws.cols) as u16);
+        let (x, y) = view::map_cell_position(&app, buffer.area, k / ws.cols, k % ws.cols)
+            .expect("the robot's square is in view");
         let glyph = buffer[(x, y)].symbol().to_string();
         match placed.heading {
             Some(_) => assert!("→↗↑↖←↙↓↘".contains(&glyph), "step {step}: {glyph:?}"),
@@ -644,16 +649,28 @@ fn mid_trace_on_the_livelock() {
     }
     assert_eq!(app.step, 6);
     let buffer = frame(&app, 100, 30);
-    // The path drawn so far uses the trace glyph in one of the two trace styles.
+    // The path drawn so far: the inputs-off glyph in the inputs-off style, the inputs-on
+    // glyph in the inputs-on style (glyph and colour both tell them apart).
     let t = &app.theme;
-    let trace = t.glyph(Glyph::Trace).to_string();
-    let styled = (1..6)
-        .flat_map(|y| (1..8).map(move |x| (x, y)))
-        .filter(|&(x, y)| buffer[(x, y)].symbol() == trace)
-        .all(|(x, y)| {
-            let fg = buffer[(x, y)].fg;
-            Some(fg) == t.style(Role::TraceOn).fg || Some(fg) == t.style(Role::TraceOff).fg
-        });
+    let off = t.glyph(Glyph::TraceOff).to_string();
+    let on = t.glyph(Glyph::TraceOn).to_string();
+    assert_ne!(off, on);
+    let ws = app.analysis.as_ref().unwrap().workspace.clone().unwrap();
+    let path: Vec<(u16, u16)> = (0..ws.rows)
+        .flat_map(|row| (0..ws.cols).map(move |col| (row, col)))
+        .filter_map(|(row, col)| view::map_cell_position(&app, buffer.area, row, col))
+        .filter(|&(x, y)| [&off, &on].contains(&&buffer[(x, y)].symbol().to_string()))
+        .collect();
+    assert!(!path.is_empty());
+    let styled = path.iter().all(|&(x, y)| {
+        let cell = &buffer[(x, y)];
+        let role = if cell.symbol() == on {
+            Role::TraceOn
+        } else {
+            Role::TraceOff
+        };
+        Some(cell.fg) == t.style(role).fg
+    });
     assert!(styled);
     insta::assert_snapshot!(text(&buffer));
 }
@@ -725,8 +742,10 @@ fn a_click_selects_the_map_cell_under_it() {
     let ws = app.analysis.as_ref().unwrap().workspace.clone().unwrap();
     for row in 0..ws.rows {
         for col in 0..ws.cols {
-            let (x, y) = (2 + col as u16, 2 + row as u16);
+            let (x, y) = view::map_cell_position(&app, area, row, col).expect("in view");
             assert_eq!(view::map_cell_at(&app, area, x, y), Some((row, col)));
+            // The square's second column selects it too; the map reads as squares.
+            assert_eq!(view::map_cell_at(&app, area, x + 1, y), Some((row, col)));
             // What is drawn there is that cell's map character, or a highlight of it.
             let drawn = buffer[(x, y)].symbol().chars().next().unwrap();
             let own = ws.map[row][col];
@@ -741,7 +760,7 @@ fn a_click_selects_the_map_cell_under_it() {
         (0, 2),
         (1, 2),
         (2, 1),
-        (2 + ws.cols as u16, 2),
+        (2 + 2 * ws.cols as u16, 2),
         (60, 5),
     ] {
         assert_eq!(view::map_cell_at(&app, area, x, y), None, "({x}, {y})");
@@ -1273,11 +1292,10 @@ fn background_of(buffer: &Buffer, needle: &str) -> ratatui::style::Color {
 /// Whether map square `k` of `app`'s workspace is drawn as the "mentioned" highlight.
 fn mentioned_on_map(app: &App, buffer: &Buffer, k: u32) -> bool {
     let ws = app.analysis.as_ref().unwrap().workspace.clone().unwrap();
-    // Below the title bar, inside the map's border, after a space.
-    let (x, y) = (
-        2 + (k as usize % ws.cols) as u16,
-        2 + (k as usize / ws.cols) as u16,
-    );
+    let (row, col) = (k as usize / ws.cols, k as usize % ws.cols);
+    let Some((x, y)) = view::map_cell_position(app, buffer.area, row, col) else {
+        return false;
+    };
     let cell = &buffer[(x, y)];
     let t = &app.theme;
     cell.symbol() == t.glyph(Glyph::Mentioned).to_string()
@@ -1717,4 +1735,190 @@ fn the_legend_explains_obstacles() {
     );
     let open = opened("paper_example1.toml", "dark");
     assert!(!text(&frame(&open, 120, 40)).contains("obstacle"));
+}
+
+/// A 100×100 grid task: start region A in the top-left corner, goal G in the bottom-right
+/// one, a wall of obstacles across the middle with one gap.
+fn hundred_by_hundred() -> String {
+    let mut rows = Vec::new();
+    for r in 0..100 {
+        let row: String = (0..100)
+            .map(|c| match (r, c) {
+                (0, 0) => 'A',
+                (99, 99) => 'G',
+                (50, c) if c != 70 => '#',
+                _ => '.',
+            })
+            .collect();
+        rows.push(format!("  \"{row}\","));
+    }
+    format!(
+        "name = \"big\"\n[workspace]\ncell = 1.0\nmap = [\n{}\n]\nregions = {{ start = \"A\", goal = \"G\" }}\n\
+         [robot]\nmodel = \"grid\"\ncommands = [\"N\", \"S\", \"E\", \"W\", \"stay\"]\n\
+         [env]\ninputs = [\"alarm\"]\n[sys]\ninit = [\"start\"]\nliveness = [\"goal\", \"start\"]\n",
+        rows.join("\n")
+    )
+}
+
+/// A new user opens a 100×100 map, moves the cursor to the far corner and reads the cell
+/// under it: the map pans to keep the cursor in view (drawn reversed), the rulers number
+/// the rows and columns shown, the legend stays, and zooming out draws the whole map in
+/// blocks, the wall's gap still visible.
+#[test]
+fn a_hundred_by_hundred_map_pans_to_the_cursor_and_zooms_out() {
+    let mut app = opened_with(hundred_by_hundred(), PathBuf::from("big.toml"), "dark");
+    assert!(app.analysis.as_ref().is_some_and(|a| a.report.realizable));
+    for (width, height) in [(80, 24), (200, 50)] {
+        let area = Rect::new(0, 0, width, height);
+        app.cursor = None;
+        press(&mut app, Key::Char('s'));
+        assert_eq!(app.cursor, Some((0, 0)));
+        for _ in 0..9 {
+            press(&mut app, Key::Char('J'));
+            press(&mut app, Key::Char('L'));
+        }
+        press(&mut app, Key::End);
+        for _ in 0..9 {
+            press(&mut app, Key::Down);
+        }
+        assert_eq!(app.cursor, Some((99, 99)));
+        let buffer = frame(&app, width, height);
+        let shown = text(&buffer);
+        assert!(shown.contains("cell x10000 (row 99, column 99)"), "{shown}");
+        let (x, y) = view::map_cell_position(&app, area, 99, 99).expect("the cursor is in view");
+        assert_eq!(buffer[(x, y)].symbol(), "G");
+        assert!(
+            buffer[(x, y)]
+                .modifier
+                .contains(ratatui::style::Modifier::REVERSED)
+        );
+        assert_eq!(view::map_cell_at(&app, area, x, y), Some((99, 99)));
+        // The rulers: the last row's number beside it, the column numbers above.
+        let row_line: String = (0..x)
+            .map(|x| buffer[(x, y)].symbol().to_string())
+            .collect();
+        assert!(
+            row_line.trim_start_matches('│').trim().starts_with("99"),
+            "{row_line:?}"
+        );
+        assert!(shown.contains("90"), "{shown}");
+        // The legend is there, the goal region's name in it.
+        assert!(shown.contains("G goal"), "{shown}");
+        assert!(shown.contains("# obstacle"), "{shown}");
+    }
+    // Zoomed out until the whole map fits: the far corner and the wall's gap are drawn.
+    app.cursor = None;
+    let area = Rect::new(0, 0, 200, 50);
+    for _ in 0..5 {
+        press(&mut app, Key::Char('-'));
+    }
+    let scale = specmend::tui::view::ZOOM_LEVELS[app.zoom.unwrap()].1;
+    assert!(scale >= 4, "zoomed out to blocks");
+    let buffer = frame(&app, 200, 50);
+    let (x, y) = view::map_cell_position(&app, area, 99, 99).expect("the whole map in view");
+    assert_eq!(
+        buffer[(x, y)].symbol(),
+        "G",
+        "the goal's block shows the goal"
+    );
+    let (x, y) = view::map_cell_position(&app, area, 0, 0).unwrap();
+    assert_eq!(buffer[(x, y)].symbol(), "A");
+    // The wall stays visible (its blocks are part wall), the open floor is free.
+    let (wx, wy) = view::map_cell_position(&app, area, 50, 10).unwrap();
+    let (fx, fy) = view::map_cell_position(&app, area, 20, 20).unwrap();
+    assert_eq!(buffer[(wx, wy)].symbol(), "▒");
+    assert_eq!(buffer[(fx, fy)].symbol(), ".");
+    assert!(text(&buffer).contains("▒ obstacle in part of the block"));
+    assert!(text(&buffer).contains(&format!("{scale}×{scale}")));
+    // Back in: one character a cell again.
+    for _ in 0..5 {
+        press(&mut app, Key::Char('+'));
+    }
+    assert_eq!(specmend::tui::view::ZOOM_LEVELS[app.zoom.unwrap()], (2, 1));
+}
+
+/// Example 1, round 1: the robot starts on the deadlock cell. The deadlock stays visible
+/// under it (the robot drawn underlined on the deadlock's colour) and the legend says so in
+/// words, in every theme.
+#[test]
+fn the_mark_under_the_robot_stays_visible() {
+    for name in theme::BUILT_IN.map(|(n, _)| n) {
+        let app = opened("paper_example1.toml", name);
+        let a = app.analysis.as_ref().unwrap();
+        let robot = a.placed[0].square.unwrap();
+        assert_eq!(
+            a.marks.get(&robot),
+            Some(&specmend::tui::analysis::Mark::Deadlock)
+        );
+        let area = Rect::new(0, 0, 100, 30);
+        let buffer = frame(&app, 100, 30);
+        let ws = a.workspace.as_ref().unwrap();
+        let k = robot as usize;
+        let (x, y) = view::map_cell_position(&app, area, k / ws.cols, k % ws.cols).unwrap();
+        let cell = &buffer[(x, y)];
+        let t = &app.theme;
+        assert_eq!(cell.symbol(), t.glyph(Glyph::Robot).to_string(), "{name}");
+        assert!(
+            cell.modifier.contains(ratatui::style::Modifier::UNDERLINED),
+            "{name}"
+        );
+        let deadlock = t.style(Role::Deadlock);
+        assert_eq!(Some(cell.bg), deadlock.bg.or(deadlock.fg), "{name}");
+        assert!(text(&buffer).contains("the robot stands on a"), "{name}");
+    }
+}
+
+/// Example 1 after the deadlock revision: x3, x7 and x10 are the paper's cut cells. The cell
+/// panel calls them cut cells and does not contradict that with a "0 cut" count of another
+/// notion of cut.
+#[test]
+fn a_cut_cell_is_not_contradicted_by_the_cell_panel() {
+    let mut app = opened("paper_example1.toml", "dark");
+    press(&mut app, Key::Char(' '));
+    let a = app.analysis.clone().unwrap();
+    let ws = a.workspace.clone().unwrap();
+    let cuts: Vec<u32> = a
+        .marks
+        .iter()
+        .filter(|(_, m)| **m == specmend::tui::analysis::Mark::Cut)
+        .map(|(k, _)| *k)
+        .collect();
+    assert_eq!(cuts, [2, 6, 9], "x3, x7, x10 as in the paper");
+    for k in cuts {
+        app.click_cell(k as usize / ws.cols, k as usize % ws.cols);
+        let shown = text(&frame(&app, 120, 30));
+        assert!(shown.contains("a cut cell"), "{shown}");
+        assert!(!shown.contains("0 cut"), "{shown}");
+    }
+}
+
+/// The execution's ends by the usual keys: Home / g / 0 to the first step, End / G to the
+/// last, f to the livelock cycle's start (Example 1 after the deadlock revision).
+#[test]
+fn home_end_and_g_walk_to_the_executions_ends() {
+    let mut app = opened("paper_example1.toml", "dark");
+    press(&mut app, Key::Char(' '));
+    let trace = app.analysis.as_ref().unwrap().trace.clone().unwrap();
+    let last = trace.steps.len() - 1;
+    assert!(last > 1);
+    for (key, step) in [
+        (Key::End, last),
+        (Key::Home, 0),
+        (Key::Char('G'), last),
+        (Key::Char('g'), 0),
+        (Key::Char('G'), last),
+        (Key::Char('0'), 0),
+    ] {
+        press(&mut app, key);
+        assert_eq!(app.step, step, "{key:?}");
+    }
+    press(&mut app, Key::Char('f'));
+    match trace.ending {
+        specmend::strategy::trace::Ending::Livelock { cycle_start, .. } => {
+            assert_eq!(app.step, cycle_start);
+        }
+        specmend::strategy::trace::Ending::Deadlock { .. } => {
+            panic!("Example 1, round 2 livelocks")
+        }
+    }
 }

@@ -105,6 +105,9 @@ pub struct App {
     pub file_state: Option<String>,
     /// The selected map cell `(row, col)` in selection mode.
     pub cursor: Option<(usize, usize)>,
+    /// The map's zoom level (an index of [`crate::tui::view::ZOOM_LEVELS`]); `None`: the
+    /// most detailed level at which the whole map fits.
+    pub zoom: Option<usize>,
     /// Play mode: the user is the robot, the environment plays its counterstrategy.
     pub play: Option<Play>,
     /// The why view is open, with this line of the diagnosis's core selected.
@@ -161,6 +164,7 @@ impl App {
             watching: false,
             file_state: None,
             cursor: None,
+            zoom: None,
             play: None,
             why: None,
             stage: None,
@@ -202,6 +206,13 @@ impl App {
             Key::Down | Key::Char('j') => ((row + 1).min(rows - 1), col),
             Key::Left | Key::Char('h') => (row, col.saturating_sub(1)),
             Key::Right | Key::Char('l') => (row, (col + 1).min(cols - 1)),
+            // Ten cells at a time, and to the map's edges, for big maps.
+            Key::Char('K') => (row.saturating_sub(10), col),
+            Key::Char('J') => ((row + 10).min(rows - 1), col),
+            Key::Char('H') => (row, col.saturating_sub(10)),
+            Key::Char('L') => (row, (col + 10).min(cols - 1)),
+            Key::Home => (row, 0),
+            Key::End => (row, cols - 1),
             Key::Esc | Key::Char('s') | Key::Char('q') => {
                 self.cursor = None;
                 return Some(Effect::None);
@@ -210,6 +221,21 @@ impl App {
         };
         self.cursor = Some(moved);
         Some(Effect::None)
+    }
+
+    /// Zooms the map in (`-1`) or out (`+1`) from the level shown. Auto (`None`) counts as
+    /// one character per cell, the level it picks for a map that does not fit.
+    fn zoom_by(&mut self, by: isize) {
+        let last = crate::tui::view::ZOOM_LEVELS.len() - 1;
+        let now = self.zoom.unwrap_or(1);
+        let next = now.saturating_add_signed(by).min(last);
+        self.zoom = Some(next);
+        let (width, scale) = crate::tui::view::ZOOM_LEVELS[next];
+        self.message = Some(match (width, scale) {
+            (2, _) => "zoom: two characters a cell".to_string(),
+            (_, 1) => "zoom: one character a cell".to_string(),
+            (_, k) => format!("zoom: a {k}×{k} block of cells a character"),
+        });
     }
 
     /// Re-reads the file after a change on disk; `true` when its text changed (then the
@@ -476,6 +502,9 @@ impl App {
             }
             Action::PreviousStep => self.step = self.step.saturating_sub(1),
             Action::FirstStep => self.step = 0,
+            Action::LastStep => self.step = self.steps().saturating_sub(1),
+            Action::ZoomIn => self.zoom_by(-1),
+            Action::ZoomOut => self.zoom_by(1),
             Action::Jump => {
                 self.step = match self.analysis.as_ref().and_then(|a| a.trace.as_ref()) {
                     Some(t) => match &t.ending {

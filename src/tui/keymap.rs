@@ -16,6 +16,9 @@ pub enum Action {
     PreviousStep,
     Jump,
     FirstStep,
+    LastStep,
+    ZoomIn,
+    ZoomOut,
     Write,
     Edit,
     Why,
@@ -45,7 +48,7 @@ impl Binding {
 
 /// Every binding of the main view: the key dispatch reads it ([`action_of`]) and the help
 /// overlay lists it, so the two cannot disagree.
-pub const KEYMAP: [Binding; 21] = [
+pub const KEYMAP: [Binding; 24] = [
     Binding {
         keys: &[Key::Char('q'), Key::CtrlC],
         action: Some(Action::Quit),
@@ -107,16 +110,34 @@ pub const KEYMAP: [Binding; 21] = [
         what: "",
     },
     Binding {
-        keys: &[Key::Char('g')],
+        keys: &[Key::Home, Key::Char('g'), Key::Char('0')],
+        action: Some(Action::FirstStep),
+        label: "Home, g, 0",
+        what: "first step of the execution",
+    },
+    Binding {
+        keys: &[Key::End, Key::Char('G')],
+        action: Some(Action::LastStep),
+        label: "End, G",
+        what: "last step of the execution",
+    },
+    Binding {
+        keys: &[Key::Char('f')],
         action: Some(Action::Jump),
-        label: "g",
+        label: "f",
         what: "jump to the deadlock, or to the livelock cycle",
     },
     Binding {
-        keys: &[Key::Char('0')],
-        action: Some(Action::FirstStep),
-        label: "0",
-        what: "back to the first step",
+        keys: &[Key::Char('+'), Key::Char('=')],
+        action: Some(Action::ZoomIn),
+        label: "+ -",
+        what: "zoom the map in / out",
+    },
+    Binding {
+        keys: &[Key::Char('-')],
+        action: Some(Action::ZoomOut),
+        label: "",
+        what: "",
     },
     Binding {
         keys: &[Key::Char('w')],
@@ -193,6 +214,8 @@ pub enum Key {
     Enter,
     CtrlC,
     Esc,
+    Home,
+    End,
 }
 
 #[cfg(test)]

@@ -86,7 +86,11 @@ impl Role {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Glyph {
     Robot,
-    Trace,
+    /// A path step with every input off.
+    TraceOff,
+    /// A path step with an input on (a different glyph, so the path does not depend on
+    /// colour alone).
+    TraceOn,
     Deadlock,
     Committed,
     Cut,
@@ -96,9 +100,10 @@ pub enum Glyph {
 
 impl Glyph {
     /// Every glyph, in the order theme files list them.
-    pub const ALL: [Glyph; 6] = [
+    pub const ALL: [Glyph; 7] = [
         Glyph::Robot,
-        Glyph::Trace,
+        Glyph::TraceOff,
+        Glyph::TraceOn,
         Glyph::Deadlock,
         Glyph::Committed,
         Glyph::Cut,
@@ -109,7 +114,8 @@ impl Glyph {
     pub fn key(self) -> &'static str {
         match self {
             Glyph::Robot => "robot",
-            Glyph::Trace => "trace",
+            Glyph::TraceOff => "trace_off",
+            Glyph::TraceOn => "trace_on",
             Glyph::Deadlock => "deadlock",
             Glyph::Committed => "committed",
             Glyph::Cut => "cut",

@@ -14,6 +14,9 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Paragraph, Wrap};
 
+/// The map's zoom levels, most detailed first: (characters per cell, cells per character).
+pub use map::LEVELS as ZOOM_LEVELS;
+
 /// The smallest terminal the layout works in.
 pub const MIN_WIDTH: u16 = 80;
 pub const MIN_HEIGHT: u16 = 24;
@@ -100,9 +103,16 @@ pub fn map_cell_at(app: &App, area: Rect, x: u16, y: u16) -> Option<(usize, usiz
     if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
         return None;
     }
-    let (rows, cols) = app.map_size()?;
-    let (row, col) = map::cell_at(areas(app, area).map, x, y)?;
-    (row < rows && col < cols).then_some((row, col))
+    map::cell_at(app, areas(app, area).map, x, y)
+}
+
+/// The terminal position at which map cell `(row, col)` is drawn in a terminal of size
+/// `area`, if it is in view (the inverse of [`map_cell_at`]).
+pub fn map_cell_position(app: &App, area: Rect, row: usize, col: usize) -> Option<(u16, u16)> {
+    if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
+        return None;
+    }
+    map::position_of(app, areas(app, area).map, row, col)
 }
 
 /// The title bar. The keys at its end always show: a name too long for the terminal is

@@ -196,10 +196,10 @@ fn draw_trace(frame: &mut Frame<'_>, app: &App, area: Rect) {
                     }
                     text
                 }
-                Ending::Deadlock { .. } => "ends in a deadlock (g jumps there)".into(),
+                Ending::Deadlock { .. } => "ends in a deadlock (f jumps there)".into(),
                 Ending::Livelock { cycle_start, .. } => {
                     format!(
-                        "livelock: the steps from {cycle_start} on repeat forever (g jumps there)"
+                        "livelock: the steps from {cycle_start} on repeat forever (f jumps there)"
                     )
                 }
             };
@@ -290,7 +290,9 @@ fn square_facts(f: &crate::tui::analysis::SquareFacts) -> String {
     if f.expanded < f.states {
         said.push_str(&format!("{} explored: ", f.expanded));
     }
-    said.push_str(&format!("{} deadlock, {} cut)", f.deadlocks, f.cuts));
+    // The paper's cut states are the map's cut cells (its N^c test); the states' own coarser
+    // `cut` flag (against the whole losing region) would contradict them, so it is not shown.
+    said.push_str(&format!("{} deadlock)", f.deadlocks));
     said
 }
 
