@@ -34,11 +34,18 @@ pub fn run(
     theme: Option<&str>,
     limits: &crate::session::Limits,
 ) -> i32 {
-    let (theme, message) = match theme.map(theme::Theme::named) {
-        None => (theme::Theme::default_theme(), None),
-        Some(Ok(t)) => (t, None),
-        Some(Err(e)) => (theme::Theme::default_theme(), Some(e)),
-    };
+    let remembered_in = theme::pick::config_file();
+    let remembered = remembered_in.as_deref().and_then(theme::pick::remembered);
+    let colorfgbg = std::env::var("COLORFGBG").ok();
+    let (theme, message) =
+        match theme::pick::starting(theme, remembered.as_deref(), colorfgbg.as_deref()) {
+            Ok(picked) => picked,
+            Err(e) => {
+                // Before the terminal is taken over: a plain error, as for a bad spec.
+                eprintln!("specmend: {e}");
+                return 2;
+            }
+        };
     let mut app = App::new(source, path, name, theme);
     app.message = message;
     app.embedded = embedded;
@@ -212,7 +219,18 @@ fn event_loop(
         if let Some(Wake::Terminal(event)) = woke
             && let Some(msg) = message(terminal, app, &event)?
         {
+            let theme_before = app.theme.name.clone();
             effects.push(app.update(msg));
+            if app.theme.name != theme_before
+                && let Some(file) = theme::pick::config_file()
+                && let Err(e) = theme::pick::remember(&file, &app.theme.name)
+            {
+                app.message = Some(format!(
+                    "theme: {} (not remembered: {}: {e})",
+                    app.theme.name,
+                    file.display()
+                ));
+            }
         }
         for effect in effects {
             match effect {

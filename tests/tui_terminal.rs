@@ -278,3 +278,62 @@ fn the_why_view_quotes_the_lines_at_fault_and_edits_at_one() {
     assert!(after.contains("EXITED:0"), "{after}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The theme follows the terminal's light background (`COLORFGBG`), `t` is remembered in the
+/// config directory for the next run, and a bad `--theme` is an error before the terminal is
+/// taken over.
+#[test]
+fn the_theme_follows_the_terminal_and_the_last_choice() {
+    let bin = env!("CARGO_BIN_EXE_specmend");
+    let dir = std::env::temp_dir().join(format!("specmend-theme-e2e-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let spec = format!("{}/specs/paper_example1.toml", env!("CARGO_MANIFEST_DIR"));
+    let config = dir.join("config");
+    let run = |name: &str, env: &str| {
+        let command = format!(
+            "env XDG_CONFIG_HOME={} {env} {bin} {spec}; echo EXITED:$?; sleep 30",
+            config.display()
+        );
+        Terminal::start(name, &command)
+    };
+    let Some(t) = run("light", "COLORFGBG='0;15'") else {
+        return;
+    };
+    let first = t.wait_for("UNREALIZABLE");
+    // The status bar wraps: compare with the words run together.
+    let words = first.split_whitespace().collect::<Vec<_>>().join(" ");
+    assert!(
+        words.contains("light theme: the terminal's background is light"),
+        "{first}"
+    );
+    // `t` goes from light to the next theme, which is remembered.
+    t.keys("t");
+    t.wait_for("theme: high-contrast");
+    t.keys("q");
+    t.wait_for("EXITED:0");
+    drop(t);
+    let remembered = std::fs::read_to_string(config.join("specmend/theme")).unwrap();
+    assert_eq!(remembered.trim(), "high-contrast");
+    // The next run starts on it, whatever the terminal says.
+    let Some(t) = run("again", "COLORFGBG='0;15'") else {
+        return;
+    };
+    let again = t.wait_for("UNREALIZABLE");
+    assert!(!again.contains("light theme"), "{again}");
+    t.keys("t");
+    t.wait_for("theme: dark");
+    t.keys("q");
+    t.wait_for("EXITED:0");
+    drop(t);
+    // A bad --theme: exit 2 and the reason, before the UI takes the terminal.
+    let command = format!("{bin} --theme no-such-theme {spec}; echo EXITED:$?; sleep 30");
+    let Some(t) = Terminal::start("badtheme", &command) else {
+        return;
+    };
+    let after = t.wait_for("EXITED:");
+    assert!(after.contains("EXITED:2"), "{after}");
+    assert!(after.contains("theme `no-such-theme`"), "{after}");
+    assert!(!after.contains("workspace"), "{after}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -3,6 +3,8 @@
 //! embedded; `--theme` also takes a path. A theme with an unknown key, role or colour is an
 //! error naming it (never a silent fallback).
 
+pub mod pick;
+
 use ratatui::style::{Color, Modifier, Style};
 use std::collections::BTreeMap;
 
