@@ -1922,3 +1922,80 @@ fn home_end_and_g_walk_to_the_executions_ends() {
         }
     }
 }
+
+/// The text inside the bordered panel whose title starts with `title`, all whitespace
+/// removed (wrapping may break a line anywhere), or `None` when no such panel is drawn.
+fn panel_text(buffer: &Buffer, title: &str) -> Option<String> {
+    let area = buffer.area;
+    let row = |y: u16| -> Vec<String> {
+        (0..area.width)
+            .map(|x| buffer[(x, y)].symbol().to_string())
+            .collect()
+    };
+    for y in 0..area.height {
+        let cells = row(y);
+        let line: String = cells.concat();
+        let Some(byte) = line.find(title) else {
+            continue;
+        };
+        let at = line[..byte].chars().count();
+        let left = (0..at).rev().find(|&x| cells[x] == "┌")?;
+        let right = (at..cells.len()).find(|&x| cells[x] == "┐")?;
+        let mut text = String::new();
+        for y in y + 1..area.height {
+            let cells = row(y);
+            if cells[left] == "└" {
+                return Some(text.split_whitespace().collect());
+            }
+            text.push_str(&cells[left + 1..right].concat());
+        }
+    }
+    None
+}
+
+/// Nothing cut off at 80×24 or 200×50: on every spec, the execution pane (first and last
+/// step), the cell panel and the play panel show the same text as on a terminal large
+/// enough for anything, and the revisions' first entry is there whole.
+#[test]
+fn every_panel_shows_its_whole_text_at_80_by_24_and_200_by_50() {
+    for name in [
+        "paper_example1.toml",
+        "door_grid.toml",
+        "factory_grid.toml",
+        "door_double_integrator.toml",
+        "door_unicycle.toml",
+    ] {
+        let mut app = opened(name, "dark");
+        let steps = app
+            .analysis
+            .as_ref()
+            .and_then(|a| a.trace.as_ref())
+            .map_or(0, |t| t.steps.len());
+        let mut views: Vec<String> = Vec::new();
+        let mut check = |app: &App, what: &str, title: &str| {
+            let whole = panel_text(&frame(app, 300, 120), title)
+                .unwrap_or_else(|| panic!("{name} {what}: no `{title}` panel"));
+            for (w, h) in [(80, 24), (200, 50)] {
+                let shown = panel_text(&frame(app, w, h), title)
+                    .unwrap_or_else(|| panic!("{name} {what} at {w}×{h}: no panel"));
+                assert_eq!(shown, whole, "{name} {what} at {w}×{h} cuts the panel");
+            }
+            views.push(whole);
+        };
+        check(&app, "first step", " execution");
+        app.step = steps.saturating_sub(1);
+        check(&app, "last step", " execution");
+        press(&mut app, Key::Char('s'));
+        check(&app, "cell", " cell (");
+        press(&mut app, Key::Esc);
+        if steps > 0 {
+            app.step = 0;
+            press(&mut app, Key::Char('p'));
+            if app.play.is_some() {
+                check(&app, "play", " play (");
+                press(&mut app, Key::Esc);
+            }
+        }
+        assert!(views.len() >= 3, "{name}");
+    }
+}

@@ -13,9 +13,20 @@ use ratatui::widgets::{Block, Borders, Paragraph, Wrap};
 
 pub fn draw(frame: &mut Frame<'_>, app: &App, area: Rect) {
     let error_height = if app.error.is_some() { 9 } else { 0 };
+    let lower = if app.cursor.is_some() {
+        cell_panel(app)
+    } else if app.play.is_some() {
+        play_panel(app)
+    } else {
+        trace_panel(app)
+    };
+    // The lower panel grows to its wrapped content (at least 9 rows), leaving the revisions
+    // at least 6: a long step is not cut off.
+    let room = area.height.saturating_sub(error_height + 6);
+    let lower_height = lower.rows(area.width).clamp(9.min(room), room.max(1));
     let [revisions, trace, error] = Layout::vertical([
         Constraint::Min(6),
-        Constraint::Length(9),
+        Constraint::Length(lower_height),
         Constraint::Length(error_height),
     ])
     .areas(area);
@@ -23,13 +34,7 @@ pub fn draw(frame: &mut Frame<'_>, app: &App, area: Rect) {
         super::why::draw(frame, app, revisions.union(trace));
     } else {
         draw_revisions(frame, app, revisions);
-        if app.cursor.is_some() {
-            draw_cell(frame, app, trace);
-        } else if app.play.is_some() {
-            draw_play(frame, app, trace);
-        } else {
-            draw_trace(frame, app, trace);
-        }
+        lower.draw(frame, app, trace);
     }
     if let Some(e) = &app.error {
         frame.render_widget(
@@ -124,7 +129,7 @@ fn draw_revisions(frame: &mut Frame<'_>, app: &App, area: Rect) {
     );
 }
 
-fn draw_trace(frame: &mut Frame<'_>, app: &App, area: Rect) {
+fn trace_panel(app: &App) -> Panel<'_> {
     let t = &app.theme;
     let mut lines: Vec<Line<'_>> = Vec::new();
     let trace = app.analysis.as_ref().and_then(|a| a.trace.as_ref());
@@ -206,11 +211,14 @@ fn draw_trace(frame: &mut Frame<'_>, app: &App, area: Rect) {
             lines.push(Line::styled(ending, t.style(Role::Bad)));
         }
     }
-    panel(frame, app, lines, " execution (← → steps) ", area);
+    Panel {
+        lines,
+        title: " execution (← → steps) ",
+    }
 }
 
 /// Selection mode: what lives in the selected cell.
-fn draw_cell(frame: &mut Frame<'_>, app: &App, area: Rect) {
+fn cell_panel(app: &App) -> Panel<'_> {
     let t = &app.theme;
     let mut lines: Vec<Line<'_>> = Vec::new();
     if let (Some((row, col)), Some(a)) = (app.cursor, &app.analysis)
@@ -277,7 +285,10 @@ fn draw_cell(frame: &mut Frame<'_>, app: &App, area: Rect) {
             lines.push(Line::from(format!("revision: {m}")));
         }
     }
-    panel(frame, app, lines, " cell (arrows move, esc leaves) ", area);
+    Panel {
+        lines,
+        title: " cell (arrows move, esc leaves) ",
+    }
 }
 
 /// "2,304 abstraction cells; 12 counterstrategy states (5 explored: 1 deadlock, 0 cut)".
@@ -297,7 +308,7 @@ fn square_facts(f: &crate::tui::analysis::SquareFacts) -> String {
 }
 
 /// Play mode: where the robot is, what the environment just set, and the commands to pick.
-fn draw_play(frame: &mut Frame<'_>, app: &App, area: Rect) {
+fn play_panel(app: &App) -> Panel<'_> {
     let t = &app.theme;
     let mut lines: Vec<Line<'_>> = Vec::new();
     if let (Some(play), Some(counter)) = (
@@ -384,22 +395,36 @@ fn draw_play(frame: &mut Frame<'_>, app: &App, area: Rect) {
             lines.push(Line::styled(said.clone(), t.style(Role::Bad)));
         }
     }
-    panel(
-        frame,
-        app,
+    Panel {
         lines,
-        " play (← → command, enter/1-9 take, o other outcome, esc) ",
-        area,
-    );
+        title: " play (← → command, enter/1-9 take, o other outcome, esc) ",
+    }
 }
 
-/// A bordered panel of wrapped lines in the chrome style.
-fn panel(frame: &mut Frame<'_>, app: &App, lines: Vec<Line<'_>>, title: &str, area: Rect) {
-    frame.render_widget(
-        Paragraph::new(lines)
+/// The lower panel's content: wrapped lines under a title.
+struct Panel<'a> {
+    lines: Vec<Line<'a>>,
+    title: &'static str,
+}
+
+impl Panel<'_> {
+    /// Rows it takes at `width` columns with its border.
+    fn rows(&self, width: u16) -> u16 {
+        let inner = width.saturating_sub(2);
+        let wrapped = Paragraph::new(self.lines.clone())
             .wrap(Wrap { trim: false })
-            .block(Block::default().borders(Borders::ALL).title(title))
-            .style(app.theme.style(Role::Chrome)),
-        area,
-    );
+            .line_count(inner);
+        u16::try_from(wrapped).unwrap_or(u16::MAX).saturating_add(2)
+    }
+
+    /// A bordered panel of wrapped lines in the chrome style.
+    fn draw(self, frame: &mut Frame<'_>, app: &App, area: Rect) {
+        frame.render_widget(
+            Paragraph::new(self.lines)
+                .wrap(Wrap { trim: false })
+                .block(Block::default().borders(Borders::ALL).title(self.title))
+                .style(app.theme.style(Role::Chrome)),
+            area,
+        );
+    }
 }
