@@ -1,4 +1,4 @@
-//! Spec files (SPEC_FORMAT.md): TOML in, a resolved [`Task`] out, with caret errors.
+//! Spec files (docs/FORMAT.md): TOML in, a resolved [`Task`] out, with caret errors.
 
 pub mod ast;
 mod continuous;

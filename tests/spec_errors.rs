@@ -377,8 +377,11 @@ fn workspace_errors() {
     assert_error(
         &src,
         "\"B..\"",
-        0,
-        &["map row 4 is 3 characters wide; row 1 is 4"],
+        4,
+        &[
+            "map row 4 is 3 characters wide; row 1 is 4",
+            "one character is missing here",
+        ],
     );
     let src = example_with(
         "map = [\n  \"....\",\n  \"....\",\n  \"B...\",\n  \"B...\",\n]",
@@ -687,22 +690,64 @@ fn never_panics_on_huge_input() {
     assert_eq!(task.workspace.rows * task.workspace.cols, 1_000_000);
 }
 
-/// An error that sends the user to the format's description names a place this project
-/// has (the README's section), not a design file outside it.
+/// An error that sends the user to the format's description names a file this project
+/// has (docs/FORMAT.md), not a design file outside it, and the README links to it.
 #[test]
 fn errors_point_to_the_projects_own_format_description() {
-    let e = err("name = \"no workspace\"\n");
+    let no_robot = &EXAMPLE[..EXAMPLE.find("[robot]").unwrap()];
+    for source in ["name = \"no workspace\"\n", no_robot] {
+        let e = err(source);
+        assert!(e.rendered.contains("docs/FORMAT.md"), "{}", e.rendered);
+        assert!(!e.rendered.contains("SPEC_FORMAT"), "{}", e.rendered);
+    }
+    let root = env!("CARGO_MANIFEST_DIR");
+    let format = std::fs::read_to_string(format!("{root}/docs/FORMAT.md")).expect("the format");
     assert!(
-        e.rendered.contains("README, \"The task file\""),
-        "{}",
-        e.rendered
+        format.contains("## Formulas"),
+        "the format has its formulas"
     );
-    assert!(!e.rendered.contains("SPEC_FORMAT"), "{}", e.rendered);
-    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md"))
-        .expect("the README");
+    let readme = std::fs::read_to_string(format!("{root}/README.md")).expect("the README");
     assert!(
-        readme.contains("## The task file"),
-        "the section the errors name"
+        readme.contains("](docs/FORMAT.md)"),
+        "the README links the format"
+    );
+}
+
+/// A tab in the map would be one cell shown several columns wide: an error at the tab.
+#[test]
+fn a_tab_in_the_map_is_an_error_at_its_place() {
+    let src = example_with("  \"....\",\n  \"B", "  \"..\t.\",\n  \"B");
+    assert!(
+        src.contains('\t'),
+        "a literal tab, which TOML allows in a string"
+    );
+    assert_error(
+        &src,
+        "\t",
+        0,
+        &[
+            "map row 2 has a tab",
+            "use `.` or another visible character",
+        ],
+    );
+    // Written as an escape, the tab is still found (the caret then covers the string).
+    let src = example_with("  \"....\",\n  \"B", "  \"..\\t.\",\n  \"B");
+    assert_error(&src, "\"..\\t.\"", 0, &["map row 2 has a tab"]);
+}
+
+/// A row wider than the first one: the caret stands on its first extra character.
+#[test]
+fn a_wide_row_is_an_error_at_its_first_extra_character() {
+    let src = example_with("\"B...\",\n]", "\"B....\",\n]");
+    assert_error(
+        &src,
+        "\"B....\"",
+        5,
+        &[
+            "map row 4 is 5 characters wide; row 1 is 4",
+            "too wide from its character 5",
+            "B....\"",
+        ],
     );
 }
 

@@ -1,5 +1,5 @@
 //! A task as written in a TOML spec file, with every name resolved and every formula located
-//! in its source (SPEC_FORMAT.md). Produced by [`crate::spec::parse`]; consumed by
+//! in its source (docs/FORMAT.md). Produced by [`crate::spec::parse`]; consumed by
 //! [`crate::ir::lower`].
 
 use std::collections::BTreeMap;
@@ -11,7 +11,7 @@ pub struct Span {
     pub end: usize,
 }
 
-/// A grid command (SPEC_FORMAT.md `[robot] commands`).
+/// A grid command (docs/FORMAT.md, `[robot]` for a grid).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Command {
     N,

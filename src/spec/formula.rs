@@ -1,4 +1,4 @@
-//! The formula language (SPEC_FORMAT.md "Formulas"): lexer and an iterative precedence parser.
+//! The formula language (docs/FORMAT.md, "Formulas"): lexer and an iterative precedence parser.
 //!
 //! Precedence from tightest: postfix `'`, `!`, `&`, `|`, `->`, `<->`. `&`, `|` and `<->` are
 //! left-associative (`a <-> b <-> c` is `(a <-> b) <-> c`), `->` is right-associative. The

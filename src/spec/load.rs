@@ -10,6 +10,10 @@ use super::report::Diagnostic;
 use super::sections::{self, Rule};
 use super::{robot, value, workspace};
 
+/// Where a user reads the whole format: a file of this project, so every copy has it.
+pub(crate) const FORMAT_POINTER: &str =
+    "the format is described in docs/FORMAT.md; `specmend new FILE` writes a commented example";
+
 const TOP_KEYS: [&str; 5] = ["name", "workspace", "robot", "env", "sys"];
 const ENV_KEYS: [&str; 4] = ["inputs", "init", "safety", "liveness"];
 const SYS_KEYS: [&str; 3] = ["init", "safety", "liveness"];
@@ -30,8 +34,9 @@ pub(crate) fn task(source: &str) -> Result<(Task, Vec<Diagnostic>), Diagnostic> 
 
     let start = Span::default();
     let (ws_table, ws_header) = section_table(top, "workspace")?.ok_or_else(|| {
-        Diagnostic::new(start, "missing [workspace]")
-            .note("a spec needs [workspace] with `cell` and `map` (the format: README, \"The task file\"; `specs/` has examples)")
+        Diagnostic::new(start, "missing [workspace]").note(format!(
+            "a spec needs [workspace] with `cell` and `map`; {FORMAT_POINTER}"
+        ))
     })?;
     let (workspace, region_names) = workspace::read(source, ws_table, ws_header)?;
     let cells = workspace.rows * workspace.cols;
@@ -39,6 +44,7 @@ pub(crate) fn task(source: &str) -> Result<(Task, Vec<Diagnostic>), Diagnostic> 
     let (robot_table, robot_header) = section_table(top, "robot")?.ok_or_else(|| {
         Diagnostic::new(start, "missing [robot]")
             .note("expected [robot] with model = \"grid\", \"unicycle\" or \"double-integrator\"")
+            .note(FORMAT_POINTER)
     })?;
     let extent = (
         workspace.cols as f64 * workspace.cell_size,

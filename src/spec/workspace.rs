@@ -103,21 +103,45 @@ fn read_map(source: &str, value: &Value<'_>) -> Result<(Vec<Vec<char>>, usize, u
     let mut map = Vec::with_capacity(rows.len());
     for (r, row) in rows.iter().enumerate() {
         let chars: Vec<char> = row.text.chars().collect();
-        if chars.len() != cols {
+        if let Some(at) = row.text.find('\t') {
             return Err(Diagnostic::new(
-                row.span,
-                format!(
-                    "map row {} is {} characters wide; row 1 is {cols}",
-                    r + 1,
-                    chars.len()
-                ),
+                row.origin.span(at..at + 1),
+                format!("map row {} has a tab", r + 1),
             )
-            .note("every row of the map must have the same width"));
+            .note("a tab is one cell but an editor shows it several columns wide, so the map would not be what you see; use `.` or another visible character"));
+        }
+        if chars.len() != cols {
+            return Err(ragged(row, r + 1, chars.len(), cols));
         }
         map.push(chars);
     }
     let rows = map.len();
     Ok((map, rows, cols))
+}
+
+/// Row `number` has `width` characters where row 1 has `cols`: the caret goes where the row
+/// stops matching, on its first extra character or just past its last one.
+fn ragged(row: &value::Str<'_>, number: usize, width: usize, cols: usize) -> Diagnostic {
+    let at = row
+        .text
+        .char_indices()
+        .nth(cols)
+        .map_or(row.text.len(), |(at, _)| at);
+    let note = match width.cmp(&cols) {
+        std::cmp::Ordering::Greater => {
+            format!("the row is too wide from its character {}", cols + 1)
+        }
+        _ if cols - width == 1 => "one character is missing here".to_string(),
+        _ => format!("{} characters are missing here", cols - width),
+    };
+    let message = format!("map row {number} is {width} characters wide; row 1 is {cols}");
+    let end = row.text[at..]
+        .chars()
+        .next()
+        .map_or(at, |c| at + c.len_utf8());
+    Diagnostic::new(row.origin.span(at..end), message)
+        .note(note)
+        .note("every row of the map must have the same width")
 }
 
 fn read_region(
