@@ -108,9 +108,62 @@ fn trace_of_a_continuous_model_is_explored_on_demand() {
 
 #[test]
 fn trace_of_a_realizable_task_says_so() {
-    let out = specmend(&["trace", "--json", "specs/patrol_grid.toml"]);
+    let out = specmend(&["trace", "specs/patrol_grid.toml"]);
     assert_eq!(out.status.code(), Some(0));
     assert!(String::from_utf8_lossy(&out.stdout).contains("realizable"));
+}
+
+/// `trace --json` prints JSON whatever the verdict (it printed a sentence for a realizable
+/// task), with the same keys as a trace, so a script reads one shape.
+#[test]
+fn trace_json_of_a_realizable_task_is_json() {
+    let out = specmend(&["trace", "--json", "specs/patrol_grid.toml"]);
+    assert_eq!(out.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON on stdout");
+    assert_eq!(v["verdict"], "realizable");
+    assert_eq!(v["steps"], serde_json::json!([]));
+    assert_eq!(v["ending"], serde_json::Value::Null);
+    let out = specmend(&["trace", "--json", "specs/paper_example1.toml"]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON on stdout");
+    assert_eq!(v["verdict"], "unrealizable");
+    assert_eq!(v["file"], "specs/paper_example1.toml");
+}
+
+/// Init sections that no position satisfies: `check` and `trace` say it in a sentence and
+/// exit 1 (unrealizable), as `why` does; `trace` exited 2 with an internal-sounding error.
+#[test]
+fn init_that_no_position_satisfies_is_unrealizable_said_plainly() {
+    let file = temp_copy("no-start", "paper_example1.toml");
+    let text = std::fs::read_to_string(&file).unwrap();
+    let contradiction = text.replace("[sys]\n", "[sys]\ninit = [\"r2\", \"x1\"]\n");
+    assert_ne!(text, contradiction, "paper_example1.toml has no [sys]");
+    std::fs::write(&file, contradiction).unwrap();
+    let path = file.to_str().unwrap();
+    for command in ["check", "trace"] {
+        let out = specmend(&[command, path]);
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{command}: {stdout}{stderr}");
+        assert!(stderr.is_empty(), "{command}: {stderr}");
+        assert!(
+            stdout.contains(&format!(
+                "{path}: unrealizable: no position satisfies [env] init and [sys] init together"
+            )),
+            "{command}: {stdout}"
+        );
+        assert!(
+            stdout.contains(&format!("`specmend why {path}` names the init lines")),
+            "{command}: {stdout}"
+        );
+        let out = specmend(&[command, "--json", path]);
+        assert_eq!(out.status.code(), Some(1), "{command} --json");
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON on stdout");
+        assert_eq!(v["verdict"], "no_initial_position", "{command} --json");
+    }
+    let out = specmend(&["check", "--json", path]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["realizable"], false);
+    assert_eq!(v["initial_positions"], 0);
 }
 
 #[test]

@@ -60,6 +60,7 @@ pub fn run(args: &CheckArgs) -> i32 {
             if args.json {
                 let mut value = serde_json::to_value(&report).unwrap_or_default();
                 if let Some(map) = value.as_object_mut() {
+                    map.insert("verdict".into(), verdict(&report).into());
                     map.insert("file".into(), name.into());
                 }
                 println!(
@@ -146,14 +147,49 @@ fn with_abstraction(source: &str, path: &Path, bdd: &Path) -> Result<check::Load
     })
 }
 
+/// The verdict in one word, as `--json`'s `verdict` (the values of `why --json`'s).
+fn verdict(r: &CheckReport) -> &'static str {
+    match (r.realizable, r.vacuous) {
+        (true, false) => "realizable",
+        (true, true) => "vacuous",
+        (false, _) if no_start(r) => "no_initial_position",
+        (false, _) => "unrealizable",
+    }
+}
+
+/// Unrealizable because no position satisfies the init sections (the robot then has no
+/// start to win from, whatever it does).
+fn no_start(r: &CheckReport) -> bool {
+    !r.realizable && r.initial_positions == 0.0
+}
+
+/// The sentence for a task whose init sections no position satisfies, with the command
+/// that names the lines at fault (`trace` and `check` say the same).
+pub(super) fn no_start_sentence(name: &str) -> String {
+    format!(
+        "no position satisfies [env] init and [sys] init together, so the robot has no start to win from; `{}` names the init lines that contradict each other",
+        why_command(name)
+    )
+}
+
+/// `specmend why FILE` for the file reported as `name`.
+fn why_command(name: &str) -> String {
+    match name.strip_suffix(" (embedded)") {
+        Some(_) => "specmend why".to_string(),
+        None => format!("specmend why {name}"),
+    }
+}
+
 /// The human-readable report.
 pub fn render(name: &str, r: &CheckReport) -> String {
     let verdict = match (r.realizable, r.vacuous) {
-        (true, false) => "realizable",
+        (true, false) => "realizable".to_string(),
         (true, true) => {
             "realizable, but VACUOUSLY: the robot can make the environment break its assumptions"
+                .to_string()
         }
-        (false, _) => "unrealizable",
+        (false, _) if no_start(r) => format!("unrealizable: {}", no_start_sentence(name)),
+        (false, _) => "unrealizable".to_string(),
     };
     let mut out = format!(
         "{name}: {verdict}\n  initial positions: {} ({} winning)\n  positions: {}\n  BDD nodes: winning region {}, largest relation {}\n",
@@ -189,13 +225,10 @@ pub fn render(name: &str, r: &CheckReport) -> String {
         out.push_str(&format!("  assumption: {assumption}\n"));
     }
     out.push_str(&format!("  time: {:.1} ms\n", r.time_ms));
-    if !r.realizable || r.vacuous {
-        let command = match name.strip_suffix(" (embedded)") {
-            Some(_) => "specmend why".to_string(),
-            None => format!("specmend why {name}"),
-        };
+    if (!r.realizable && !no_start(r)) || r.vacuous {
         out.push_str(&format!(
-            "  why: `{command}` names who is to blame and the lines at fault\n"
+            "  why: `{}` names who is to blame and the lines at fault\n",
+            why_command(name)
         ));
     }
     out

@@ -2,6 +2,7 @@
 
 use crate::check::DEFAULT_NODE_BUDGET;
 use crate::session::{DEFAULT_STATE_BUDGET, Limits, Session};
+use crate::strategy::counter::CounterError;
 use crate::strategy::trace::{Ending, Trace};
 use std::path::PathBuf;
 
@@ -19,33 +20,77 @@ pub struct TraceArgs {
     pub state_budget: usize,
 }
 
-/// Exit 0 when realizable (nothing to trace), 1 with a trace, 2 on error.
+/// Exit 0 when realizable (nothing to trace), 1 with a trace or when no position satisfies
+/// the init sections (unrealizable, but no play to show), 2 on error. `--json` prints one
+/// object in every case (docs/trace.schema.json).
 pub fn run(args: &TraceArgs) -> i32 {
-    match trace(args) {
-        Ok((name, None)) => {
-            println!("{name}: realizable: the environment has no winning play to show");
-            0
-        }
-        Ok((name, Some(t))) => {
-            if args.json {
-                println!("{}", serde_json::to_string_pretty(&t).unwrap_or_default());
-            } else {
-                print!("{}", render(&name, &t));
+    let outcome =
+        super::source_of(args.file.as_ref()).and_then(|(source, path, name)| {
+            match trace(args, source, path) {
+                Ok(Some(t)) => Ok((name, Outcome::Trace(t))),
+                Ok(None) => Ok((name, Outcome::Realizable)),
+                Err(crate::Error::Counter(CounterError::NoInitialPositions)) => {
+                    Ok((name, Outcome::NoStart))
+                }
+                Err(e) => Err(e),
             }
-            1
-        }
+        });
+    let (name, outcome) = match outcome {
+        Ok(found) => found,
         Err(e) => {
             eprintln!("{e}");
-            2
+            return 2;
+        }
+    };
+    if args.json {
+        let (verdict, trace) = match &outcome {
+            Outcome::Realizable => ("realizable", None),
+            Outcome::NoStart => ("no_initial_position", None),
+            Outcome::Trace(t) => ("unrealizable", Some(t)),
+        };
+        let mut value = serde_json::json!({
+            "steps": [],
+            "ending": null,
+            "explored": false,
+        });
+        if let Some(t) = trace {
+            value = serde_json::to_value(t).unwrap_or_default();
+        }
+        if let Some(map) = value.as_object_mut() {
+            map.insert("verdict".into(), verdict.into());
+            map.insert("file".into(), name.into());
+        }
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&value).unwrap_or_default()
+        );
+    } else {
+        match &outcome {
+            Outcome::Realizable => {
+                println!("{name}: realizable: the environment has no winning play to show");
+            }
+            Outcome::NoStart => println!(
+                "{name}: unrealizable: {}",
+                super::check::no_start_sentence(&name)
+            ),
+            Outcome::Trace(t) => print!("{}", render(&name, t)),
         }
     }
+    i32::from(!matches!(outcome, Outcome::Realizable))
 }
 
-fn trace(args: &TraceArgs) -> Result<(String, Option<Trace>), crate::Error> {
-    let (source, path, name) = super::source_of(args.file.as_ref())?;
+/// What `trace` found.
+enum Outcome {
+    Realizable,
+    /// Unrealizable without a start: no play to show.
+    NoStart,
+    Trace(Trace),
+}
+
+fn trace(args: &TraceArgs, source: String, path: PathBuf) -> Result<Option<Trace>, crate::Error> {
     let limits = Limits::new(args.node_budget, args.state_budget);
     let mut session = Session::open(source, path, limits, &mut |_, _| {})?;
-    Ok((name, session.trace()?))
+    session.trace()
 }
 
 fn flags(values: &[(String, bool)]) -> String {
