@@ -3,6 +3,7 @@
 
 mod check;
 mod export;
+mod new;
 mod revise;
 mod simulate;
 mod trace;
@@ -62,6 +63,9 @@ enum Command {
     /// abstraction that the paper authors' slugs fork (`slugs --nonDeterministicMotion`)
     /// reads, so it can play the same game.
     Export(export::ExportArgs),
+    /// Write a commented starter task (a small grid, two regions, a sensor, two goals) to
+    /// FILE, to learn the format from and open with `specmend FILE`; never overwrites.
+    New(new::NewArgs),
 }
 
 /// Runs the CLI on the process arguments and returns the exit code.
@@ -82,6 +86,7 @@ pub fn run() -> i32 {
         Some(Command::Simulate(a)) => simulate::run(&a),
         Some(Command::Why(a)) => why::run(&a),
         Some(Command::Export(a)) => export::run(&a),
+        Some(Command::New(a)) => new::run(&a),
         None => open_ui(
             args.file.as_ref(),
             args.theme.as_deref(),
