@@ -48,6 +48,7 @@ pub struct AbstractionSummary {
     /// Commands (`[U]μ`).
     pub commands: u32,
     /// `(cell, command, successor)` triples of `δa`.
+    #[serde(serialize_with = "crate::game::count::serialize")]
     pub transitions: f64,
     /// Nodes of the `δa` BDD.
     pub delta_nodes: usize,

@@ -1,4 +1,4 @@
-//! The grid abstraction (SPEC_FORMAT.md `model = "grid"`): commands move one cell, `slip`
+//! The grid abstraction (docs/FORMAT.md, `model = "grid"`): commands move one cell, `slip`
 //! lets a move overshoot, `[robot.moves]` restricts commands per cell, and a command is
 //! available only if every successor is a free cell inside the map.
 

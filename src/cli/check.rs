@@ -63,18 +63,6 @@ pub fn run(args: &CheckArgs) -> i32 {
                     map.insert("verdict".into(), verdict(&report).into());
                     map.insert("file".into(), name.into());
                 }
-                // A count like every other (docs/check.schema.json): `11943166`, not
-                // `11943166.0`. CheckReport's own serialization is outside the CLI.
-                if let (Some(a), Some(t)) = (
-                    &report.abstraction,
-                    value.pointer_mut("/abstraction/transitions"),
-                ) {
-                    *t = crate::game::count::serialize(
-                        &a.transitions,
-                        serde_json::value::Serializer,
-                    )
-                    .unwrap_or_default();
-                }
                 println!(
                     "{}",
                     serde_json::to_string_pretty(&value).unwrap_or_default()
