@@ -13,6 +13,7 @@ pub(crate) mod judge;
 pub mod livelock;
 pub mod mine;
 pub mod propose;
+pub mod redundant;
 pub mod zone;
 
 /// Which section a revision formula is added to.
@@ -74,6 +75,11 @@ pub struct Proposal {
     /// Cells (`x5`) of the counterstrategy states the revision mentions.
     pub cells: Vec<String>,
     pub revisions: Vec<Revision>,
+    /// Revisions accepted in earlier rounds that this proposal's formulas imply (decided with
+    /// BDDs, [`redundant`]): once it is accepted too, they add nothing and are left out of
+    /// the written file (`near(door, 1.38) -> door_open'` covers `near(door, 0.88) -> …`).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub covers: Vec<Revision>,
     /// For a deadlock proposal, the deadlock-committed cells of its round (Algorithm 2):
     /// once it is accepted, later livelock rounds choose `P_cut` next to them.
     #[serde(skip)]

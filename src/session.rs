@@ -23,7 +23,7 @@ use crate::diagnosis::{self, Diagnosis};
 use crate::game::ops::{Control, Ops};
 use crate::game::symbolic::Extension;
 use crate::game::{Solution, SymbolicGame};
-use crate::revision::{Proposal, Revision, RevisionKind, apply};
+use crate::revision::{Proposal, Revision, RevisionKind, apply, redundant};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -85,6 +85,10 @@ pub struct Session {
     accepted: Vec<Proposal>,
     rejected: Vec<Proposal>,
     rounds: usize,
+    /// The accepted revisions of the last round run: a round with the same ones continues
+    /// that round of Algorithm 1 (its next candidates, after rejections) instead of starting
+    /// a new one.
+    last_round: Option<Vec<Revision>>,
     solved: Option<Solved>,
     /// The last round's counterstrategy, for its execution.
     kept: Option<round::Kept>,
@@ -118,6 +122,7 @@ impl Session {
             accepted: Vec::new(),
             rejected: Vec::new(),
             rounds: 0,
+            last_round: None,
             solved: None,
             kept: None,
         })
@@ -160,7 +165,8 @@ impl Session {
         &self.rejected
     }
 
-    /// Rounds run so far.
+    /// Rounds of Algorithm 1 run so far: results of distinct accepted sets, in turn (a round
+    /// run again after rejections only, with the same accepted revisions, is the same round).
     pub fn rounds(&self) -> usize {
         self.rounds
     }
@@ -187,6 +193,19 @@ impl Session {
         self.accepted = accepted;
     }
 
+    /// Replaces both decisions at once (the UI's accepted and rejected lists): a proposal in
+    /// both counts as accepted.
+    pub fn set_decisions(&mut self, accepted: Vec<Proposal>, rejected: Vec<Proposal>) {
+        self.rejected = rejected;
+        self.set_accepted(accepted);
+    }
+
+    /// Whether a round's candidate was rejected already: each of its formulas belongs to a
+    /// rejected proposal. Such a candidate is never proposed again.
+    pub fn refuses(&self, candidate: &Proposal) -> bool {
+        refused_by(&self.rejected, candidate)
+    }
+
     /// The revision formulas of the accepted proposals, in order.
     pub fn accepted_revisions(&self) -> Vec<Revision> {
         self.accepted
@@ -196,16 +215,29 @@ impl Session {
     }
 
     /// The spec's text with the accepted revisions written in (comments and layout kept).
+    /// A formula implied by another accepted one of its section is left out (the other
+    /// covers it: [`redundant::covering`]), and the header's `# specmend check:` verdict is
+    /// brought up to date when this session has solved the accepted set, dropped otherwise
+    /// ([`apply::with_verdict`]).
     ///
     /// # Errors
-    /// The spec text is not TOML any more (it was, when read), or a formula key of another
-    /// type.
+    /// The spec text is not TOML any more (it was, when read), a formula key of another
+    /// type, the node budget or cancellation.
     pub fn revised_text(&self) -> Result<String, crate::Error> {
         let revisions = self.accepted_revisions();
         if revisions.is_empty() {
             return Ok(self.source.clone());
         }
-        Ok(apply::with_revisions(&self.source, &revisions)?)
+        let kept: Vec<Revision> = redundant::covering(&self.written, &self.encoded, &revisions)?
+            .into_iter()
+            .map(redundant::Covering::annotated)
+            .collect();
+        let verdict = self
+            .solved
+            .as_ref()
+            .filter(|s| s.revisions == revisions)
+            .map(|s| apply::Verdict::of(s.report.realizable, s.report.vacuous));
+        Ok(apply::with_verdict(&self.source, &kept, verdict)?)
     }
 
     /// The task with the accepted revisions, encoded and solved (cached until the accepted
@@ -290,4 +322,16 @@ impl Session {
         let game = self.encoded.extended(&extension)?;
         Ok((Arc::new(loaded), Arc::new(game)))
     }
+}
+
+/// Whether `candidate` was rejected already: every formula of it is in one of `rejected`.
+fn refused_by(rejected: &[Proposal], candidate: &Proposal) -> bool {
+    !candidate.revisions.is_empty()
+        && candidate.revisions.iter().all(|r| {
+            rejected.iter().any(|p| {
+                p.revisions
+                    .iter()
+                    .any(|q| q.kind == r.kind && q.formula == r.formula)
+            })
+        })
 }

@@ -84,7 +84,9 @@ fn deadlock_round() -> (String, Vec<u32>, Vec<Proposal>) {
         );
     }
 
-    // Point 3: ψ1(q) -> !sen' and sen' -> !ψ1(q)' for the committed states.
+    // Point 3: ψ1(q) -> !sen' and sen' -> !ψ1(q)' for the committed states. A formula
+    // implied by another of the proposal is left out: `x5 -> !sen'` (ψ1 of the initial
+    // position at x5, no command) covers `x5 & S -> !sen'` and `x5 & W -> !sen'`.
     let proposals = deadlock_proposals(&loaded, &game(&loaded), &cs).unwrap();
     assert_eq!(
         proposals.len(),
@@ -95,13 +97,18 @@ fn deadlock_round() -> (String, Vec<u32>, Vec<Proposal>) {
     assert_eq!(p.cause, Cause::Deadlock);
     let env = formulas(&p.revisions, RevisionKind::EnvSafety);
     let sys = formulas(&p.revisions, RevisionKind::SysSafety);
+    // Kept, or covered by the formula of its cell alone.
+    let in_env = |f: &str| {
+        let cell = f.split([' ', '&']).next().unwrap();
+        env.contains(&f) || env.contains(&format!("{cell} -> !sen'").as_str())
+    };
     for f in [
         "x5 & S -> !sen'",
         "x5 & W -> !sen'",
         "x2 & W -> !sen'",
         "x1 & W -> !sen'",
     ] {
-        assert!(env.contains(&f), "point 3: {f} in {env:?}");
+        assert!(in_env(f), "point 3: {f} in {env:?}");
     }
     for f in [
         "sen' -> !(x5 & S)'",
@@ -120,18 +127,24 @@ fn deadlock_round() -> (String, Vec<u32>, Vec<Proposal>) {
         let (lhs, rhs) = f.split_once(" -> ").unwrap();
         assert_eq!(lhs, "sen'");
         let inner = rhs.strip_prefix("!(").unwrap().strip_suffix(")'").unwrap();
-        assert!(
-            env.contains(&format!("{inner} -> !sen'").as_str()),
-            "{f} has its env twin"
-        );
+        assert!(in_env(&format!("{inner} -> !sen'")), "{f} has its env twin");
     }
-    // Every distinct ψ1 of a committed state got its formulas: none was dropped.
+    // Every distinct ψ1 of a committed state got its formulas, kept or covered: none was
+    // dropped. A formula is left out only for one that covers it.
     let psi1s: BTreeSet<_> = commit
         .commit
         .iter()
         .map(|&q| deadlock::Psi1::of(task, layout, &cs.states[q]))
         .collect();
-    assert_eq!(env.len(), psi1s.len());
+    for q in &psi1s {
+        assert!(in_env(&deadlock::env_safety(*q, &p.inputs)), "{q:?}");
+    }
+    let covered = p
+        .revisions
+        .iter()
+        .filter(|r| r.comment.contains("It covers"))
+        .count();
+    assert!(env.len() < psi1s.len() && covered > 0, "point 7: {env:?}");
     assert_eq!(
         sys.len(),
         psi1s.iter().filter(|q| q.command.is_some()).count()
@@ -153,7 +166,16 @@ fn deadlock_round() -> (String, Vec<u32>, Vec<Proposal>) {
             assert!(r.comment.contains(" while sen is true."), "{}", r.comment);
         }
         assert!(r.comment.contains(&p.explanation), "{}", r.comment);
-        assert!(r.comment.contains("counterstrategy state"), "{}", r.comment);
+        // The comment names the robot's cell and regions, not internal state numbers.
+        assert!(
+            r.comment
+                .contains("Deadlock-committed: with the robot at x")
+                && r.comment.contains("(in r1)")
+                && r.comment.contains("a deadlock in r2"),
+            "{}",
+            r.comment
+        );
+        assert!(!r.comment.contains("state"), "{}", r.comment);
     }
 
     let all: Vec<Revision> = proposals.iter().flat_map(|p| p.revisions.clone()).collect();
@@ -237,6 +259,12 @@ fn livelock_revision_makes_it_realizable_and_not_vacuous() {
     assert_eq!(p.region.as_deref(), Some("r2"));
     assert_eq!(p.inputs, vec![("sen".to_string(), false)]);
     assert!(r.comment.starts_with(&p.explanation));
+    assert!(
+        r.comment.contains("Cut positions") && r.comment.contains("x7 after W (in r1)"),
+        "{}",
+        r.comment
+    );
+    assert!(!r.comment.contains("states"), "{}", r.comment);
 
     // Point 7: realizable and not vacuous.
     let done = with_revisions(&revised, &p.revisions).unwrap();

@@ -1,7 +1,9 @@
 //! `specmend revise FILE`: the paper's Algorithm 1 with the user in the loop. Each round
 //! checks the task; when it is unrealizable, extracts the counterstrategy, proposes deadlock
 //! revisions (or, without deadlocks, a livelock revision), asks about each proposal exactly
-//! as the paper's Section 7 shows, and re-synthesizes with the accepted ones.
+//! as the paper's Section 7 shows, and re-synthesizes with the accepted ones. When every
+//! proposal of a round is rejected, the round goes on to its next candidates (the livelock
+//! step, then mined assumptions); a rejected proposal is never proposed again.
 
 use crate::check::DEFAULT_NODE_BUDGET;
 use crate::diagnosis::Blame;
@@ -18,7 +20,8 @@ pub struct ReviseArgs {
     /// Accept every proposed revision without asking.
     #[arg(long)]
     pub yes: bool,
-    /// Print every round as JSON on stdout (implies no prompts: use with --yes).
+    /// Print every round as JSON on stdout, with each proposal's decision. Without --yes it
+    /// still asks before each revision, on stderr (a terminal is needed, as without --json).
     #[arg(long)]
     pub json: bool,
     /// Write the revised spec here (the input file is never touched without --in-place).
@@ -52,7 +55,7 @@ enum Answers {
 pub fn run(args: &ReviseArgs) -> i32 {
     let answers = if args.yes {
         Answers::All
-    } else if std::io::stdin().is_terminal() && !args.json {
+    } else if std::io::stdin().is_terminal() {
         Answers::Ask
     } else {
         eprintln!(
@@ -79,14 +82,33 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
     let mut rounds: Vec<Value> = Vec::new();
     let mut realizable = false;
     let mut vacuous = false;
+    let mut gave_up = false;
+    // With --json the prompts go to stderr (stdout is the JSON); with --yes there are none.
+    let asking = matches!(answers, Answers::Ask);
     let say = |line: &str| {
         if !args.json {
             println!("{line}");
+        } else if asking {
+            eprintln!("{line}");
         }
     };
-    for _ in 0..args.max_rounds {
+    // The round number of the last result, and whether its answers changed the accepted set
+    // (then the next result is a new round of Algorithm 1).
+    let mut last_number = 0;
+    let mut accepted_more = false;
+    loop {
+        if accepted_more && session.rounds() >= args.max_rounds {
+            gave_up = true;
+            break;
+        }
         let round = session.round(&|_| {})?;
+        let continues = round.number == last_number;
+        last_number = round.number;
         let mut record = round_record(&round);
+        if continues {
+            // The same round of Algorithm 1, after every proposal of it was rejected.
+            record["continues_round"] = json!(true);
+        }
         if round.report.realizable {
             realizable = true;
             vacuous = round.report.vacuous;
@@ -101,14 +123,17 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
                 print!("{}", super::why::render(&name, d, None));
             }
             record["proposals"] = json!([]);
+            // Without a start there is no guarantee to weaken: the init lines are at fault.
+            let has_start = round.report.initial_positions > 0.0;
             let weakened = match &round.diagnosis {
-                Some(d) if d.blame == Some(Blame::Robot) => {
+                Some(d) if d.blame == Some(Blame::Robot) && has_start => {
                     weaken(args, answers, &mut session, d, &mut record, &say)?
                 }
                 _ => false,
             };
             rounds.push(record);
             if weakened {
+                accepted_more = true;
                 continue;
             }
             break;
@@ -123,11 +148,13 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
         for p in &round.proposals {
             say(&p.explanation);
             if !args.json {
-                print_formulas(p);
+                print_formulas(p, false);
+            } else if asking {
+                print_formulas(p, true);
             }
             let yes = match answers {
                 Answers::All => true,
-                Answers::Ask => ask("Accept? (y/n)")?,
+                Answers::Ask => ask("Accept? (y/n)", args.json)?,
             };
             if yes {
                 session.accept(p);
@@ -137,14 +164,15 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
             any |= yes;
             let mut v = serde_json::to_value(p).unwrap_or_default();
             v["accepted"] = Value::Bool(yes);
+            v["decision"] = json!(if yes { "accepted" } else { "rejected" });
             shown.push(v);
         }
         record["proposals"] = Value::Array(shown);
         record["round_ms"] = json!(round.round_ms);
         rounds.push(record);
+        accepted_more = any;
         if !any {
-            say("No revision accepted: the specification stays unrealizable.");
-            break;
+            say("No revision accepted: looking for the next candidates of this round.");
         }
     }
     let already = realizable && rounds.len() == 1;
@@ -160,7 +188,7 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
         } else {
             "The specification is now realizable."
         });
-    } else if rounds.len() >= args.max_rounds {
+    } else if gave_up {
         say(&format!(
             "Gave up after {} rounds: the specification is still unrealizable.",
             args.max_rounds
@@ -226,7 +254,7 @@ fn weaken(
     ));
     let yes = match answers {
         Answers::All => true,
-        Answers::Ask => ask("Drop it? (y/n)")?,
+        Answers::Ask => ask("Drop it? (y/n)", args.json)?,
     };
     record["weakening"] = json!({
         "section": line.section,
@@ -295,6 +323,7 @@ pub fn round_record(round: &Round) -> Value {
         record["deadlock_cells"] = json!(round.deadlock_cells);
         record["committed_cells"] = json!(round.committed_cells);
         record["cut_cells"] = json!(round.cut_cells);
+        record["rejected_not_proposed"] = json!(round.refused);
         if let Some(why) = &round.why_none {
             record["why_none"] = json!(why);
         }
@@ -305,18 +334,24 @@ pub fn round_record(round: &Round) -> Value {
     record
 }
 
-/// A proposal's formulas, one a line, under its sentence.
-fn print_formulas(p: &Proposal) {
+/// A proposal's formulas, one a line, under its sentence (on stderr with `--json`, whose
+/// stdout is the JSON).
+fn print_formulas(p: &Proposal, to_stderr: bool) {
     for r in &p.revisions {
-        match r.kind {
+        let line = match r.kind {
             // The robot's own guarantee, in its own words.
-            crate::revision::RevisionKind::SysSafety => println!(
+            crate::revision::RevisionKind::SysSafety => format!(
                 "    {:<15} {:<34} {}",
                 section_name(r),
                 r.formula,
                 r.comment.lines().next().unwrap_or_default()
             ),
-            _ => println!("    {:<15} {}", section_name(r), r.formula),
+            _ => format!("    {:<15} {}", section_name(r), r.formula),
+        };
+        if to_stderr {
+            eprintln!("{line}");
+        } else {
+            println!("{line}");
         }
     }
 }
@@ -326,12 +361,16 @@ fn section_name(r: &Revision) -> String {
     format!("[{table}] {key}")
 }
 
-/// Prints the question and reads `y`/`n` from the terminal.
-fn ask(question: &str) -> Result<bool, crate::Error> {
+/// Prints the question (on stderr when stdout is JSON) and reads `y`/`n` from the terminal.
+fn ask(question: &str, to_stderr: bool) -> Result<bool, crate::Error> {
     let stdin = std::io::stdin();
     loop {
-        println!("{question}");
-        let _ = std::io::stdout().flush();
+        if to_stderr {
+            eprintln!("{question}");
+        } else {
+            println!("{question}");
+            let _ = std::io::stdout().flush();
+        }
         let mut line = String::new();
         let n = stdin
             .lock()

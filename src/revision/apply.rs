@@ -13,13 +13,114 @@ pub enum ApplyError {
     NotAList { table: String, key: String },
 }
 
+/// What `specmend check` answers on a revised text, for its header comment.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Verdict {
+    Realizable,
+    Vacuous,
+    Unrealizable,
+}
+
+impl Verdict {
+    pub fn of(realizable: bool, vacuous: bool) -> Verdict {
+        match (realizable, vacuous) {
+            (true, false) => Verdict::Realizable,
+            (true, true) => Verdict::Vacuous,
+            (false, _) => Verdict::Unrealizable,
+        }
+    }
+
+    /// The words of a `# specmend check:` comment (as `tests/specs.rs` reads them).
+    fn words(self) -> &'static str {
+        match self {
+            Verdict::Realizable => "realizable",
+            Verdict::Vacuous => "realizable, vacuous",
+            Verdict::Unrealizable => "unrealizable",
+        }
+    }
+}
+
 /// The spec text with each revision appended to its section (`[env] safety`, `[sys] safety`,
 /// `[env] liveness`), each on its own line with its comment above it. A single-string formula
-/// key becomes an array; a missing table or key is created.
+/// key becomes an array; a missing table or key is created. The header's
+/// `# specmend check: …` verdict comment, which the revisions make stale, is dropped
+/// ([`with_verdict`] writes the new verdict instead, when it is known).
 ///
 /// # Errors
 /// Text that is not TOML, or a formula key of another type.
 pub fn with_revisions(source: &str, revisions: &[Revision]) -> Result<String, ApplyError> {
+    with_verdict(source, revisions, None)
+}
+
+/// [`with_revisions`], with the header's `# specmend check: …` comment (with the lines that
+/// continue its parenthesis) replaced by `verdict`, or dropped when it is `None`. Without
+/// revisions the text is returned as it is. Only the header is looked at: the comment lines
+/// (and blank lines) before the first line of TOML.
+///
+/// # Errors
+/// As [`with_revisions`].
+pub fn with_verdict(
+    source: &str,
+    revisions: &[Revision],
+    verdict: Option<Verdict>,
+) -> Result<String, ApplyError> {
+    if revisions.is_empty() {
+        return Ok(source.to_string());
+    }
+    let text = appended(source, revisions)?;
+    Ok(replace_verdict(&text, verdict))
+}
+
+/// The header's verdict comment of `text` replaced by `verdict` (dropped for `None`).
+fn replace_verdict(text: &str, verdict: Option<Verdict>) -> String {
+    let lines: Vec<&str> = text.split('\n').collect();
+    let header = lines
+        .iter()
+        .take_while(|l| {
+            let t = l.trim();
+            t.is_empty() || t.starts_with('#')
+        })
+        .count();
+    let is_verdict = |l: &str| {
+        l.trim()
+            .trim_start_matches('#')
+            .trim_start()
+            .starts_with("specmend check:")
+    };
+    let Some(at) = lines[..header].iter().position(|l| is_verdict(l)) else {
+        return text.to_string();
+    };
+    // A verdict whose parenthesis goes on over the next comment lines ends where it closes.
+    let mut end = at + 1;
+    let mut open = depth(lines[at]);
+    while open > 0 && end < header && lines[end].trim().starts_with('#') {
+        open += depth(lines[end]);
+        end += 1;
+    }
+    let mut out: Vec<String> = lines[..at].iter().map(ToString::to_string).collect();
+    if let Some(v) = verdict {
+        out.push(format!(
+            "# specmend check: {} (with the revisions specmend added below)",
+            v.words()
+        ));
+    }
+    out.extend(lines[end..].iter().map(ToString::to_string));
+    out.join("\n")
+}
+
+/// Opened minus closed parentheses on a line.
+fn depth(line: &str) -> i64 {
+    line.chars()
+        .map(|c| match c {
+            '(' => 1,
+            ')' => -1,
+            _ => 0,
+        })
+        .sum()
+}
+
+/// The spec text with the revisions appended (see [`with_revisions`]).
+fn appended(source: &str, revisions: &[Revision]) -> Result<String, ApplyError> {
     let mut doc: DocumentMut = source
         .parse()
         .map_err(|e: toml_edit::TomlError| ApplyError::Toml(e.to_string()))?;
@@ -162,9 +263,13 @@ mod tests {
             ],
         )
         .unwrap();
-        // Every original line survives, comments included.
+        // Every original line survives, comments included, but the stale verdict.
         for line in EXAMPLE.lines().filter(|l| l.starts_with('#')) {
-            assert!(out.contains(line), "lost {line:?}");
+            if line.starts_with("# specmend check:") {
+                assert!(!out.contains(line), "kept the stale {line:?}");
+            } else {
+                assert!(out.contains(line), "lost {line:?}");
+            }
         }
         assert!(out.contains("# because x5 & S -> !sen'"));
         let (task, _) = crate::spec::parse(&out, Path::new("revised.toml")).unwrap();
@@ -172,6 +277,34 @@ mod tests {
         assert_eq!(task.env.safety[1].text, "x5 & S -> !sen'");
         assert_eq!(task.sys.safety[1].text, "sen' -> !(x5 & S)'");
         assert_eq!(task.env.liveness[1].text, "x7 & W & !sen'");
+    }
+
+    #[test]
+    fn the_header_verdict_is_brought_up_to_date_or_dropped() {
+        let src = "# A task.\n# specmend check: unrealizable (the door can close when the robot,\n#   one cell away, cannot stop)\n# specmend revise --yes: one round\nname = \"t\"\n\n[workspace]\ncell = 1.0\nmap = [\"..\"]\n[robot]\nmodel = \"grid\"\n[env]\ninputs = [\"a\"]\n# specmend check: not the header\n";
+        let revisions = [rev(RevisionKind::EnvSafety, "!a'")];
+        let out = with_verdict(src, &revisions, Some(Verdict::Realizable)).unwrap();
+        assert!(
+            out.starts_with("# A task.\n# specmend check: realizable (with the revisions specmend added below)\n# specmend revise --yes: one round\nname"),
+            "{out}"
+        );
+        assert!(!out.contains("cannot stop"), "{out}");
+        assert!(out.contains("# specmend check: not the header"), "{out}");
+        let out = with_verdict(src, &revisions, Some(Verdict::Vacuous)).unwrap();
+        assert!(
+            out.contains("# specmend check: realizable, vacuous (with"),
+            "{out}"
+        );
+        let dropped = with_revisions(src, &revisions).unwrap();
+        assert!(
+            dropped.starts_with("# A task.\n# specmend revise --yes"),
+            "{dropped}"
+        );
+        // Without revisions nothing changes, the verdict included.
+        assert_eq!(
+            with_verdict(src, &[], Some(Verdict::Realizable)).unwrap(),
+            src
+        );
     }
 
     #[test]

@@ -82,7 +82,8 @@ pub fn regions(loaded: &Loaded) -> Vec<Place> {
         .collect()
 }
 
-/// A mined proposal over `places`, or `None` when no set of up to [`MAX_ASSUMPTIONS`]
+/// A mined proposal over `places` (never with a formula of `refused`: the user rejected
+/// it), or `None` when no set of up to [`MAX_ASSUMPTIONS`]
 /// candidates makes the task realizable without making it vacuous. `safety`: try the
 /// safety kinds too (a continuous model's solves are slow; its rounds try liveness only).
 /// Slugs files (no task to name places in) get none.
@@ -94,6 +95,7 @@ pub fn mined_proposal(
     game: &SymbolicGame,
     places: &[Place],
     safety: bool,
+    refused: &BTreeSet<String>,
 ) -> Result<Option<Proposal>, crate::Error> {
     let Some((task, _)) = &loaded.task else {
         return Ok(None);
@@ -109,6 +111,7 @@ pub fn mined_proposal(
         .into_iter()
         .filter(|c| safety || c.revision.kind == RevisionKind::EnvLiveness)
         .filter(|c| !existing.contains(c.revision.formula.as_str()))
+        .filter(|c| !refused.contains(&c.revision.formula))
         .take(MAX_CANDIDATES)
         .collect();
     let judge = Judge::new(loaded, game)?;
@@ -239,6 +242,7 @@ fn proposal(chosen: &[Candidate]) -> Proposal {
         distance_m: None,
         cells,
         revisions: chosen.iter().map(|c| c.revision.clone()).collect(),
+        covers: Vec::new(),
         round_committed: Vec::new(),
     }
 }

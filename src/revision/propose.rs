@@ -14,7 +14,7 @@
 use super::deadlock::{self, Psi1};
 use super::judge::Judge;
 use super::livelock::{self, LivenessForm};
-use super::{Cause, Proposal, Revision, RevisionKind};
+use super::{Cause, Proposal, Revision, RevisionKind, redundant};
 use crate::explain;
 use crate::game::SymbolicGame;
 use crate::load::Loaded;
@@ -132,13 +132,11 @@ pub fn deadlock_proposals(
         let explanation = explain::deadlock_sentence(&place, distance, &forbidden);
         let revisions: Vec<Revision> = kept
             .iter()
-            .flat_map(|(psi1, states, formulas)| {
-                let ids: Vec<String> = states.iter().map(ToString::to_string).collect();
+            .flat_map(|(psi1, _, formulas)| {
                 let comment = format!(
-                    "{explanation}\nFrom the deadlock-committed counterstrategy state{} {} (robot at {}).",
-                    if ids.len() > 1 { "s" } else { "" },
-                    explain::list(&ids, "and"),
+                    "{explanation}\nDeadlock-committed: with the robot at {} ({}), the environment can force a deadlock in {place}.",
                     psi1.describe(),
+                    regions_of(task, psi1.cell),
                 );
                 let robot = explain::sys_revision_sentence(
                     &psi1.cell_name(),
@@ -156,6 +154,12 @@ pub fn deadlock_proposals(
                 })
             })
             .collect();
+        // A formula another of the group implies adds nothing (`x1 -> !sen'` covers
+        // `x1 & W -> !sen'`): the covering one is kept, and says so.
+        let revisions: Vec<Revision> = redundant::covering(loaded, game, &revisions)?
+            .into_iter()
+            .map(redundant::Covering::annotated)
+            .collect();
         kept_so_far.extend(revisions.iter().cloned());
         let cells: BTreeSet<u32> = kept.iter().map(|k| k.0.cell).collect();
         proposals.push(Proposal {
@@ -169,6 +173,7 @@ pub fn deadlock_proposals(
             distance_m: distance,
             cells: cells.into_iter().map(deadlock::cell_name).collect(),
             revisions,
+            covers: Vec::new(),
             round_committed: Vec::new(),
         });
     }
@@ -197,17 +202,54 @@ pub fn livelock_proposal(
     cuts: &[Cut],
     previous_commit: &[u32],
 ) -> Result<Option<Proposal>, crate::Error> {
-    let Some((task, layout)) = &loaded.task else {
-        return Ok(None);
-    };
     if cs.states.iter().any(|s| s.deadlock) {
         return Ok(None);
     }
+    livelock_of(loaded, game, cs, cuts, previous_commit, &BTreeSet::new())
+}
+
+/// Algorithm 1's step 3 in a round whose deadlock revisions the user all rejected: the
+/// livelock proposal of [`livelock_proposal`] from the same counterstrategy, deadlock
+/// states and all (the paper computes `Q_cut` from `M_X` whatever step 2 decided).
+/// `commit` are the committed cells to choose `P_cut` next to (this round's with the
+/// earlier ones); formulas of `refused` (the user rejected them) are not proposed.
+///
+/// # Errors
+/// As [`livelock_proposal`].
+pub fn livelock_despite_deadlocks(
+    loaded: &Loaded,
+    game: &SymbolicGame,
+    cs: &CounterStrategy,
+    cuts: &[Cut],
+    commit: &[u32],
+    refused: &BTreeSet<String>,
+) -> Result<Option<Proposal>, crate::Error> {
+    livelock_of(loaded, game, cs, cuts, commit, refused)
+}
+
+/// [`livelock_proposal`] without its deadlock test, skipping the formulas of `refused`.
+fn livelock_of(
+    loaded: &Loaded,
+    game: &SymbolicGame,
+    cs: &CounterStrategy,
+    cuts: &[Cut],
+    previous_commit: &[u32],
+    refused: &BTreeSet<String>,
+) -> Result<Option<Proposal>, crate::Error> {
+    let Some((task, layout)) = &loaded.task else {
+        return Ok(None);
+    };
     let q_cut = crate::strategy::cuts::cut_states(cuts);
     if q_cut.is_empty() {
         return Ok(None);
     }
-    let existing: HashSet<&str> = task.env.liveness.iter().map(|l| l.text.trim()).collect();
+    let existing: HashSet<&str> = task
+        .env
+        .liveness
+        .iter()
+        .map(|l| l.text.trim())
+        .chain(refused.iter().map(String::as_str))
+        .collect();
     let mut tries = vec![livelock::p_cut(cs, &q_cut, previous_commit)];
     if tries[0] != q_cut {
         tries.push(q_cut);
@@ -269,14 +311,14 @@ pub fn livelock_proposal(
                 explain::waiting_sentence(&cell_names, region.as_deref(), &required)
             }
         };
-        let ids: Vec<String> = parts.iter().map(|p| p.3.to_string()).collect();
+        let at: Vec<String> = parts
+            .iter()
+            .map(|p| format!("{} ({})", p.0.describe(), regions_of(task, p.0.cell)))
+            .collect();
         let comment = format!(
-            "{explanation}\nFrom the cut counterstrategy states {} (robot at {}).",
-            explain::list(&ids, "and"),
-            explain::list(
-                &parts.iter().map(|p| p.0.describe()).collect::<Vec<_>>(),
-                "and"
-            ),
+            "{explanation}\nCut positions (the environment keeps the robot from {}): the robot at {}.",
+            region.as_deref().unwrap_or("its goal"),
+            explain::list(&at, "and"),
         );
         return Ok(Some(Proposal {
             cause: Cause::Livelock,
@@ -290,8 +332,25 @@ pub fn livelock_proposal(
                 formula,
                 comment,
             }],
+            covers: Vec::new(),
             round_committed: Vec::new(),
         }));
     }
     Ok(None)
+}
+
+/// "in r1", "in r1 and corridor", "in no region": the regions holding `cell`.
+fn regions_of(task: &crate::spec::Task, cell: u32) -> String {
+    let names: Vec<String> = task
+        .workspace
+        .regions
+        .iter()
+        .filter(|r| r.cells.contains(&cell))
+        .map(|r| r.name.clone())
+        .collect();
+    if names.is_empty() {
+        "in no region".to_string()
+    } else {
+        format!("in {}", explain::list(&names, "and"))
+    }
 }

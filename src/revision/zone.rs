@@ -155,6 +155,7 @@ pub fn zone_proposals(
             distance_m: Some(metres),
             cells: labels.into_iter().collect(),
             revisions: vec![revision],
+            covers: Vec::new(),
             round_committed: Vec::new(),
         });
     }

@@ -6,7 +6,7 @@ use crate::check::{CheckReport, Loaded};
 use crate::diagnosis::{self, Blame, Diagnosis, Options};
 use crate::game::SymbolicGame;
 use crate::game::counter_solve::EnvSolution;
-use crate::revision::{Cause, Proposal, mine, propose, zone};
+use crate::revision::{Cause, Proposal, mine, propose, redundant, zone};
 use crate::strategy::counter::{CounterError, Explorer};
 use crate::strategy::cuts;
 use crate::strategy::trace::{self, Trace};
@@ -36,7 +36,9 @@ pub enum Findings {
 /// One round of Algorithm 1, as plain data.
 #[derive(Clone, Debug)]
 pub struct Round {
-    /// 1 for the task as written with no revisions accepted yet, then one more per round run.
+    /// Which round of Algorithm 1: 1 for the task as written, then one more per new set of
+    /// accepted revisions. A round run again with the same accepted revisions (after the
+    /// user rejected its proposals) keeps its number: it goes on to the next candidates.
     pub number: usize,
     pub report: CheckReport,
     pub findings: Findings,
@@ -51,6 +53,8 @@ pub struct Round {
     pub cut_cells: Vec<u32>,
     /// Why an unrealizable task has no proposals.
     pub why_none: Option<String>,
+    /// Candidates found again that the user rejected already (never proposed again).
+    pub refused: usize,
     /// Why the task fails, when the paper's revisions do not apply (the robot is to blame)
     /// or found nothing: who is to blame and the lines at fault ([`crate::diagnosis`]).
     pub diagnosis: Option<Diagnosis>,
@@ -101,6 +105,14 @@ pub(super) struct Kept {
 /// What a round says when no revision is found.
 pub const NONE_FOUND: &str = "The paper's revisions found nothing to propose.";
 
+/// What a round says when every candidate it found was rejected already.
+pub const ALL_REJECTED: &str = "Every revision found for this round was rejected, and there is \
+     no other candidate to propose.";
+
+/// What a round says when no position satisfies the init sections.
+pub const NO_START: &str = "No position satisfies the init sections, so there is nothing to win \
+     from and nothing to revise: change `init` so that some start is allowed.";
+
 /// What a round says when the robot is to blame (its diagnosis says why).
 pub const ROBOT_TO_BLAME: &str = "No revision of the environment can fix this: even if the \
      environment helps, the robot cannot win, so what the robot promises must change.";
@@ -122,13 +134,16 @@ impl Session {
         self.kept = None;
         stage("solving the game");
         let super::Solved {
+            revisions: solved_with,
             loaded,
             game,
             report,
             solution,
-            ..
         } = self.solve()?;
-        self.rounds += 1;
+        if self.last_round.as_ref() != Some(&solved_with) {
+            self.rounds += 1;
+            self.last_round = Some(solved_with);
+        }
         let mut round = Round {
             number: self.rounds,
             report,
@@ -138,11 +153,13 @@ impl Session {
             committed_cells: Vec::new(),
             cut_cells: Vec::new(),
             why_none: None,
+            refused: 0,
             diagnosis: None,
             round_ms: 0.0,
             stages_ms: Vec::new(),
         };
         round.lap("solve", &mut lap);
+        let no_start = !round.report.realizable && round.report.initial_positions == 0.0;
         let together = if round.report.realizable {
             None
         } else {
@@ -162,14 +179,15 @@ impl Session {
                 if proposals.is_empty() && stats.input_zones == 0 {
                     round.why_none = Some(zone::LIVELOCK_ONLY.to_string());
                 }
+                let proposals = self.unrefused(&mut round, proposals);
                 round.set_zone_proposals(proposals);
                 round.findings = Findings::Zones(stats);
                 round.lap("deadlock zones and their revisions", &mut lap);
                 if round.proposals.is_empty() && blame == Blame::Environment {
                     let places = mine::regions(&loaded);
-                    round
-                        .proposals
-                        .extend(mine::mined_proposal(&loaded, &game, &places, false)?);
+                    let refused = self.refused_formulas();
+                    let mined = mine::mined_proposal(&loaded, &game, &places, false, &refused)?;
+                    round.proposals = self.unrefused(&mut round, mined.into_iter().collect());
                     round.lap("mined assumptions (vacuity guard)", &mut lap);
                 }
                 self.kept = Some(Kept {
@@ -185,6 +203,24 @@ impl Session {
                 // stays, to show how the robot loses): say why instead.
                 round.proposals.clear();
                 round.why_none = None;
+            }
+            if no_start {
+                round.why_none = Some(NO_START.to_string());
+            } else if round.proposals.is_empty() && round.refused > 0 && blame == Blame::Environment
+            {
+                round.why_none = Some(ALL_REJECTED.to_string());
+            }
+            self.tell_apart(&mut round.proposals);
+            let accepted = self.accepted_revisions();
+            if !accepted.is_empty() {
+                for p in &mut round.proposals {
+                    p.covers = redundant::covered_by(
+                        &self.written,
+                        &self.encoded,
+                        &p.revisions,
+                        &accepted,
+                    )?;
+                }
             }
             if round.proposals.is_empty() {
                 stage("finding the lines at fault");
@@ -208,6 +244,76 @@ impl Session {
         }
         round.round_ms = started.elapsed().as_secs_f64() * 1000.0;
         Ok(round)
+    }
+
+    /// `candidates` without the ones the user rejected already (counted in `round.refused`).
+    fn unrefused(&self, round: &mut Round, candidates: Vec<Proposal>) -> Vec<Proposal> {
+        let before = candidates.len();
+        let kept: Vec<Proposal> = candidates
+            .into_iter()
+            .filter(|p| !self.refuses(p))
+            .collect();
+        round.refused += before - kept.len();
+        kept
+    }
+
+    /// The formulas of the rejected proposals: a search for further candidates skips them.
+    fn refused_formulas(&self) -> BTreeSet<String> {
+        self.rejected()
+            .iter()
+            .flat_map(|p| p.revisions.iter().map(|r| r.formula.clone()))
+            .collect()
+    }
+
+    /// Proposals whose sentences read the same (among themselves or beside an accepted one)
+    /// get what tells them apart: the cells each names that the others do not, or else the
+    /// formulas.
+    fn tell_apart(&self, proposals: &mut [Proposal]) {
+        let sentences: Vec<String> = proposals.iter().map(|p| p.explanation.clone()).collect();
+        for i in 0..proposals.len() {
+            let same: Vec<&Proposal> = proposals
+                .iter()
+                .enumerate()
+                .filter(|&(j, p)| j != i && p.explanation == sentences[i])
+                .map(|(_, p)| p)
+                .chain(
+                    self.accepted()
+                        .iter()
+                        .filter(|p| p.explanation == sentences[i]),
+                )
+                .collect();
+            if same.is_empty() {
+                continue;
+            }
+            let p = &proposals[i];
+            let own: Vec<String> = p
+                .cells
+                .iter()
+                .filter(|c| same.iter().all(|o| !o.cells.contains(c)))
+                .cloned()
+                .collect();
+            let apart = if own.is_empty() {
+                let formulas: Vec<String> = p
+                    .revisions
+                    .iter()
+                    .filter(|r| {
+                        same.iter()
+                            .all(|o| !o.revisions.iter().any(|q| q.formula == r.formula))
+                    })
+                    .map(|r| format!("`{}`", r.formula))
+                    .collect();
+                if formulas.is_empty() {
+                    continue;
+                }
+                format!("(this one: {})", crate::explain::list(&formulas, "and"))
+            } else {
+                format!(
+                    "(this one for the robot at {})",
+                    crate::explain::list(&own, "or")
+                )
+            };
+            proposals[i].explanation = format!("{} {apart}", sentences[i]);
+        }
     }
 
     /// The committed cells of the rounds whose deadlock revisions were accepted (the paper's
@@ -258,6 +364,7 @@ impl Session {
                 round.findings = Findings::OverStateBudget { budget: n };
                 let (proposals, stats) = zone::zone_proposals(&loaded, &game, solution)?;
                 round.lap("deadlock zones and their revisions", lap);
+                let proposals = self.unrefused(round, proposals);
                 round.set_zone_proposals(proposals);
                 if round.proposals.is_empty() {
                     round.why_none = Some(format!(
@@ -286,7 +393,11 @@ impl Session {
             states: cs.states.len(),
             deadlock_states: cs.states.iter().filter(|s| s.deadlock).count(),
         };
-        let deadlocks = propose::deadlock_proposals(&loaded, &game, cs)?;
+        let found = propose::deadlock_proposals(&loaded, &game, cs)?;
+        // Every deadlock candidate rejected: Algorithm 1 goes on to its livelock step.
+        let rejected_deadlocks = !found.is_empty();
+        let deadlocks = self.unrefused(round, found);
+        let rejected_deadlocks = rejected_deadlocks && deadlocks.is_empty();
         let committed = propose::committed_cells(&loaded, cs);
         round.lap("deadlock revisions (Algorithm 2, vacuity guard)", lap);
         if let Some((_, layout)) = &loaded.task {
@@ -311,10 +422,18 @@ impl Session {
                     .collect();
                 round.cut_cells = cells.into_iter().collect();
             }
-            let livelock =
-                propose::livelock_proposal(&loaded, &game, cs, &cuts, &self.previous_commit())?;
+            let mut commit = self.previous_commit();
+            let refused = self.refused_formulas();
+            let livelock = if rejected_deadlocks {
+                // The paper's P_cut is chosen next to this round's Q_commit, whose deadlock
+                // revisions the user turned down.
+                commit.extend(&committed);
+                propose::livelock_despite_deadlocks(&loaded, &game, cs, &cuts, &commit, &refused)?
+            } else {
+                propose::livelock_proposal(&loaded, &game, cs, &cuts, &commit)?
+            };
             round.lap("livelock revision (vacuity guard)", lap);
-            livelock.into_iter().collect()
+            self.unrefused(round, livelock.into_iter().collect())
         } else {
             deadlocks
                 .into_iter()
@@ -328,8 +447,9 @@ impl Session {
         // robot win.
         if round.proposals.is_empty() && blame == Blame::Environment {
             let places = mine::counterstrategy_cells(&loaded, cs);
-            let mined = mine::mined_proposal(&loaded, &game, &places, true)?;
-            round.proposals.extend(mined);
+            let refused = self.refused_formulas();
+            let mined = mine::mined_proposal(&loaded, &game, &places, true, &refused)?;
+            round.proposals = self.unrefused(round, mined.into_iter().collect());
             round.lap("mined assumptions (vacuity guard)", lap);
         }
         self.kept = Some(Kept {
