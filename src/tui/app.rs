@@ -62,11 +62,20 @@ pub enum Effect {
     Expand(Vec<usize>),
 }
 
-/// An entry of the revisions list: an accepted revision group, or a proposal of this round.
+/// An entry of the revisions list: an accepted revision group, a proposal of this round
+/// still open, or a rejected one (`accepted` and `rejected` both false: open).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Entry {
     pub proposal: Proposal,
     pub accepted: bool,
+    pub rejected: bool,
+}
+
+impl Entry {
+    /// Neither accepted nor rejected.
+    pub fn open(&self) -> bool {
+        !self.accepted && !self.rejected
+    }
 }
 
 /// Everything on screen.
@@ -82,6 +91,10 @@ pub struct App {
     pub error: Option<String>,
     /// Accepted proposals, in the order they were accepted (earlier rounds first).
     pub accepted: Vec<Proposal>,
+    /// Rejected proposals, in the order they were rejected: never proposed again.
+    pub rejected: Vec<Proposal>,
+    /// The next result moves the selection to its first open proposal (after an accept).
+    select_open: bool,
     pub selected: usize,
     pub expanded: bool,
     pub step: usize,
@@ -93,7 +106,9 @@ pub struct App {
     pub busy: bool,
     /// A message in the status bar (written file, theme error, …).
     pub message: Option<String>,
-    /// Rounds of Algorithm 1 so far (1 + number of accept/reject changes).
+    /// The round of Algorithm 1 on screen: 1 for the first result, one more for each result
+    /// with another set of accepted revisions than the one before (toggles whose job was
+    /// cancelled, and rejections, do not count).
     pub round: usize,
     /// Show times in the status bar (off for deterministic snapshots).
     pub show_times: bool,
@@ -143,6 +158,8 @@ impl App {
             analysis: None,
             error: None,
             accepted: Vec::new(),
+            rejected: Vec::new(),
+            select_open: false,
             selected: 0,
             expanded: false,
             step: 0,
@@ -232,11 +249,15 @@ impl App {
         }
     }
 
-    /// The revisions the next job adds to the file.
+    /// The revisions the next job adds to the file, without those a later accepted proposal
+    /// covers ([`Proposal::covers`]: they add nothing once it is in).
     pub fn accepted_revisions(&self) -> Vec<Revision> {
+        let covered: Vec<&Revision> = self.accepted.iter().flat_map(|p| &p.covers).collect();
         self.accepted
             .iter()
-            .flat_map(|p| p.revisions.iter().cloned())
+            .flat_map(|p| p.revisions.iter())
+            .filter(|r| !covered.contains(r))
+            .cloned()
             .collect()
     }
 
@@ -291,13 +312,22 @@ impl App {
                 }
                 match result {
                     Ok(a) => {
+                        let first = self.analysis.is_none();
                         self.play = None;
                         self.analysis = Some(*a);
                         self.show_why_of_new_analysis();
                         self.error = None;
                         self.step = 0;
+                        if !first && self.shown_accepted != self.accepted {
+                            self.round += 1;
+                        }
                         self.shown_accepted = self.accepted.clone();
-                        self.selected = self.selected.min(self.entries().len().saturating_sub(1));
+                        let entries = self.entries();
+                        let open = entries.iter().position(Entry::open);
+                        self.selected = match open {
+                            Some(i) if std::mem::take(&mut self.select_open) => i,
+                            _ => self.selected.min(entries.len().saturating_sub(1)),
+                        };
                     }
                     Err(e) => self.error = Some(e),
                 }
@@ -333,7 +363,7 @@ impl App {
         self.stage = None;
         if self.accepted != self.shown_accepted {
             self.accepted = self.shown_accepted.clone();
-            self.round = self.round.saturating_sub(1).max(1);
+            self.select_open = false;
         }
         if let Some(a) = self.analysis.as_mut().filter(|a| a.pending) {
             a.pending = false;
@@ -343,15 +373,18 @@ impl App {
         Effect::Cancel
     }
 
-    /// The revisions list: accepted groups first, then this round's proposals.
+    /// The revisions list: accepted groups first, then this round's open proposals, then the
+    /// rejected ones (so rejecting one selects the next open proposal in its place).
     pub fn entries(&self) -> Vec<Entry> {
+        let entry = |p: &Proposal, accepted, rejected| Entry {
+            proposal: p.clone(),
+            accepted,
+            rejected,
+        };
         let mut out: Vec<Entry> = self
             .accepted
             .iter()
-            .map(|p| Entry {
-                proposal: p.clone(),
-                accepted: true,
-            })
+            .map(|p| entry(p, true, false))
             .collect();
         if let Some(a) = &self.analysis {
             // While the next round is computed, the shown proposals are the last round's: the
@@ -359,14 +392,19 @@ impl App {
             out.extend(
                 a.proposals
                     .iter()
-                    .filter(|p| !self.accepted.contains(p))
-                    .map(|p| Entry {
-                        proposal: p.clone(),
-                        accepted: false,
-                    }),
+                    .filter(|p| !self.accepted.contains(p) && !self.is_rejected(p))
+                    .map(|p| entry(p, false, false)),
             );
         }
+        out.extend(self.rejected.iter().map(|p| entry(p, false, true)));
         out
+    }
+
+    /// `p` was rejected: it, or a proposal with the same formulas (a later round's).
+    fn is_rejected(&self, p: &Proposal) -> bool {
+        self.rejected
+            .iter()
+            .any(|r| r == p || r.revisions == p.revisions)
     }
 
     fn steps(&self) -> usize {
@@ -490,6 +528,7 @@ impl App {
                 };
             }
             Action::Toggle => return self.toggle(),
+            Action::Reject => return self.reject(),
             Action::Write => return Effect::Write,
             Action::Edit => return self.edit(None),
             Action::Why => self.open_why(),
@@ -511,7 +550,8 @@ impl App {
         Effect::Edit { line }
     }
 
-    /// Accepts the selected proposal or rejects an accepted one; then re-synthesizes.
+    /// Accepts the selected proposal (a rejected one too) or takes an accepted one back; then
+    /// re-synthesizes. After an accept, the next result selects its first open proposal.
     fn toggle(&mut self) -> Effect {
         let entries = self.entries();
         let Some(entry) = entries.get(self.selected) else {
@@ -520,10 +560,35 @@ impl App {
         if entry.accepted {
             self.accepted.retain(|p| p != &entry.proposal);
         } else {
+            self.rejected.retain(|p| p != &entry.proposal);
             self.accepted.push(entry.proposal.clone());
+            self.select_open = true;
         }
-        self.round += 1;
         Effect::Synthesize
+    }
+
+    /// Rejects the selected proposal (an accepted one is taken back first: re-synthesizes),
+    /// or takes a rejection back. When no proposal of the round is left open, the round goes
+    /// on to its next candidates (Algorithm 1's livelock step): re-synthesizes.
+    fn reject(&mut self) -> Effect {
+        let entries = self.entries();
+        let Some(entry) = entries.get(self.selected) else {
+            return Effect::None;
+        };
+        if entry.rejected {
+            self.rejected.retain(|p| p != &entry.proposal);
+            return Effect::None;
+        }
+        self.rejected.push(entry.proposal.clone());
+        if entry.accepted {
+            self.accepted.retain(|p| p != &entry.proposal);
+            return Effect::Synthesize;
+        }
+        if self.entries().iter().any(Entry::open) {
+            Effect::None
+        } else {
+            Effect::Synthesize
+        }
     }
 
     fn next_theme(&mut self) {

@@ -10,6 +10,7 @@ pub enum Action {
     Up,
     Down,
     Toggle,
+    Reject,
     Expand,
     Collapse,
     NextStep,
@@ -45,7 +46,7 @@ impl Binding {
 
 /// Every binding of the main view: the key dispatch reads it ([`action_of`]) and the help
 /// overlay lists it, so the two cannot disagree.
-pub const KEYMAP: [Binding; 21] = [
+pub const KEYMAP: [Binding; 22] = [
     Binding {
         keys: &[Key::Char('q'), Key::CtrlC],
         action: Some(Action::Quit),
@@ -80,7 +81,13 @@ pub const KEYMAP: [Binding; 21] = [
         keys: &[Key::Char(' ')],
         action: Some(Action::Toggle),
         label: "space",
-        what: "accept or reject the selected revision (re-synthesizes)",
+        what: "accept or un-accept the selected revision (re-synthesizes)",
+    },
+    Binding {
+        keys: &[Key::Char('x')],
+        action: Some(Action::Reject),
+        label: "x",
+        what: "reject the selected revision (not proposed again)",
     },
     Binding {
         keys: &[Key::Enter],

@@ -71,7 +71,13 @@ fn draw_revisions(frame: &mut Frame<'_>, app: &App, area: Rect) {
         if i == app.selected {
             selected_rows.0 = rows_of(&lines);
         }
-        let mark = if e.accepted { "[x]" } else { "[ ]" };
+        // The decision reads without colour: `[x]` accepted, `[ ]` open, and `[-]` with the
+        // word for rejected (no checkbox convention says it).
+        let (mark, decision) = match (e.accepted, e.rejected) {
+            (true, _) => ("[x]", ""),
+            (false, true) => ("[-]", ", rejected"),
+            (false, false) => ("[ ]", ""),
+        };
         let cause = match e.proposal.cause {
             crate::revision::Cause::Deadlock => "deadlock",
             crate::revision::Cause::Livelock => "livelock",
@@ -79,6 +85,8 @@ fn draw_revisions(frame: &mut Frame<'_>, app: &App, area: Rect) {
         };
         let mut style = if e.accepted {
             t.style(Role::Accepted)
+        } else if e.rejected {
+            t.style(Role::Chrome)
         } else {
             t.style(Role::Title)
         };
@@ -86,7 +94,7 @@ fn draw_revisions(frame: &mut Frame<'_>, app: &App, area: Rect) {
             style = style.patch(t.style(Role::Selected));
         }
         lines.push(Line::from(vec![
-            Span::styled(format!("{mark} {cause}: "), style),
+            Span::styled(format!("{mark} {cause}{decision}: "), style),
             Span::styled(e.proposal.explanation.clone(), style),
         ]));
         if i == app.selected && app.expanded {
