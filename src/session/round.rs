@@ -274,7 +274,7 @@ impl Session {
             let same: Vec<&Proposal> = proposals
                 .iter()
                 .enumerate()
-                .filter(|&(j, p)| j != i && p.explanation == sentences[i])
+                .filter(|&(j, _)| j != i && sentences[j] == sentences[i])
                 .map(|(_, p)| p)
                 .chain(
                     self.accepted()
@@ -563,4 +563,71 @@ fn walked(
 /// `x12` → square 11.
 fn square_of_name(name: &str) -> Option<u32> {
     name.strip_prefix('x')?.parse::<u32>().ok()?.checked_sub(1)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::revision::{Revision, RevisionKind};
+
+    fn proposal(cells: &[&str], formula: &str) -> Proposal {
+        Proposal {
+            cause: Cause::Deadlock,
+            explanation: "When within 1.0 m of door, never set door_closed to true.".into(),
+            region: Some("door".into()),
+            inputs: vec![("door_closed".into(), true)],
+            distance_m: Some(1.0),
+            cells: cells.iter().map(ToString::to_string).collect(),
+            revisions: vec![Revision {
+                kind: RevisionKind::EnvSafety,
+                formula: formula.into(),
+                comment: String::new(),
+            }],
+            covers: Vec::new(),
+            round_committed: Vec::new(),
+        }
+    }
+
+    /// Two proposals that read the same say where they differ: the cells only each names,
+    /// or else their formulas; a proposal that reads like no other is left as it is.
+    #[test]
+    fn sentences_that_read_the_same_say_what_tells_them_apart() {
+        let source = include_str!("../../specs/paper_example1.toml").to_string();
+        let session = Session::open(
+            source,
+            "paper_example1.toml".into(),
+            super::super::Limits::default(),
+            &mut |_, _| {},
+        )
+        .unwrap();
+        let mut ps = vec![
+            proposal(&["x3", "x4"], "x3 -> !sen'"),
+            proposal(&["x4", "x9"], "x9 -> !sen'"),
+            proposal(&["x4"], "x4 -> !sen'"),
+        ];
+        let mut alone = proposal(&["x1"], "x1 -> !sen'");
+        alone.explanation = "Something else.".into();
+        ps.push(alone);
+        session.tell_apart(&mut ps);
+        assert!(
+            ps[0]
+                .explanation
+                .ends_with("(this one for the robot at x3)"),
+            "{}",
+            ps[0].explanation
+        );
+        assert!(
+            ps[1]
+                .explanation
+                .ends_with("(this one for the robot at x9)"),
+            "{}",
+            ps[1].explanation
+        );
+        assert!(
+            ps[2].explanation.ends_with("(this one: `x4 -> !sen'`)"),
+            "{}",
+            ps[2].explanation
+        );
+        assert_eq!(ps[3].explanation, "Something else.");
+    }
 }
