@@ -339,6 +339,50 @@ fn livelock_of(
     Ok(None)
 }
 
+/// Proposals whose sentences read the same (among themselves or beside an accepted one)
+/// get what tells them apart: the cells each names that the others do not, or else the
+/// formulas.
+pub fn tell_apart(proposals: &mut [Proposal], accepted: &[Proposal]) {
+    let sentences: Vec<String> = proposals.iter().map(|p| p.explanation.clone()).collect();
+    for i in 0..proposals.len() {
+        let same: Vec<&Proposal> = proposals
+            .iter()
+            .enumerate()
+            .filter(|&(j, _)| j != i && sentences[j] == sentences[i])
+            .map(|(_, p)| p)
+            .chain(accepted.iter().filter(|p| p.explanation == sentences[i]))
+            .collect();
+        if same.is_empty() {
+            continue;
+        }
+        let p = &proposals[i];
+        let own: Vec<String> = p
+            .cells
+            .iter()
+            .filter(|c| same.iter().all(|o| !o.cells.contains(c)))
+            .cloned()
+            .collect();
+        let apart = if own.is_empty() {
+            let formulas: Vec<String> = p
+                .revisions
+                .iter()
+                .filter(|r| {
+                    same.iter()
+                        .all(|o| !o.revisions.iter().any(|q| q.formula == r.formula))
+                })
+                .map(|r| format!("`{}`", r.formula))
+                .collect();
+            if formulas.is_empty() {
+                continue;
+            }
+            format!("(this one: {})", explain::list(&formulas, "and"))
+        } else {
+            format!("(this one for the robot at {})", explain::list(&own, "or"))
+        };
+        proposals[i].explanation = format!("{} {apart}", sentences[i]);
+    }
+}
+
 /// "in r1", "in r1 and corridor", "in no region": the regions holding `cell`.
 fn regions_of(task: &crate::spec::Task, cell: u32) -> String {
     let names: Vec<String> = task

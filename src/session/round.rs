@@ -266,54 +266,9 @@ impl Session {
     }
 
     /// Proposals whose sentences read the same (among themselves or beside an accepted one)
-    /// get what tells them apart: the cells each names that the others do not, or else the
-    /// formulas.
+    /// say what tells them apart ([`propose::tell_apart`]).
     fn tell_apart(&self, proposals: &mut [Proposal]) {
-        let sentences: Vec<String> = proposals.iter().map(|p| p.explanation.clone()).collect();
-        for i in 0..proposals.len() {
-            let same: Vec<&Proposal> = proposals
-                .iter()
-                .enumerate()
-                .filter(|&(j, _)| j != i && sentences[j] == sentences[i])
-                .map(|(_, p)| p)
-                .chain(
-                    self.accepted()
-                        .iter()
-                        .filter(|p| p.explanation == sentences[i]),
-                )
-                .collect();
-            if same.is_empty() {
-                continue;
-            }
-            let p = &proposals[i];
-            let own: Vec<String> = p
-                .cells
-                .iter()
-                .filter(|c| same.iter().all(|o| !o.cells.contains(c)))
-                .cloned()
-                .collect();
-            let apart = if own.is_empty() {
-                let formulas: Vec<String> = p
-                    .revisions
-                    .iter()
-                    .filter(|r| {
-                        same.iter()
-                            .all(|o| !o.revisions.iter().any(|q| q.formula == r.formula))
-                    })
-                    .map(|r| format!("`{}`", r.formula))
-                    .collect();
-                if formulas.is_empty() {
-                    continue;
-                }
-                format!("(this one: {})", crate::explain::list(&formulas, "and"))
-            } else {
-                format!(
-                    "(this one for the robot at {})",
-                    crate::explain::list(&own, "or")
-                )
-            };
-            proposals[i].explanation = format!("{} {apart}", sentences[i]);
-        }
+        propose::tell_apart(proposals, self.accepted());
     }
 
     /// The committed cells of the rounds whose deadlock revisions were accepted (the paper's
