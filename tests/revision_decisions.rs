@@ -302,20 +302,14 @@ fn revise_json_without_yes_asks_and_records_the_decisions() {
     assert!(shown.contains("Accept? (y/n)"), "{shown}");
     let v: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
-    let decisions: Vec<(String, bool)> = v["rounds"]
+    let decisions: Vec<bool> = v["rounds"]
         .as_array()
         .unwrap()
         .iter()
         .flat_map(|r| r["proposals"].as_array().cloned().unwrap_or_default())
-        .map(|p| {
-            (
-                p["decision"].as_str().unwrap().to_string(),
-                p["accepted"].as_bool().unwrap(),
-            )
-        })
+        .map(|p| p["accepted"].as_bool().unwrap())
         .collect();
-    assert_eq!(decisions[0], ("rejected".to_string(), false), "{v}");
-    assert_eq!(decisions[1], ("accepted".to_string(), true), "{v}");
+    assert_eq!(decisions[..2], [false, true], "{v}");
     assert_eq!(v["rounds"][1]["continues_round"], true, "{v}");
 }
 

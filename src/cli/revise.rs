@@ -163,8 +163,8 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
             }
             any |= yes;
             let mut v = serde_json::to_value(p).unwrap_or_default();
+            // The decision: `false` is a rejection (never proposed again).
             v["accepted"] = Value::Bool(yes);
-            v["decision"] = json!(if yes { "accepted" } else { "rejected" });
             shown.push(v);
         }
         record["proposals"] = Value::Array(shown);
