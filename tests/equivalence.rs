@@ -109,7 +109,14 @@ fn ui_rounds(source: String, path: PathBuf, state_budget: usize) -> Vec<Shown> {
         let job = app.job();
         let limits = Limits::new(job.node_budget, job.state_budget);
         let result = analyst
-            .analyse(&job.source, &job.path, &job.accepted, limits, &|_| {})
+            .analyse(
+                &job.source,
+                &job.path,
+                &job.accepted,
+                &job.rejected,
+                limits,
+                &|_| {},
+            )
             .map(Box::new)
             .map_err(|e| e.to_string());
         app.finished(job.generation, Update::Analysis(result));

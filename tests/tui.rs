@@ -39,7 +39,14 @@ fn settle(app: &mut App) {
     let job = app.job();
     let limits = specmend::session::Limits::new(job.node_budget, job.state_budget);
     let mut analyst = specmend::tui::analysis::Analyst::default();
-    match analyst.analyse(&job.source, &job.path, &job.accepted, limits, &|_| {}) {
+    match analyst.analyse(
+        &job.source,
+        &job.path,
+        &job.accepted,
+        &job.rejected,
+        limits,
+        &|_| {},
+    ) {
         Ok(analysis) => {
             let pending = analysis.pending;
             app.finished(job.generation, Update::Analysis(Ok(Box::new(analysis))));
@@ -924,6 +931,7 @@ fn worker_job(generation: u64, name: &str) -> specmend::tui::worker::Job {
         source,
         path,
         accepted: Vec::new(),
+        rejected: Vec::new(),
         node_budget: specmend::check::DEFAULT_NODE_BUDGET,
         state_budget: specmend::session::DEFAULT_STATE_BUDGET,
     }

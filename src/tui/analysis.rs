@@ -150,7 +150,8 @@ pub struct Execution {
 }
 
 impl Analyst {
-    /// One round of the session for `source` with `accepted` revisions, opening a new session
+    /// One round of the session for `source` with `accepted` revisions (and `rejected` ones,
+    /// never proposed again), opening a new session
     /// when the text, the path or the budget changed. `control` cancels the job. A grid task's
     /// execution comes with it; a continuous model's is [`Self::execution`].
     ///
@@ -161,6 +162,7 @@ impl Analyst {
         source: &str,
         path: &Path,
         accepted: &[Proposal],
+        rejected: &[Proposal],
         limits: Limits,
         stage: &dyn Fn(String),
     ) -> Result<Analysis, crate::Error> {
@@ -185,7 +187,7 @@ impl Analyst {
             }
         }
         let session = self.session.as_mut().ok_or(crate::Error::NotATask)?;
-        session.set_accepted(accepted.to_vec());
+        session.set_decisions(accepted.to_vec(), rejected.to_vec());
         let round = session.round(&|what| stage(what.to_string()))?;
         let mut analysis = of_round(session.written(), round);
         if !analysis.report.realizable && !analysis.pending {
@@ -220,7 +222,7 @@ pub fn analyse(
 ) -> Result<(Analysis, Option<Deferred>), crate::Error> {
     let mut analyst = Analyst::default();
     let limits = Limits::new(node_budget, crate::session::DEFAULT_STATE_BUDGET);
-    let analysis = analyst.analyse(source, path, accepted, limits, stage)?;
+    let analysis = analyst.analyse(source, path, accepted, &[], limits, stage)?;
     let deferred = if analysis.pending {
         analyst.session.map(|session| Deferred { session })
     } else {

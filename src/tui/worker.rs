@@ -27,6 +27,8 @@ pub struct Job {
     pub path: PathBuf,
     /// The accepted proposals, in the order they were accepted.
     pub accepted: Vec<Proposal>,
+    /// The rejected proposals: a round does not propose them again.
+    pub rejected: Vec<Proposal>,
     /// Largest BDD the synthesis may build.
     pub node_budget: usize,
     /// Largest counterstrategy extracted whole.
@@ -253,7 +255,14 @@ fn run_stages(
         control,
     };
     let analysis = analyst
-        .analyse(&job.source, &job.path, &job.accepted, limits, stage)
+        .analyse(
+            &job.source,
+            &job.path,
+            &job.accepted,
+            &job.rejected,
+            limits,
+            stage,
+        )
         .map(Box::new)
         .map_err(|e| e.to_string());
     let pending = analysis.as_ref().is_ok_and(|a| a.pending);
