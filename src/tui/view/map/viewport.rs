@@ -160,8 +160,11 @@ mod tests {
                     );
                     starts.insert(first);
                 }
-                // Few distinct windows: it does not slide with every step.
-                assert!(starts.len() <= 2 * total / shown.max(1) + 2);
+                // Few distinct windows: they start on multiples of half the window, so the
+                // window does not slide with every step.
+                let half = (shown / 2).max(1);
+                assert!(starts.iter().all(|s| s % half == 0 || s + shown == total));
+                assert!(starts.len() <= total / half + 2);
             }
         }
     }
