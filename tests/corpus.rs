@@ -6,10 +6,12 @@
 //! [`SLOW`] and run with `cargo test --release --test corpus -- --ignored`, so the default
 //! suite stays within CI's time; the benchmark table covers them too.
 
+mod external;
+
 use std::path::PathBuf;
 
 fn corpus() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus/slugs")
+    external::path("slugs")
 }
 
 /// `(file, expected realizable, slugs seconds)` for every known verdict.
@@ -69,16 +71,25 @@ fn agree(filter: impl Fn(&str, f64) -> bool) {
 
 #[test]
 fn verdicts_agree_on_files_slugs_solves_within_a_second() {
+    if external::absent("slugs") {
+        return;
+    }
     agree(|file, s| s <= 1.0 && !SLOW.contains(&file));
 }
 
 #[test]
 fn verdicts_agree_on_the_larger_files() {
+    if external::absent("slugs") {
+        return;
+    }
     agree(|file, s| s > 1.0 && !SLOW.contains(&file));
 }
 
 #[test]
 #[ignore = "minutes: run with --release --ignored"]
 fn verdicts_agree_on_the_slow_files() {
+    if external::absent("slugs") {
+        return;
+    }
     agree(|file, _| SLOW.contains(&file));
 }

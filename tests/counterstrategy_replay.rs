@@ -36,6 +36,8 @@
 #[allow(dead_code)]
 mod referee;
 
+mod external;
+
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 
@@ -955,7 +957,10 @@ fn play_mutations_are_detected() {
 /// no referee for slugs files; the structure is checked on the plain data.
 #[test]
 fn slugs_counterstrategies_extract() {
-    let corpus = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus/slugs");
+    if external::absent("slugs") {
+        return;
+    }
+    let corpus = external::path("slugs");
     let files = [
         "examples/baby_network.slugsin",
         "examples/example_outermost_fixed_point_unrealizability.slugsin",

@@ -8,6 +8,8 @@
 //! The corpus files whose diagnosis takes minutes (see `SLOW`) run with
 //! `cargo test --release --test diagnosis_files -- --ignored`.
 
+mod external;
+
 use specmend::check::{DEFAULT_NODE_BUDGET, check_source};
 use specmend::diagnosis::{self, Blame, CoreLine, Diagnosis, Dropping, Options, Verdict};
 use specmend::game::SymbolicGame;
@@ -20,7 +22,7 @@ fn root() -> PathBuf {
 }
 
 fn corpus() -> PathBuf {
-    root().join("../shared/corpus/slugs")
+    external::path("slugs")
 }
 
 /// Corpus files whose diagnosis takes over a minute here (release build, 2 cores).
@@ -175,6 +177,9 @@ fn every_unrealizable_spec_of_the_project_gets_a_confirmed_core() {
 
 #[test]
 fn every_unrealizable_corpus_file_gets_a_confirmed_core() {
+    if external::absent("slugs") {
+        return;
+    }
     let files: Vec<PathBuf> = unrealizable_corpus()
         .iter()
         .filter(|f| !SLOW.contains(&f.as_str()))
@@ -187,6 +192,9 @@ fn every_unrealizable_corpus_file_gets_a_confirmed_core() {
 #[test]
 #[ignore = "minutes: the corpus's slowest unrealizable files"]
 fn the_slowest_unrealizable_corpus_files_get_a_confirmed_core() {
+    if external::absent("slugs") {
+        return;
+    }
     let files: Vec<PathBuf> = SLOW.iter().map(|f| corpus().join(f)).collect();
     confirm_files(&files);
 }

@@ -16,6 +16,8 @@
 //! --ignored`. The DDDMP writer is checked against the paper's own files: rebuilt node by
 //! node, they are written back byte for byte.
 
+mod external;
+
 use specmend::check::{DEFAULT_NODE_BUDGET, Loaded, check_game, load};
 use specmend::ir::logic::{Game, InitRule, MoveTable, Owner};
 use specmend::slugs::dddmp::{self, Builder, Node, Ref};
@@ -369,7 +371,10 @@ fn a_progress_assumption_the_task_does_not_make_is_refused() {
 /// of the nodes are the real ones.
 #[test]
 fn the_paper_files_are_rebuilt_and_written_back_byte_for_byte() {
-    let corpus = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus/paper-code");
+    if external::absent("paper-code") {
+        return;
+    }
+    let corpus = external::path("paper-code");
     let mut files = 0;
     for dir in std::fs::read_dir(&corpus).unwrap() {
         let dir = dir.unwrap().path();
@@ -501,8 +506,8 @@ fn the_cli_errors_name_the_file() {
     let missing = specmend(&["export", "--paper-code", out, "specs/no_such_task.toml"]);
     assert_eq!(missing.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&missing.stderr).contains("specs/no_such_task.toml"));
-    let slugs =
-        "../shared/corpus/paper-code/three_regions_with_coarse_abstraction/three_regions.slugsin";
+    // A file that is not a task: the project's own README.
+    let slugs = "README.md";
     let not_toml = specmend(&["export", "--paper-code", out, slugs]);
     assert_eq!(not_toml.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&not_toml.stderr).starts_with(slugs));

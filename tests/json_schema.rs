@@ -11,6 +11,8 @@
 //! which the standard would accept) unless it is past 2^53, where it is written in exponent
 //! form; `--json` promises integers.
 
+mod external;
+
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -607,9 +609,8 @@ fn check_json_matches_its_schema_on_every_spec() {
         );
     }
     // The paper authors' motion file, where their tool's verdict is reported.
-    let paper = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../shared/corpus/paper-code/four_regions_with_coarse_abstraction");
-    if paper.exists() {
+    let paper = external::path("paper-code").join("four_regions_with_coarse_abstraction");
+    if !external::absent("paper-code") {
         let doc = conforming(
             &schemas,
             "check.schema.json",

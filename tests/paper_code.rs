@@ -10,6 +10,8 @@
 //!   written here on the parsed nodes, and facts derived by hand from the files;
 //! * the import's errors, and `specmend check --abstraction` through the binary.
 
+mod external;
+
 use biodivine_lib_bdd::BddVariable;
 use specmend::check::{DEFAULT_NODE_BUDGET, check_game};
 use specmend::game::SymbolicGame;
@@ -19,10 +21,8 @@ use specmend::slugs::{self, SlugsError};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-const CORPUS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/corpus/paper-code");
-
 fn corpus(relative: &str) -> PathBuf {
-    Path::new(CORPUS).join(relative)
+    external::path("paper-code").join(relative)
 }
 
 fn read(path: &Path) -> String {
@@ -103,6 +103,9 @@ fn specmend_verdict(spec: &str, fork: bool) -> bool {
 
 #[test]
 fn verdicts_match_the_paper_code() {
+    if external::absent("paper-code") {
+        return;
+    }
     for (spec, abstraction, expected) in rows() {
         let game = load(&spec, &abstraction);
         let started = std::time::Instant::now();
@@ -141,6 +144,9 @@ fn verdicts_match_the_paper_code() {
 /// the import.
 #[test]
 fn the_import_adds_progress_and_slugs_initial_rule() {
+    if external::absent("paper-code") {
+        return;
+    }
     for (spec, abstraction, _) in rows() {
         let game = load(&spec, &abstraction);
         let motion = game.motion.as_ref().expect("an abstraction");
@@ -236,6 +242,9 @@ fn table_and_bdd(spec: &str, abstraction: &str) -> (Table, DddmpBdd, usize, usiz
 
 #[test]
 fn move_tables_agree_with_the_bdd_files() {
+    if external::absent("paper-code") {
+        return;
+    }
     for (spec, abstraction, _) in rows() {
         let (entries, bdd, n, m) = table_and_bdd(&spec, &abstraction);
         // Every (cell, command, successor) triple: in the table iff the BDD holds there.
@@ -273,6 +282,9 @@ fn move_tables_agree_with_the_bdd_files() {
 /// Facts read off the files by hand.
 #[test]
 fn hand_derived_facts() {
+    if external::absent("paper-code") {
+        return;
+    }
     // four_regions: 24 deterministic moves on a 4×4 grid of cells (MSB-first codes), the four
     // one-hot commands moving by -4 (rc0), +4 (rc1), +1 (rc2), -1 (rc3).
     let (entries, bdd, n, m) = table_and_bdd(
@@ -476,6 +488,9 @@ fn mismatched_or_missing_parts_are_errors() {
 
 #[test]
 fn a_short_abstraction_is_a_warning() {
+    if external::absent("paper-code") {
+        return;
+    }
     let s = corpus("three_regions_with_coarse_abstraction/three_regions.slugsin");
     let a = corpus("three_regions_with_coarse_abstraction/coarseTestAbstraction.bdd");
     let (_, warnings) =
@@ -508,6 +523,9 @@ fn specmend(args: &[&str]) -> (i32, String, String) {
 
 #[test]
 fn check_with_abstraction_through_the_binary() {
+    if external::absent("paper-code") {
+        return;
+    }
     let spec = corpus("four_regions_with_coarse_abstraction/four_regions.slugsin");
     let bdd = corpus("four_regions_with_coarse_abstraction/coarseTestAbstraction.bdd");
     let (spec, bdd) = (spec.to_str().unwrap(), bdd.to_str().unwrap());

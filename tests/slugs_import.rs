@@ -2,15 +2,15 @@
 //! generated `.structuredslugs` agrees with slugs' own compiled `.slugsin` on random valuations,
 //! targeted semantics and errors, and no input makes the parser panic.
 
+mod external;
+
 use specmend::ir::logic::{F, Formula, Game, Owner};
 use specmend::slugs::{self, Dialect, SlugsError};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
-const CORPUS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/corpus/slugs");
-
 fn corpus(relative: &str) -> PathBuf {
-    Path::new(CORPUS).join(relative)
+    external::path("slugs").join(relative)
 }
 
 fn parse_file(path: &Path) -> Result<Game, SlugsError> {
@@ -140,6 +140,9 @@ fn verdict_files() -> Vec<String> {
 
 #[test]
 fn every_corpus_file_parses() {
+    if external::absent("slugs") {
+        return;
+    }
     let files = verdict_files();
     assert!(files.len() >= 70, "only {} files listed", files.len());
     let failures: Vec<String> = files
@@ -151,6 +154,9 @@ fn every_corpus_file_parses() {
 
 #[test]
 fn generated_structured_files_match_slugs_compiled_slugsin() {
+    if external::absent("slugs") {
+        return;
+    }
     let mut checked = 0;
     let mut outcomes = [0usize; 2];
     let mut names: Vec<PathBuf> = std::fs::read_dir(corpus("generated"))
@@ -577,6 +583,9 @@ fn both_dialects(source: &str) {
 
 #[test]
 fn truncated_files_do_not_panic() {
+    if external::absent("slugs") {
+        return;
+    }
     for file in [
         "examples/specification_debugging_examples/multi_robot_scenario.structuredslugs",
         "generated/moving_obstacle_8x8_1glitches.structuredslugs",

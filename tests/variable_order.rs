@@ -5,6 +5,8 @@
 //! gathers the inputs in one block and the outputs in another grows it exponentially in the
 //! number of regions (the public `fmr_challenge` spec of jadecastro/LTLMoP: 338,281 nodes).
 
+mod external;
+
 use specmend::game::SymbolicGame;
 use std::path::Path;
 
@@ -94,9 +96,7 @@ fn the_ring_is_a_realizable_spec() {
 }
 
 fn corpus_relation_nodes(file: &str) -> usize {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../shared/corpus/slugs/generated")
-        .join(file);
+    let path = external::path("slugs").join("generated").join(file);
     let text = std::fs::read_to_string(&path).unwrap();
     let loaded = specmend::load::load(&text, &path).unwrap();
     SymbolicGame::new(&loaded.game, 1 << 26)
@@ -106,6 +106,9 @@ fn corpus_relation_nodes(file: &str) -> usize {
 
 #[test]
 fn each_corpus_family_gets_the_order_that_suits_it() {
+    if external::absent("slugs") {
+        return;
+    }
     // One hyperedge per conjunct finds the moving obstacle's two axes (3,471 nodes with one
     // per formula, 699 split); one per formula keeps cinderella's inputs beside the buckets
     // they fill (1,482 nodes; 48,254 split). The game keeps the smallest candidate.
