@@ -1,6 +1,21 @@
 //! The command line: raw arguments (clap) → a subcommand of the library → an exit code.
 //! Exit codes: 0 realizable, 1 unrealizable, 2 error (message on stderr).
 
+/// `print!` for the CLI's reports: a closed or full standard output ends the run with a
+/// message and an exit code ([`write_out`]), never a panic.
+macro_rules! out {
+    ($($arg:tt)*) => {
+        $crate::cli::write_out(format_args!($($arg)*))
+    };
+}
+
+/// `println!` for the CLI's reports, as [`out!`].
+macro_rules! outln {
+    ($($arg:tt)*) => {
+        $crate::cli::write_out(format_args!("{}\n", format_args!($($arg)*)))
+    };
+}
+
 mod check;
 mod export;
 mod new;
@@ -70,7 +85,6 @@ enum Command {
 
 /// Runs the CLI on the process arguments and returns the exit code.
 pub fn run() -> i32 {
-    quiet_on_closed_pipe();
     let args = match Args::try_parse() {
         Ok(args) => args,
         Err(e) => {
@@ -158,21 +172,17 @@ pub(crate) fn progress_bar() -> impl FnMut(usize, usize) -> bool {
     }
 }
 
-/// `specmend … | head` closes stdout early; Rust then panics inside `println!`. Exit quietly
-/// with the shell's code for SIGPIPE (128 + 13) instead of printing a panic; any other panic
-/// keeps the default report.
-fn quiet_on_closed_pipe() {
-    let default = std::panic::take_hook();
-    std::panic::set_hook(Box::new(move |info| {
-        let payload = info.payload();
-        let message = payload
-            .downcast_ref::<String>()
-            .map(String::as_str)
-            .or_else(|| payload.downcast_ref::<&str>().copied())
-            .unwrap_or("");
-        if message.contains("failed printing to stdout") && message.contains("Broken pipe") {
+/// Writes to standard output. `specmend … | head` closes it early: the run ends quietly
+/// with the shell's code for SIGPIPE (128 + 13). Any other failure (a full disk,
+/// `>/dev/full`) ends it with the reason on stderr and exit 2, as every error does.
+pub(crate) fn write_out(args: std::fmt::Arguments<'_>) {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    if let Err(e) = out.write_fmt(args).and_then(|()| out.flush()) {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
             std::process::exit(141);
         }
-        default(info);
-    }));
+        eprintln!("specmend: cannot write the report to standard output: {e}");
+        std::process::exit(2);
+    }
 }

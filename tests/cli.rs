@@ -539,3 +539,74 @@ fn revise_of_a_realizable_task_writes_nothing() {
     assert_eq!(v["written"], serde_json::Value::Null);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A full standard output (`>/dev/full`) is an error exit with the reason, never a panic,
+/// for every subcommand that prints a report (issue 13).
+#[test]
+fn a_full_stdout_is_an_error_not_a_panic() {
+    let Ok(full) = std::fs::OpenOptions::new().write(true).open("/dev/full") else {
+        eprintln!("no /dev/full here: skipped");
+        return;
+    };
+    for args in [
+        vec!["check", "specs/paper_example1.toml"],
+        vec!["check", "--json", "specs/paper_example1.toml"],
+        vec!["trace", "specs/paper_example1.toml"],
+        vec!["why", "specs/paper_example1.toml"],
+        vec!["revise", "--yes", "--json", "specs/paper_example1.toml"],
+    ] {
+        let out = Command::new(env!("CARGO_BIN_EXE_specmend"))
+            .args(&args)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .stdout(full.try_clone().unwrap())
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains("cannot write the report"), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+}
+
+/// A slugs variable may be any token without whitespace (slugs reads `a=b` as a name); such
+/// names never reach the BDD library, which refuses `=`, `<`, `|`, `(`, `!` and the like: the
+/// file is checked, no panic (issue 13).
+#[test]
+fn slugs_names_the_bdd_library_refuses_are_read() {
+    let dir = std::env::temp_dir().join(format!("specmend-names-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for (file, text, realizable) in [
+        (
+            "eq.slugsin",
+            "[INPUT]\na=b\n\n[OUTPUT]\nc<d\n\n[SYS_LIVENESS]\nc<d\n",
+            true,
+        ),
+        (
+            "ops.slugsin",
+            "[INPUT]\n(x|y)!\n\n[OUTPUT]\nz\n\n[SYS_TRANS]\n! ^ z' (x|y)!'\n",
+            true,
+        ),
+        (
+            "int.slugsin",
+            "[INPUT]\na\n\n[OUTPUT]\ny:0...3\n\n[SYS_LIVENESS]\ny:0...3\n",
+            true,
+        ),
+        (
+            "paren.structuredslugs",
+            "[INPUT]\na)\n\n[OUTPUT]\nb\n\n[SYS_LIVENESS]\nb\n",
+            true,
+        ),
+    ] {
+        let path = dir.join(file);
+        std::fs::write(&path, text).unwrap();
+        let out = specmend(&["check", path.to_str().unwrap()]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!err.contains("panicked"), "{file}: {err}");
+        assert_eq!(
+            out.status.code(),
+            Some(if realizable { 0 } else { 1 }),
+            "{file}: {err}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -63,12 +63,12 @@ pub fn run(args: &CheckArgs) -> i32 {
                     map.insert("verdict".into(), verdict(&report).into());
                     map.insert("file".into(), name.into());
                 }
-                println!(
+                outln!(
                     "{}",
                     serde_json::to_string_pretty(&value).unwrap_or_default()
                 );
             } else {
-                print!("{}", render(&name, &report));
+                out!("{}", render(&name, &report));
             }
             i32::from(!report.realizable)
         }

@@ -22,7 +22,7 @@ pub struct ExportArgs {
 pub fn run(args: &ExportArgs) -> i32 {
     match export(args) {
         Ok(report) => {
-            print!("{report}");
+            out!("{report}");
             0
         }
         Err(e) => {

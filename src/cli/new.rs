@@ -19,9 +19,9 @@ pub fn run(args: &NewArgs) -> i32 {
     match create_new(&args.file, STARTER) {
         Ok(()) => {
             let shown = args.file.display();
-            println!("Wrote {shown}: {}.", describe(STARTER));
-            println!("Next: `specmend {shown}` opens it in the terminal UI (`e` edits it there).");
-            println!(
+            outln!("Wrote {shown}: {}.", describe(STARTER));
+            outln!("Next: `specmend {shown}` opens it in the terminal UI (`e` edits it there).");
+            outln!(
                 "Or `specmend check {shown}` checks it without the UI. The format: docs/FORMAT.md."
             );
             0

@@ -87,7 +87,7 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
     let asking = matches!(answers, Answers::Ask);
     let say = |line: &str| {
         if !args.json {
-            println!("{line}");
+            outln!("{line}");
         } else if asking {
             eprintln!("{line}");
         }
@@ -120,7 +120,7 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
             if let Some(d) = &round.diagnosis
                 && !args.json
             {
-                print!("{}", super::why::render(&name, d, None));
+                out!("{}", super::why::render(&name, d, None));
             }
             record["proposals"] = json!([]);
             // Without a start there is no guarantee to weaken: the init lines are at fault.
@@ -218,7 +218,7 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
             "rounds": rounds,
             "written": written.map(|p| p.display().to_string()),
         });
-        println!("{}", serde_json::to_string_pretty(&doc).unwrap_or_default());
+        outln!("{}", serde_json::to_string_pretty(&doc).unwrap_or_default());
     }
     Ok(i32::from(!realizable))
 }
@@ -351,7 +351,7 @@ fn print_formulas(p: &Proposal, to_stderr: bool) {
         if to_stderr {
             eprintln!("{line}");
         } else {
-            println!("{line}");
+            outln!("{line}");
         }
     }
 }
@@ -368,7 +368,7 @@ fn ask(question: &str, to_stderr: bool) -> Result<bool, crate::Error> {
         if to_stderr {
             eprintln!("{question}");
         } else {
-            println!("{question}");
+            outln!("{question}");
             let _ = std::io::stdout().flush();
         }
         let mut line = String::new();

@@ -67,12 +67,12 @@ pub fn run(args: &SimulateArgs) -> i32 {
                 if let Some(map) = value.as_object_mut() {
                     map.insert("file".into(), done.name.clone().into());
                 }
-                println!(
+                outln!(
                     "{}",
                     serde_json::to_string_pretty(&value).unwrap_or_default()
                 );
             } else {
-                print!("{}", done.text);
+                out!("{}", done.text);
             }
             if done.violations.is_empty() { 0 } else { 3 }
         }

@@ -60,20 +60,20 @@ pub fn run(args: &TraceArgs) -> i32 {
             map.insert("verdict".into(), verdict.into());
             map.insert("file".into(), name.into());
         }
-        println!(
+        outln!(
             "{}",
             serde_json::to_string_pretty(&value).unwrap_or_default()
         );
     } else {
         match &outcome {
             Outcome::Realizable => {
-                println!("{name}: realizable: the environment has no winning play to show");
+                outln!("{name}: realizable: the environment has no winning play to show");
             }
-            Outcome::NoStart => println!(
+            Outcome::NoStart => outln!(
                 "{name}: unrealizable: {}",
                 super::check::no_start_sentence(&name)
             ),
-            Outcome::Trace(t) => print!("{}", render(&name, t)),
+            Outcome::Trace(t) => out!("{}", render(&name, t)),
         }
     }
     i32::from(!matches!(outcome, Outcome::Realizable))

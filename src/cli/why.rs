@@ -55,12 +55,12 @@ pub fn run(args: &WhyArgs) -> i32 {
                         (started.elapsed().as_secs_f64() * 1000.0).into(),
                     );
                 }
-                println!(
+                outln!(
                     "{}",
                     serde_json::to_string_pretty(&value).unwrap_or_default()
                 );
             } else {
-                print!(
+                out!(
                     "{}",
                     render(&name, &d, Some(started.elapsed().as_secs_f64()))
                 );

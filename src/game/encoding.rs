@@ -56,25 +56,17 @@ impl Encoding {
         }
         let mut builder = BddVariableSetBuilder::new();
         let mut slots: Vec<Option<VarBits>> = vec![None; variables.len()];
-        let mut taken = std::collections::HashSet::new();
         for &index in order {
             let v = &variables[index];
             let n = bits_for(v.domain);
             let mut current = Vec::with_capacity(n);
             let mut next = Vec::with_capacity(n);
             for bit in 0..n {
-                // Names only need to be unique; slugs bit names may contain anything.
-                let mut base = if n == 1 && v.domain == 2 {
-                    v.name.clone()
-                } else {
-                    format!("{}#{bit}", v.name)
-                };
-                if !taken.insert(base.clone()) {
-                    base = format!("{base}~{index}");
-                    taken.insert(base.clone());
-                }
-                current.push(builder.make_variable(&base));
-                next.push(builder.make_variable(&format!("{base}'")));
+                // The library's own names, never the user's: they only need to be unique,
+                // and a user's name may hold characters the library refuses (a slugs name
+                // is any token without whitespace, `a=b` included). Nothing reads them back.
+                current.push(builder.make_variable(&format!("v{index}_{bit}")));
+                next.push(builder.make_variable(&format!("v{index}_{bit}'")));
             }
             slots[index] = Some(VarBits {
                 owner: v.owner,
