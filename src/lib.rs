@@ -22,6 +22,7 @@ pub mod game;
 pub mod ir;
 pub mod load;
 pub mod revision;
+pub mod save;
 pub mod session;
 pub mod simulate;
 pub mod slugs;

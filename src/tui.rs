@@ -333,7 +333,9 @@ fn edit(
 /// free name beside it instead ([`write_alternative`]).
 pub fn write_revised(app: &mut App) {
     let target = app.revised_path();
-    let ours = app.written.as_ref() == Some(&target);
+    // Ours while it holds what this session wrote: a later edit by the user is theirs.
+    let ours = app.written.as_ref() == Some(&target)
+        && std::fs::read_to_string(&target).ok() == app.written_text;
     let may_replace = ours || app.overwrite_armed;
     write_to(app, target, may_replace);
 }
@@ -360,8 +362,9 @@ fn write_file(app: &mut App, target: PathBuf, may_replace: bool) {
             return;
         }
     };
-    if let Ok(existing) = std::fs::read_to_string(&target)
-        && existing != text
+    let existing = std::fs::read_to_string(&target).ok();
+    if let Some(existing) = &existing
+        && *existing != text
         && !may_replace
     {
         let alternative = free_name(&target);
@@ -376,9 +379,15 @@ fn write_file(app: &mut App, target: PathBuf, may_replace: bool) {
     }
     app.overwrite_armed = false;
     app.alternative = None;
-    app.message = Some(match std::fs::write(&target, text) {
+    // Replaces only what was just read there (an edit saved meanwhile stays), never through
+    // a symbolic link, by temporary file and rename.
+    let expect = existing
+        .as_deref()
+        .map_or(crate::save::Expect::Absent, crate::save::Expect::Holding);
+    app.message = Some(match crate::save::save(&target, &text, expect) {
         Ok(()) => {
             app.written = Some(target.clone());
+            app.written_text = Some(text);
             app.written_accepted = Some(app.accepted.clone());
             format!("written to {}", target.display())
         }

@@ -610,3 +610,81 @@ fn slugs_names_the_bdd_library_refuses_are_read() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `revise -o` and `check --controller` never replace a file unasked (issue 13): an existing
+/// OUT is refused and left as it was, `--force` replaces it, a symbolic link is never
+/// written through, and `-o` naming the input is `--in-place` (the revised text replaces it).
+#[test]
+fn outputs_never_replace_a_file_unasked() {
+    let dir = std::env::temp_dir().join(format!("specmend-outputs-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let spec = dir.join("task.toml");
+    let original = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/specs/paper_example1.toml"
+    ))
+    .unwrap();
+    std::fs::write(&spec, &original).unwrap();
+    let out = dir.join("out.toml");
+    std::fs::write(&out, "the user's own file").unwrap();
+    let s = |p: &std::path::Path| p.to_str().unwrap().to_string();
+    let refused = specmend(&["revise", "--yes", &s(&spec), "-o", &s(&out)]);
+    assert_eq!(refused.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("exists"));
+    assert_eq!(
+        std::fs::read_to_string(&out).unwrap(),
+        "the user's own file"
+    );
+    let forced = specmend(&["revise", "--yes", &s(&spec), "-o", &s(&out), "--force"]);
+    assert_eq!(
+        forced.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&forced.stderr)
+    );
+    assert!(std::fs::read_to_string(&out).unwrap().contains("[env]"));
+    // A link to the spec: not written through, even with --force.
+    let link = dir.join("link.toml");
+    std::os::unix::fs::symlink(&spec, &link).unwrap();
+    let through = specmend(&["revise", "--yes", &s(&spec), "-o", &s(&link), "--force"]);
+    assert_eq!(through.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&through.stderr).contains("symbolic link"));
+    assert_eq!(std::fs::read_to_string(&spec).unwrap(), original);
+    // -o naming the input: in place, the revisions written in.
+    let itself = specmend(&["revise", "--yes", &s(&spec), "-o", &s(&spec)]);
+    assert_eq!(
+        itself.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&itself.stderr)
+    );
+    let revised = std::fs::read_to_string(&spec).unwrap();
+    assert_ne!(revised, original);
+    // check --controller: the same rule.
+    let controller = dir.join("controller.json");
+    std::fs::write(&controller, "keep").unwrap();
+    let kept = specmend(&["check", &s(&spec), "--controller", &s(&controller)]);
+    assert_eq!(kept.status.code(), Some(2));
+    assert_eq!(std::fs::read_to_string(&controller).unwrap(), "keep");
+    let replaced = specmend(&[
+        "check",
+        &s(&spec),
+        "--controller",
+        &s(&controller),
+        "--force",
+    ]);
+    assert_eq!(replaced.status.code(), Some(0));
+    assert!(
+        std::fs::read_to_string(&controller)
+            .unwrap()
+            .starts_with('{')
+    );
+    let leftovers: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_name().to_string_lossy().contains(".specmend-"))
+        .collect();
+    assert!(leftovers.is_empty(), "temporary files left behind");
+    let _ = std::fs::remove_dir_all(&dir);
+}

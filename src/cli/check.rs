@@ -17,6 +17,9 @@ pub struct CheckArgs {
     /// When realizable, write the explicit controller (states, labels, successors) as JSON.
     #[arg(long, value_name = "OUT")]
     pub controller: Option<PathBuf>,
+    /// Let --controller replace an existing file (never through a symbolic link).
+    #[arg(long, requires = "controller")]
+    pub force: bool,
     /// Largest explicit controller (in states) `--controller` may build.
     #[arg(long, default_value_t = 1_000_000)]
     pub state_budget: usize,
@@ -34,6 +37,7 @@ pub fn run_default() -> i32 {
         json: false,
         node_budget: DEFAULT_NODE_BUDGET,
         controller: None,
+        force: false,
         state_budget: 1_000_000,
         abstraction: None,
     })
@@ -46,6 +50,7 @@ pub fn run_file(file: &std::path::Path) -> i32 {
         json: false,
         node_budget: DEFAULT_NODE_BUDGET,
         controller: None,
+        force: false,
         state_budget: 1_000_000,
         abstraction: None,
     })
@@ -90,9 +95,14 @@ fn report(args: &CheckArgs) -> Result<(String, CheckReport), crate::Error> {
         match controller {
             Some(doc) => {
                 let text = serde_json::to_string_pretty(&doc).unwrap_or_default();
-                std::fs::write(out, text + "\n").map_err(|source| crate::Error::Io {
+                let expect = if args.force {
+                    crate::save::Expect::Anything
+                } else {
+                    crate::save::Expect::Absent
+                };
+                crate::save::save(out, &(text + "\n"), expect).map_err(|e| crate::Error::Io {
                     path: out.display().to_string(),
-                    source,
+                    source: std::io::Error::other(e.to_string()),
                 })?;
             }
             None => eprintln!(

@@ -24,9 +24,13 @@ pub struct ReviseArgs {
     /// still asks before each revision, on stderr (a terminal is needed, as without --json).
     #[arg(long)]
     pub json: bool,
-    /// Write the revised spec here (the input file is never touched without --in-place).
+    /// Write the revised spec here (the input file is never touched without --in-place). An
+    /// existing OUT is not replaced without --force; OUT naming FILE itself is --in-place.
     #[arg(short = 'o', long = "output", value_name = "OUT")]
     pub output: Option<PathBuf>,
+    /// Let -o replace an existing file (never through a symbolic link).
+    #[arg(long, requires = "output")]
+    pub force: bool,
     /// Write the revised spec back into FILE, keeping its comments and layout; refuses if
     /// FILE changed on disk since it was read.
     #[arg(long, conflicts_with = "output")]
@@ -391,18 +395,30 @@ fn ask(question: &str, to_stderr: bool) -> Result<bool, crate::Error> {
 }
 
 /// Writes the revised text to `-o OUT` or, with `--in-place`, back to the input file if it
-/// did not change on disk meanwhile.
+/// still holds what was read ([`crate::save`]: temporary file, sync, rename; never through
+/// a symbolic link). `-o` naming the input itself is `--in-place`; an existing OUT is replaced
+/// only with `--force`.
 fn write_out(
     args: &ReviseArgs,
     original: &str,
     text: &str,
 ) -> Result<Option<PathBuf>, crate::Error> {
-    let io = |path: &Path| {
-        let path = path.display().to_string();
-        move |source| crate::Error::Io { path, source }
+    use crate::save::{Expect, save};
+    let failed = |path: &Path, e: crate::save::SaveError| crate::Error::Io {
+        path: path.display().to_string(),
+        source: std::io::Error::other(e.to_string()),
+    };
+    let same_file = |a: &Path, b: &Path| match (a.canonicalize(), b.canonicalize()) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => false,
     };
     if let Some(out) = &args.output {
-        std::fs::write(out, text).map_err(io(out))?;
+        let expect = match &args.file {
+            Some(file) if same_file(out, file) => Expect::Holding(original),
+            _ if args.force => Expect::Anything,
+            _ => Expect::Absent,
+        };
+        save(out, text, expect).map_err(|e| failed(out, e))?;
         return Ok(Some(out.clone()));
     }
     if args.in_place {
@@ -414,16 +430,7 @@ fn write_out(
                 ),
             });
         };
-        let now = std::fs::read_to_string(file).map_err(io(file))?;
-        if now != original {
-            return Err(crate::Error::Io {
-                path: file.display().to_string(),
-                source: std::io::Error::other(
-                    "the file changed on disk since specmend read it; not overwriting it (run revise again)",
-                ),
-            });
-        }
-        std::fs::write(file, text).map_err(io(file))?;
+        save(file, text, Expect::Holding(original)).map_err(|e| failed(file, e))?;
         return Ok(Some(file.clone()));
     }
     Ok(None)

@@ -131,8 +131,10 @@ pub struct App {
     pub stage: Option<String>,
     /// The accepted proposals of the analysis on screen (a cancel goes back to them).
     pub shown_accepted: Vec<Proposal>,
-    /// The revised copy this session wrote (it may be replaced without asking).
+    /// The revised copy this session wrote and the text it wrote there (it may be replaced
+    /// without asking while it still holds that text).
     pub written: Option<PathBuf>,
+    pub written_text: Option<String>,
     /// The next `w` replaces a revised copy this session did not write (and `n` writes
     /// [`Self::alternative`] instead).
     pub overwrite_armed: bool,
@@ -187,6 +189,7 @@ impl App {
             stage: None,
             shown_accepted: Vec::new(),
             written: None,
+            written_text: None,
             overwrite_armed: false,
             alternative: None,
             written_accepted: None,

@@ -1,0 +1,190 @@
+//! Writing the user's files so that nothing they wrote is lost: the text goes to a temporary
+//! file in the same folder, is synced to disk, and only then takes the file's name by one
+//! rename (a crash or a full disk leaves the old file whole, never a cut one). A replace
+//! first checks that the file still holds what specmend last saw, so an edit saved meanwhile
+//! is kept; no write goes through a symbolic link into another file.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// What may be at the path before the write.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Expect<'a> {
+    /// Nothing: the write creates the file and never replaces one.
+    Absent,
+    /// Exactly this text (what specmend read or wrote there): a different text means the
+    /// user changed the file, and it is not replaced.
+    Holding(&'a str),
+    /// Anything (the user asked to replace it, e.g. `--force`); still not a symbolic link.
+    Anything,
+}
+
+/// Why a file was not written (the messages leave the path to the caller's context).
+#[derive(Debug, thiserror::Error)]
+pub enum SaveError {
+    #[error("it exists; not replacing it (choose another name, or pass --force)")]
+    Exists(PathBuf),
+    #[error("it changed on disk since specmend read it; not overwriting it")]
+    Changed(PathBuf),
+    #[error("it is a symbolic link; not writing through it into another file")]
+    Symlink(PathBuf),
+    #[error("{source}")]
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+}
+
+/// Writes `text` to `path` atomically, if what is there matches `expect`.
+///
+/// # Errors
+/// The file is there when it should not be, holds other text than expected, is a symbolic
+/// link, or cannot be written (then it is left as it was).
+pub fn save(path: &Path, text: &str, expect: Expect<'_>) -> Result<(), SaveError> {
+    let io = |source| SaveError::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    check(path, expect)?;
+    let folder = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let name = path
+        .file_name()
+        .map_or_else(|| "file".into(), |n| n.to_string_lossy().into_owned());
+    let temporary = folder.join(format!(".{name}.specmend-{}", std::process::id()));
+    let written = std::fs::OpenOptions::new()
+        .write(true)
+        .create_new(true)
+        .open(&temporary)
+        .and_then(|mut f| {
+            f.write_all(text.as_bytes())?;
+            f.sync_all()
+        });
+    if let Err(e) = written {
+        let _ = std::fs::remove_file(&temporary);
+        return Err(io(e));
+    }
+    // Checked again just before the rename, which is as close as a path-based write gets
+    // to the user's last save.
+    let placed = check(path, expect).and_then(|()| {
+        if expect == Expect::Absent {
+            // Create-if-absent in one step: a link fails if the name appeared meanwhile.
+            match std::fs::hard_link(&temporary, path) {
+                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
+                    Err(SaveError::Exists(path.to_path_buf()))
+                }
+                Err(_) => std::fs::rename(&temporary, path).map_err(io),
+                Ok(()) => Ok(()),
+            }
+        } else {
+            std::fs::rename(&temporary, path).map_err(io)
+        }
+    });
+    let _ = std::fs::remove_file(&temporary);
+    placed?;
+    // The rename itself is durable once the folder is synced.
+    if let Ok(dir) = std::fs::File::open(&folder) {
+        let _ = dir.sync_all();
+    }
+    Ok(())
+}
+
+fn check(path: &Path, expect: Expect<'_>) -> Result<(), SaveError> {
+    let meta = path.symlink_metadata();
+    if meta.as_ref().is_ok_and(|m| m.file_type().is_symlink()) {
+        return Err(SaveError::Symlink(path.to_path_buf()));
+    }
+    match (expect, meta.is_ok()) {
+        (Expect::Absent, true) => Err(SaveError::Exists(path.to_path_buf())),
+        (Expect::Holding(text), true) => match std::fs::read_to_string(path) {
+            Ok(now) if now == text => Ok(()),
+            _ => Err(SaveError::Changed(path.to_path_buf())),
+        },
+        (Expect::Holding(_), false) => Err(SaveError::Changed(path.to_path_buf())),
+        _ => Ok(()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn folder(what: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("specmend-save-{what}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        dir
+    }
+
+    #[test]
+    fn a_write_creates_replaces_what_was_seen_and_keeps_what_was_not() {
+        let dir = folder("modes");
+        let file = dir.join("task.toml");
+        save(&file, "one", Expect::Absent).unwrap();
+        assert!(matches!(
+            save(&file, "two", Expect::Absent),
+            Err(SaveError::Exists(_))
+        ));
+        save(&file, "two", Expect::Holding("one")).unwrap();
+        assert_eq!(std::fs::read_to_string(&file).unwrap(), "two");
+        // The user saved an edit meanwhile: it stays.
+        std::fs::write(&file, "the user's edit").unwrap();
+        assert!(matches!(
+            save(&file, "three", Expect::Holding("two")),
+            Err(SaveError::Changed(_))
+        ));
+        assert_eq!(std::fs::read_to_string(&file).unwrap(), "the user's edit");
+        save(&file, "forced", Expect::Anything).unwrap();
+        assert_eq!(std::fs::read_to_string(&file).unwrap(), "forced");
+        // No temporary file is left behind.
+        assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn no_write_goes_through_a_symbolic_link() {
+        let dir = folder("link");
+        let spec = dir.join("task.toml");
+        std::fs::write(&spec, "the spec").unwrap();
+        let link = dir.join("task.revised.toml");
+        std::os::unix::fs::symlink(&spec, &link).unwrap();
+        for expect in [
+            Expect::Anything,
+            Expect::Holding("the spec"),
+            Expect::Absent,
+        ] {
+            assert!(
+                matches!(
+                    save(&link, "revised", expect),
+                    Err(SaveError::Symlink(_)) | Err(SaveError::Exists(_))
+                ),
+                "{expect:?}"
+            );
+        }
+        assert_eq!(std::fs::read_to_string(&spec).unwrap(), "the spec");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn a_failed_write_leaves_the_file_whole() {
+        // A folder that cannot be written: the temporary file cannot be made.
+        let dir = folder("readonly");
+        let file = dir.join("task.toml");
+        std::fs::write(&file, "whole").unwrap();
+        let mut perms = std::fs::metadata(&dir).unwrap().permissions();
+        std::os::unix::fs::PermissionsExt::set_mode(&mut perms, 0o555);
+        std::fs::set_permissions(&dir, perms.clone()).unwrap();
+        let result = save(&file, "new", Expect::Holding("whole"));
+        std::os::unix::fs::PermissionsExt::set_mode(&mut perms, 0o755);
+        std::fs::set_permissions(&dir, perms).unwrap();
+        // Root may write anyway; then the write is whole instead.
+        let now = std::fs::read_to_string(&file).unwrap();
+        match result {
+            Err(_) => assert_eq!(now, "whole"),
+            Ok(()) => assert_eq!(now, "new"),
+        }
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
