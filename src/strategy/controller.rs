@@ -276,13 +276,18 @@ impl<'a> Chooser<'a> {
     /// The rank after the step `values → succ`: the next goal when the transition fulfils
     /// `Js_rank` into the winning region.
     pub fn next_rank(&self, values: &[u32], rank: usize, succ: &[u32]) -> usize {
-        let step = valuations::point(&self.g.enc, values, Some(succ));
-        let reached = self.g.sys_live[rank].eval_in(&step) && self.z_next.eval_in(&step);
-        if reached {
+        if self.reaches(values, rank, succ) {
             (rank + 1) % self.g.sys_live.len()
         } else {
             rank
         }
+    }
+
+    /// Whether the step `values → succ` fulfils `Js_rank` into the winning region (with a
+    /// single goal the rank stays, so [`Self::next_rank`] alone cannot tell).
+    pub fn reaches(&self, values: &[u32], rank: usize, succ: &[u32]) -> bool {
+        let step = valuations::point(&self.g.enc, values, Some(succ));
+        self.g.sys_live[rank].eval_in(&step) && self.z_next.eval_in(&step)
     }
 }
 
@@ -303,7 +308,10 @@ fn split_into(
 
 /// The initial controller states: every initial position (robotics rule), or for slugs' rule
 /// every winning initial valuation (as slugs' `--explicitStrategy` lists them).
-fn initial_states(g: &SymbolicGame, sol: &Solution) -> Result<Vec<Vec<u32>>, GameError> {
+///
+/// # Errors
+/// The node budget.
+pub fn initial_states(g: &SymbolicGame, sol: &Solution) -> Result<Vec<Vec<u32>>, GameError> {
     let start = match g.init_rule {
         InitRule::Robotics => g.init.clone(),
         InitRule::Slugs => g.ops.and(&g.init, &sol.win)?,
