@@ -1829,8 +1829,10 @@ fn a_hundred_by_hundred_map_pans_to_the_cursor_and_zooms_out() {
         "G",
         "the goal's block shows the goal"
     );
+    // The start's block shows the robot: the task is realizable, and its controller's
+    // execution begins there.
     let (x, y) = view::map_cell_position(&app, area, 0, 0).unwrap();
-    assert_eq!(buffer[(x, y)].symbol(), "A");
+    assert_eq!(buffer[(x, y)].symbol(), "@");
     // The wall stays visible (its blocks are part wall), the open floor is free.
     let (wx, wy) = view::map_cell_position(&app, area, 50, 10).unwrap();
     let (fx, fy) = view::map_cell_position(&app, area, 20, 20).unwrap();

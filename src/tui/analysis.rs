@@ -4,6 +4,9 @@
 //! Computed in the worker ([`super::worker`]) by the library's [`Session`] (the paper's
 //! Algorithm 1, one round per change of the accepted revisions), and placed on the map here.
 //!
+//! A realizable task's analysis comes with an execution of its controller instead
+//! ([`controller`]).
+//!
 //! A continuous model's analysis comes in two parts: the verdict and the deadlock zones
 //! first ([`analyse`]), then the execution ([`Deferred::execution`]), whose environment
 //! fixpoint takes longer than the check itself on the factory unicycle.
@@ -19,6 +22,10 @@ use std::collections::BTreeMap;
 use std::path::Path;
 use std::sync::{Arc, Mutex};
 use std::time::Instant;
+
+pub mod controller;
+
+pub use controller::{Controller, ControllerRun, ControllerStep};
 
 /// A highlight of one map square, in increasing priority.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -117,6 +124,10 @@ pub struct Analysis {
     /// The workspace to draw (`None` for slugs files).
     pub workspace: Option<crate::spec::Workspace>,
     pub counter: Option<Arc<Counter>>,
+    /// A realizable task's controller, for the play as the environment.
+    pub controller: Option<Arc<Controller>>,
+    /// An execution of that controller (its steps are `placed` on the map).
+    pub run: Option<ControllerRun>,
     /// The execution is still being computed ([`Deferred`]).
     pub pending: bool,
     /// Why an unrealizable task has no proposals, when more can be said than "none found".
@@ -190,7 +201,11 @@ impl Analyst {
         session.set_decisions(accepted.to_vec(), rejected.to_vec());
         let round = session.round(&|what| stage(what.to_string()))?;
         let mut analysis = of_round(session.written(), round);
-        if !analysis.report.realizable && !analysis.pending {
+        if analysis.report.realizable {
+            let solved = session.solve()?;
+            let controller = Controller::new(solved.loaded, solved.game, solved.solution);
+            analysis.drive(Arc::new(controller));
+        } else if !analysis.pending {
             let execution = session.execution()?;
             analysis.add(placed(execution));
         }
@@ -254,6 +269,8 @@ fn of_round(written: &crate::check::Loaded, round: Round) -> Analysis {
         note: None,
         workspace: written.task.as_ref().map(|(t, _)| t.workspace.clone()),
         counter: None,
+        controller: None,
+        run: None,
         why_no_revisions: round.why_none,
         why: round
             .diagnosis
@@ -316,6 +333,18 @@ impl Deferred {
 }
 
 impl Analysis {
+    /// Adds a realizable task's controller and its execution (or why there is none).
+    pub fn drive(&mut self, controller: Arc<Controller>) {
+        match controller.run() {
+            Ok(run) => {
+                self.placed = run.steps.iter().map(|s| s.placed.clone()).collect();
+                self.run = Some(run);
+            }
+            Err(e) => self.note = Some(format!("no controller execution: {e}")),
+        }
+        self.controller = Some(controller);
+    }
+
     /// Adds the execution (the second part of a continuous model's analysis).
     pub fn add(&mut self, execution: Execution) {
         // Where the execution's deadlock happens (the zones mark only where it is forced).
@@ -338,6 +367,11 @@ impl Analysis {
 fn place(loaded: &Loaded, cs: &crate::strategy::counter::CounterStrategy, id: usize) -> PlacedStep {
     let state = &cs.states[id];
     let inputs_on = cs.input_vars.iter().any(|&v| state.values[v] != 0);
+    place_values(loaded, &state.values, inputs_on)
+}
+
+/// Where the position `values` (one value per game variable) puts the robot on the map.
+fn place_values(loaded: &Loaded, values: &[u32], inputs_on: bool) -> PlacedStep {
     let Some((task, layout)) = &loaded.task else {
         return PlacedStep {
             square: None,
@@ -345,7 +379,7 @@ fn place(loaded: &Loaded, cs: &crate::strategy::counter::CounterStrategy, id: us
             heading: None,
         };
     };
-    let cell = state.values[layout.cell];
+    let cell = values[layout.cell];
     match &layout.geometry {
         Geometry::Continuous(grid) => {
             let centre = grid.centre(cell);

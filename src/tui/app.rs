@@ -1,12 +1,14 @@
 //! The UI's state and what each key does. No terminal here: [`App::key`] takes a key and
 //! returns what the event loop must do, so scripted sessions drive it headlessly.
 
+mod drive;
 mod log;
 mod play;
 mod quit;
 mod why;
 
 pub use super::keymap::{Action, Binding, KEYMAP, Key, action_of};
+pub use drive::{Drive, inputs_label};
 pub use play::{Play, command_label};
 
 use super::analysis::Analysis;
@@ -125,6 +127,9 @@ pub struct App {
     pub zoom: Option<usize>,
     /// Play mode: the user is the robot, the environment plays its counterstrategy.
     pub play: Option<Play>,
+    /// Play mode of a realizable task: the user is the environment, the robot plays its
+    /// controller.
+    pub drive: Option<Drive>,
     /// The why view is open, with this line of the diagnosis's core selected.
     pub why: Option<usize>,
     /// What the running job is computing.
@@ -183,6 +188,7 @@ impl App {
             cursor: None,
             zoom: None,
             play: None,
+            drive: None,
             why: None,
             stage: None,
             shown_accepted: Vec::new(),
@@ -341,6 +347,7 @@ impl App {
                     Ok(a) => {
                         let first = self.analysis.is_none();
                         self.play = None;
+                        self.drive = None;
                         self.analysis = Some(*a);
                         self.show_why_of_new_analysis();
                         self.error = None;
@@ -434,11 +441,16 @@ impl App {
             .any(|r| r == p || r.revisions == p.revisions)
     }
 
+    /// Steps of the execution shown: the counterstrategy's, or the controller's.
     fn steps(&self) -> usize {
-        self.analysis
-            .as_ref()
-            .and_then(|a| a.trace.as_ref())
-            .map_or(0, |t| t.steps.len())
+        let Some(a) = &self.analysis else {
+            return 0;
+        };
+        match (&a.trace, &a.run) {
+            (Some(t), _) => t.steps.len(),
+            (None, Some(run)) => run.steps.len(),
+            (None, None) => 0,
+        }
     }
 
     /// The one entry point of the UI's state: applies `msg` and says what the runtime must
@@ -504,6 +516,9 @@ impl App {
         if let Some(effect) = self.play_key(key) {
             return effect;
         }
+        if let Some(effect) = self.drive_key(key) {
+            return effect;
+        }
         let Some(action) = action_of(key) else {
             return Effect::None;
         };
@@ -514,7 +529,13 @@ impl App {
     fn act(&mut self, action: Action) -> Effect {
         let entries = self.entries().len();
         match action {
-            Action::Play => return self.start_play(),
+            Action::Play => {
+                let controller = self.analysis.as_ref().and_then(|a| a.controller.clone());
+                return match controller {
+                    Some(c) => self.start_drive(&c),
+                    None => self.start_play(),
+                };
+            }
             Action::SelectCell => {
                 if let Some((_, cols)) = self.map_size() {
                     // Start on the robot's cell, or the top-left corner.
@@ -554,6 +575,10 @@ impl App {
                             t.steps.len().saturating_sub(1)
                         }
                     },
+                    None if self.analysis.as_ref().is_some_and(|a| a.run.is_some()) => {
+                        self.message = Some("the task is realizable: no failure to jump to".into());
+                        self.step
+                    }
                     None => 0,
                 };
             }

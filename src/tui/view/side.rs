@@ -1,10 +1,12 @@
 //! The right-hand panels: the revisions (accepted ones and this round's proposals, with
-//! their explanations and, expanded, their formulas), the current step of the execution, and
-//! the error panel when the file does not parse. The why view ([`super::why`]) takes the
+//! their explanations and, expanded, their formulas), the current step of the execution (the
+//! counterstrategy's, or a realizable task's controller's), the play modes, and the error
+//! panel when the file does not parse. The why view ([`super::why`]) takes the
 //! place of the first two while it is open.
 
 use crate::strategy::trace::Ending;
-use crate::tui::app::App;
+use crate::tui::analysis::{ControllerRun, ControllerStep};
+use crate::tui::app::{App, inputs_label};
 use crate::tui::theme::Role;
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -17,6 +19,8 @@ pub fn draw(frame: &mut Frame<'_>, app: &App, area: Rect) {
         cell_panel(app)
     } else if app.play.is_some() {
         play_panel(app)
+    } else if app.drive.is_some() {
+        drive_panel(app)
     } else {
         trace_panel(app)
     };
@@ -141,6 +145,11 @@ fn trace_panel(app: &App) -> Panel<'_> {
     let t = &app.theme;
     let mut lines: Vec<Line<'_>> = Vec::new();
     let trace = app.analysis.as_ref().and_then(|a| a.trace.as_ref());
+    if trace.is_none()
+        && let Some(run) = app.analysis.as_ref().and_then(|a| a.run.as_ref())
+    {
+        return controller_panel(app, run);
+    }
     match trace {
         None => {
             let note = match &app.analysis {
@@ -222,6 +231,101 @@ fn trace_panel(app: &App) -> Panel<'_> {
     Panel {
         lines,
         title: " execution (← → steps) ",
+    }
+}
+
+/// A realizable task: the current step of the controller's execution.
+fn controller_panel<'a>(app: &'a App, run: &'a ControllerRun) -> Panel<'a> {
+    let t = &app.theme;
+    let mut lines: Vec<Line<'_>> = Vec::new();
+    let step = app.step.min(run.steps.len().saturating_sub(1));
+    if let Some(s) = run.steps.get(step) {
+        lines.push(Line::styled(
+            format!("step {} of {}", step, run.steps.len().saturating_sub(1)),
+            t.style(Role::Title),
+        ));
+        lines.extend(position_lines(s));
+        if let Some(goal) = &s.reached {
+            lines.push(Line::styled(
+                format!("the move here fulfilled GF {goal}"),
+                t.style(Role::Good),
+            ));
+        }
+    }
+    lines.push(Line::styled(run.ending.clone(), t.style(Role::Good)));
+    lines.push(Line::from(format!(
+        "{}; p: you set them",
+        crate::tui::analysis::controller::POLICY
+    )));
+    Panel {
+        lines,
+        title: " controller's execution (← → steps) ",
+    }
+}
+
+/// Where a controller step has the robot: its cell, regions and command, the inputs, the
+/// goal it heads for.
+fn position_lines(s: &ControllerStep) -> [Line<'static>; 3] {
+    let regions = if s.regions.is_empty() {
+        "-".into()
+    } else {
+        s.regions.join(",")
+    };
+    [
+        Line::from(format!(
+            "cell {}  regions {regions}  moved by {}",
+            s.cell,
+            s.command.as_deref().unwrap_or("-")
+        )),
+        Line::from(format!("inputs {}", inputs_label(&s.inputs))),
+        Line::from(format!(
+            "the controller heads for GF {} (goal {})",
+            s.pursuing,
+            s.rank + 1
+        )),
+    ]
+}
+
+/// Playing the environment: where the robot is, the inputs to set, what the robot answered.
+fn drive_panel(app: &App) -> Panel<'_> {
+    let t = &app.theme;
+    let mut lines: Vec<Line<'_>> = Vec::new();
+    if let (Some(drive), Some(controller)) = (
+        &app.drive,
+        app.analysis.as_ref().and_then(|a| a.controller.as_ref()),
+    ) && let Some(at) = drive.path.last()
+    {
+        lines.push(Line::styled(
+            format!(
+                "you are the environment, move {}",
+                drive.path.len() - drive.given
+            ),
+            t.style(Role::Title),
+        ));
+        lines.extend(position_lines(at));
+        let label = |i: usize| inputs_label(&controller.inputs_of(&drive.legal[i]));
+        if drive.legal.is_empty() {
+            lines.push(Line::styled("no legal inputs", t.style(Role::Bad)));
+        } else {
+            let choice = drive.choice.min(drive.legal.len() - 1);
+            lines.push(Line::from(format!(
+                "set {} of {}: {}; enter sets them",
+                choice + 1,
+                drive.legal.len(),
+                label(choice)
+            )));
+            let all: Vec<String> = (0..drive.legal.len())
+                .map(|i| format!("{} {}", i + 1, label(i)))
+                .collect();
+            lines.push(Line::from(format!("legal: {}", all.join(", "))));
+        }
+        if let Some(said) = &drive.said {
+            lines.push(Line::styled(said.clone(), t.style(Role::Good)));
+        }
+    }
+    Panel {
+        lines,
+        title: " environment (← → choose, enter sets, esc) ",
     }
 }
 
