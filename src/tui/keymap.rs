@@ -174,7 +174,7 @@ pub const KEYMAP: [Binding; 25] = [
         keys: &[Key::Char('p')],
         action: Some(Action::Play),
         label: "p",
-        what: "play the robot from this step: ← → pick, enter or 1-9 take",
+        what: "play the robot (the environment if realizable): ← → enter",
     },
     Binding {
         keys: &[],

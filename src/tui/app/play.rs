@@ -83,10 +83,7 @@ impl App {
                 effect
             }
             None => {
-                self.message = Some(
-                    "nothing to play: the task is realizable, or its counterstrategy is not ready yet"
-                        .into(),
-                );
+                self.message = Some("nothing to play: the counterstrategy is not ready yet".into());
                 Effect::None
             }
         }
