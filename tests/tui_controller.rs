@@ -23,9 +23,13 @@ fn spec(name: &str) -> String {
 
 /// An app with its first analysis done (synchronously, as the worker would).
 fn opened(name: &str) -> App {
-    let path = PathBuf::from(format!("specs/{name}"));
+    opened_with(spec(name), PathBuf::from(format!("specs/{name}")))
+}
+
+/// [`opened`] on a text of the test's own, named by `path`.
+fn opened_with(source: String, path: PathBuf) -> App {
     let mut app = App::new(
-        spec(name),
+        source,
         path.clone(),
         path.display().to_string(),
         Theme::named("dark").unwrap(),
@@ -378,4 +382,35 @@ fn o_lands_the_robot_in_another_cell_of_the_command() {
     assert!(said.contains("o for another"), "{said}");
     let shown = text(&frame(&app, 110, 36)).replace("│\n│", " ");
     assert!(shown.contains("abstraction allows"), "{shown}");
+}
+
+/// A slugs file has no map: the steps name the system's outputs, and the play answers with
+/// the outputs the controller sets (`c' = ¬a'` here).
+#[test]
+fn a_slugs_file_shows_the_outputs_the_controller_sets() {
+    let source = "[INPUT]\na\nb\n\n[OUTPUT]\nc\n\n[ENV_INIT]\n| ! a ! b\n\n[SYS_INIT]\nc\n\n\
+                  [ENV_TRANS]\n| a' b'\n\n[SYS_TRANS]\n^ c' a'\n";
+    let mut app = opened_with(source.to_string(), PathBuf::from("safety.slugsin"));
+    assert!(app.analysis.as_ref().unwrap().report.realizable);
+    let run = app.analysis.as_ref().unwrap().run.clone().unwrap();
+    for step in &run.steps[1..] {
+        let a = step.inputs.iter().find(|(n, _)| n == "a").unwrap().1;
+        let c = if a { "c=0" } else { "c=1" };
+        assert_eq!(step.outputs.as_deref(), Some(c), "{step:?}");
+    }
+    let shown = text(&frame(&app, 100, 30));
+    assert!(shown.contains("outputs c="), "{shown}");
+    press(&mut app, Key::Char('p'));
+    let shown = text(&frame(&app, 100, 30));
+    assert!(shown.contains("legal: 1 !a b, 2 a !b, 3 a b"), "{shown}");
+    press(&mut app, Key::Char('3'));
+    let drive = app.drive.as_ref().unwrap();
+    let last = drive.path.last().unwrap();
+    assert_eq!(last.inputs, vec![("a".into(), true), ("b".into(), true)]);
+    assert_eq!(last.outputs.as_deref(), Some("c=0"));
+    let said = drive.said.as_deref().unwrap();
+    assert!(
+        said.starts_with("you set a b: the controller sets c=0"),
+        "{said}"
+    );
 }

@@ -36,8 +36,10 @@ pub struct ControllerStep {
     pub values: Vec<u32>,
     /// The system goal (index of `[sys] liveness`) the controller pursues from here.
     pub rank: usize,
-    /// The cell (`x7`, a continuous cell's centre), or the outputs of a slugs file.
+    /// The cell (`x7`, a continuous cell's centre); empty for a slugs file.
     pub cell: String,
+    /// A slugs file's system variables (`a=1 b=0`): it has no cell, regions or command.
+    pub outputs: Option<String>,
     pub regions: Vec<String>,
     /// The command that moved the robot here (`None` at the start).
     pub command: Option<String>,
@@ -256,13 +258,14 @@ impl Controller {
     ) -> ControllerStep {
         let game = &self.loaded.game;
         let inputs = self.inputs_of(&values);
-        let (cell, regions, command) = match &self.loaded.task {
+        let (cell, regions, command, outputs) = match &self.loaded.task {
             Some((task, layout)) => {
                 let cell = values[layout.cell];
                 (
                     layout.cell_name(cell),
                     layout.regions_at(task, cell),
                     layout.command_name(task, values[layout.command]),
+                    None,
                 )
             }
             None => {
@@ -270,7 +273,7 @@ impl Controller {
                     .filter(|&v| game.variables[v].owner == Owner::Sys)
                     .map(|v| format!("{}={}", game.variables[v].name, values[v]))
                     .collect();
-                (outputs.join(" "), Vec::new(), None)
+                (String::new(), Vec::new(), None, Some(outputs.join(" ")))
             }
         };
         let inputs_on = inputs.iter().any(|(_, on)| *on);
@@ -278,6 +281,7 @@ impl Controller {
             placed: super::place_values(&self.loaded, &values, inputs_on),
             rank,
             cell,
+            outputs,
             regions,
             command,
             inputs,

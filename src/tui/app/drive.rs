@@ -198,12 +198,15 @@ fn legal_at(controller: &Controller, at: &ControllerStep) -> (Vec<Vec<u32>>, Opt
 
 /// "you set sen: the robot takes S to x3; that fulfilled GF r2".
 fn answered(next: &ControllerStep) -> String {
-    let mut said = format!(
-        "you set {}: the robot takes {} to {}",
-        inputs_label(&next.inputs),
-        next.command.as_deref().unwrap_or("no command"),
-        next.cell
-    );
+    let answer = match &next.outputs {
+        Some(outputs) => format!("the controller sets {outputs}"),
+        None => format!(
+            "the robot takes {} to {}",
+            next.command.as_deref().unwrap_or("no command"),
+            next.cell
+        ),
+    };
+    let mut said = format!("you set {}: {answer}", inputs_label(&next.inputs));
     if next.outcomes > 1 {
         said.push_str(&format!(
             " (cell {} of {} the abstraction allows: o for another)",

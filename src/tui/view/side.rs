@@ -271,12 +271,16 @@ fn position_lines(s: &ControllerStep) -> [Line<'static>; 3] {
     } else {
         s.regions.join(",")
     };
-    [
-        Line::from(format!(
+    let place = match &s.outputs {
+        Some(outputs) => format!("outputs {outputs}"),
+        None => format!(
             "cell {}  regions {regions}  moved by {}",
             s.cell,
             s.command.as_deref().unwrap_or("-")
-        )),
+        ),
+    };
+    [
+        Line::from(place),
         Line::from(format!("inputs {}", inputs_label(&s.inputs))),
         Line::from(format!(
             "the controller heads for GF {} (goal {})",
