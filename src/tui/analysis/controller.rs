@@ -7,10 +7,11 @@
 //! simulation integrates the dynamics, the robot here lands where the abstraction says (the
 //! game the rest of the UI shows), and grids are walked too.
 //!
-//! Cost: a [`Chooser`] (a few BDD primes) and a few BDD operations a step. Measured in a
-//! release build: 40 steps of the revised factory unicycle's controller take 0.1 s, of the
-//! double-integrator door 0.03 s, of a grid 1 ms; so the execution comes with the verdict
-//! and a play's answer is computed on the UI thread.
+//! Cost: a [`Chooser`] (a few BDD primes) and a few BDD operations a step. Measured: 40
+//! steps of the revised factory unicycle's controller take 0.1 s and of the door unicycle
+//! 0.02 s in a release build; of the revised double-integrator door 0.03 s and of a grid
+//! 1 ms in a debug build. So the execution comes with the verdict (no [`super::Deferred`]
+//! part), and a play's answer is computed on the UI thread.
 
 use super::PlacedStep;
 use crate::check::Loaded;
