@@ -10,6 +10,7 @@ use std::path::{Path, PathBuf};
 fn allowed() -> BTreeMap<&'static str, Vec<&'static str>> {
     let library = vec![
         "diagnostic",
+        "save",
         "spec",
         "slugs",
         "slugs::dddmp",
@@ -35,6 +36,7 @@ fn allowed() -> BTreeMap<&'static str, Vec<&'static str>> {
         ("ir::logic", vec![]),
         ("slugs::dddmp", vec!["diagnostic"]),
         ("abstraction::dynamics", vec![]),
+        ("save", vec![]),
         ("spec", vec!["diagnostic", "abstraction::dynamics"]),
         (
             "abstraction",
