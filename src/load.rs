@@ -98,13 +98,49 @@ fn task_origins(task: &Task, source: &str) -> Origins {
     origins
 }
 
-/// Reads a file as text, naming it in the error.
+/// The largest file read as a task, a slugs file, an abstraction or a theme: far above any
+/// real one (a 1000×1000 map is about 1 MB, the corpus's largest file 25 kB), far below what
+/// would exhaust memory (`/dev/zero` given as a file).
+pub const MAX_FILE_BYTES: u64 = 64 << 20;
+
+/// Reads a file as text, naming it in the error, up to [`MAX_FILE_BYTES`].
 ///
 /// # Errors
-/// I/O errors, and files that are not UTF-8.
+/// I/O errors, files that are not UTF-8, and files larger than [`MAX_FILE_BYTES`].
 pub fn read(path: &Path) -> Result<String, crate::Error> {
-    std::fs::read_to_string(path).map_err(|source| crate::Error::Io {
+    read_text(path).map_err(|source| crate::Error::Io {
         path: path.display().to_string(),
         source,
+    })
+}
+
+/// [`read`] with the plain I/O error: "not UTF-8" and "too large" are errors of kind
+/// `InvalidData`, a missing file `NotFound`.
+///
+/// # Errors
+/// As [`read`].
+pub fn read_text(path: &Path) -> std::io::Result<String> {
+    use std::io::Read;
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)?
+        .take(MAX_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            format!(
+                "larger than {} MiB: not a task file (a task is text of a few kilobytes)",
+                MAX_FILE_BYTES >> 20
+            ),
+        ));
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            format!(
+                "not UTF-8 text (a byte that is not UTF-8 at offset {}): not a task file",
+                e.utf8_error().valid_up_to()
+            ),
+        )
     })
 }

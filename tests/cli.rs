@@ -688,3 +688,31 @@ fn outputs_never_replace_a_file_unasked() {
     assert!(leftovers.is_empty(), "temporary files left behind");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A file that is no task is refused quickly and plainly (issue 13): `/dev/zero` is cut at
+/// the size limit instead of eating memory, random bytes are "not UTF-8", as a spec and as a
+/// theme.
+#[test]
+fn endless_or_binary_files_are_refused_plainly() {
+    let dir = std::env::temp_dir().join(format!("specmend-binary-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let random = dir.join("random.toml");
+    // Bytes that are not UTF-8 (0xff never is), 1 MB of them.
+    let bytes: Vec<u8> = (0..1_000_000u32)
+        .map(|i| (i.wrapping_mul(2_654_435_761) >> 24) as u8 | 0x80)
+        .collect();
+    std::fs::write(&random, &bytes).unwrap();
+    let random = random.to_str().unwrap().to_string();
+    for (args, says) in [
+        (vec!["check", "/dev/zero"], "larger than 64 MiB"),
+        (vec!["check", random.as_str()], "not UTF-8"),
+    ] {
+        let out = specmend(&args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(says), "{args:?}: {err}");
+    }
+    let theme = specmend::tui::theme::Theme::named("/dev/zero").unwrap_err();
+    assert!(theme.contains("larger than 64 MiB"), "{theme}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -764,3 +764,27 @@ fn ltl_operators_get_a_hint() {
         assert!(e.rendered.contains("postfix `'`"), "{}", e.rendered);
     }
 }
+
+/// `epsilon = nan` (or inf) passed every comparison silently; it is an error at the value.
+#[test]
+fn a_non_finite_epsilon_is_an_error_at_its_value() {
+    let source = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/specs/door_unicycle.toml"
+    ))
+    .unwrap();
+    assert!(source.contains("epsilon = 0.4"));
+    for bad in ["nan", "inf", "-nan"] {
+        let e = err(&source.replace("epsilon = 0.4", &format!("epsilon = {bad}")));
+        assert!(
+            e.message.contains("`epsilon` must be a finite number"),
+            "{bad}: {}",
+            e.message
+        );
+        assert!(
+            e.rendered.contains(&format!("epsilon = {bad}")),
+            "{}",
+            e.rendered
+        );
+    }
+}

@@ -2009,3 +2009,24 @@ fn every_panel_shows_its_whole_text_at_80_by_24_and_200_by_50() {
         assert!(views.len() >= 3, "{name}");
     }
 }
+
+/// A save of random bytes over the watched file says the file cannot be read (it is not
+/// UTF-8), not that it is gone; the last good result stays (issue 13).
+#[test]
+fn random_bytes_over_the_file_are_not_called_gone() {
+    let (dir, file, source) = paper_example_on_disk("random-bytes");
+    let mut app = opened_with(source, file.clone(), "dark");
+    let before = app.analysis.as_ref().map(|a| a.report.realizable);
+    std::fs::write(&file, [0xff_u8, 0xfe, 0x00, 0x80].repeat(1000)).unwrap();
+    assert!(!app.reload_from_disk());
+    let state = app.file_state.clone().unwrap();
+    assert!(
+        state.contains("cannot be read") && state.contains("not UTF-8"),
+        "{state}"
+    );
+    assert_eq!(app.analysis.as_ref().map(|a| a.report.realizable), before);
+    std::fs::remove_file(&file).unwrap();
+    assert!(!app.reload_from_disk());
+    assert!(app.file_state.clone().unwrap().contains("is gone"));
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -114,6 +114,13 @@ pub(crate) fn read(
     }
     let epsilon_value = need("epsilon")?;
     let epsilon = value::number(epsilon_value, "`epsilon` in [robot]")?;
+    // NaN passes every comparison below silently; infinity would make every region empty.
+    if !epsilon.is_finite() {
+        return Err(Diagnostic::new(
+            value::span(epsilon_value.span()),
+            format!("`epsilon` must be a finite number of metres, not {epsilon}"),
+        ));
+    }
     let bounds_for_b: Vec<(f64, f64)> = state_bounds
         .iter()
         .map(|b| b.unwrap_or((0.0, 0.0)))

@@ -267,7 +267,7 @@ impl App {
     /// Re-reads the file after a change on disk; `true` when its text changed (then the
     /// caller re-synthesizes). A missing file is survived: the last text and result stay.
     pub fn reload_from_disk(&mut self) -> bool {
-        match std::fs::read_to_string(&self.path) {
+        match crate::load::read_text(&self.path) {
             Ok(text) => {
                 self.file_state = None;
                 if text == self.source {
@@ -277,8 +277,13 @@ impl App {
                 self.message = Some(RELOADING.into());
                 true
             }
-            Err(e) => {
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
                 self.file_state = Some(format!("the file is gone ({e}): last version shown"));
+                false
+            }
+            Err(e) => {
+                self.file_state =
+                    Some(format!("the file cannot be read ({e}): last version shown"));
                 false
             }
         }

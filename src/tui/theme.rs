@@ -166,7 +166,7 @@ impl Theme {
         if let Some((_, text)) = BUILT_IN.iter().find(|(n, _)| *n == name) {
             return parse(text, name);
         }
-        match std::fs::read_to_string(name) {
+        match crate::load::read_text(std::path::Path::new(name)) {
             Ok(text) => parse(&text, name),
             Err(e) => Err(format!(
                 "theme `{name}`: not one of {} and not a readable file ({e})",
