@@ -62,7 +62,7 @@ pub fn run(
     // `init` enters raw mode, the alternate screen and mouse reporting, and restores the
     // terminal on panic; `restore` undoes it on every way out.
     let mut terminal = init();
-    restore_on_termination();
+    restore_on_termination(wake_tx.clone());
     let input = Input::start(wake_tx.clone());
     let result = event_loop(&mut terminal, &mut app, &worker, &input, &wake_rx, wake_tx);
     restore();
@@ -88,23 +88,61 @@ fn init() -> ratatui::DefaultTerminal {
     terminal
 }
 
-/// Undoes [`init`].
+/// Undoes [`init`], the cursor included (the terminal object, which would show it when
+/// dropped, is not dropped on a signal's way out).
 fn restore() {
-    let _ = crossterm::execute!(std::io::stdout(), crossterm::event::DisableMouseCapture);
+    let _ = crossterm::execute!(
+        std::io::stdout(),
+        crossterm::event::DisableMouseCapture,
+        crossterm::cursor::Show
+    );
     ratatui::restore();
 }
 
+/// Takes the terminal again after a suspension: raw mode, the alternate screen, mouse
+/// reporting (the loop then redraws the whole frame).
+fn resume() {
+    let _ = crossterm::terminal::enable_raw_mode();
+    let _ = crossterm::execute!(
+        std::io::stdout(),
+        crossterm::terminal::EnterAlternateScreen,
+        crossterm::event::EnableMouseCapture,
+        crossterm::cursor::Hide
+    );
+}
+
 /// SIGTERM, SIGHUP and SIGINT (Ctrl-C outside raw mode) restore the terminal before the
-/// process ends, like a panic does (`ratatui::init`'s hook) and like quitting does.
-fn restore_on_termination() {
-    use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
-    let Ok(mut signals) = signal_hook::iterator::Signals::new([SIGTERM, SIGHUP, SIGINT]) else {
+/// process ends, like a panic does (`ratatui::init`'s hook) and like quitting does. SIGTSTP
+/// (`kill -TSTP`, a shell's suspend) gives the terminal back before the process stops, and
+/// on SIGCONT the UI takes it again and redraws (`wake`).
+fn restore_on_termination(wake: std::sync::mpsc::Sender<Wake>) {
+    use signal_hook::consts::{SIGCONT, SIGHUP, SIGINT, SIGTERM, SIGTSTP};
+    let Ok(mut signals) =
+        signal_hook::iterator::Signals::new([SIGTERM, SIGHUP, SIGINT, SIGTSTP, SIGCONT])
+    else {
         return;
     };
     std::thread::spawn(move || {
-        if let Some(signal) = signals.forever().next() {
-            restore();
-            std::process::exit(128 + signal);
+        for signal in signals.forever() {
+            match signal {
+                SIGTSTP => {
+                    restore();
+                    // Stop as the default action would; execution resumes here on SIGCONT.
+                    let _ = signal_hook::low_level::emulate_default_handler(SIGTSTP);
+                    resume();
+                    let _ = wake.send(Wake::Redraw);
+                }
+                SIGCONT => {
+                    // A SIGCONT without our stop (the process was stopped by SIGSTOP):
+                    // take the terminal again all the same.
+                    resume();
+                    let _ = wake.send(Wake::Redraw);
+                }
+                _ => {
+                    restore();
+                    std::process::exit(128 + signal);
+                }
+            }
         }
     });
 }
@@ -114,6 +152,8 @@ enum Wake {
     Terminal(Event),
     /// A worker result or a file change (read from their own channels).
     Other,
+    /// Back from a suspension: the screen must be drawn whole.
+    Redraw,
 }
 
 /// The thread reading the terminal, paused while `$EDITOR` owns it.
@@ -203,6 +243,9 @@ fn event_loop(
                 Err(_) => return Ok(()),
             },
         };
+        if matches!(woke, Some(Wake::Redraw)) {
+            terminal.clear()?;
+        }
         let mut effects = Vec::new();
         while let Ok(done) = worker.results.try_recv() {
             effects.push(app.update(Msg::Worker(done)));

@@ -337,3 +337,63 @@ fn the_theme_follows_the_terminal_and_the_last_choice() {
     assert!(!after.contains("workspace"), "{after}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// SIGTSTP gives the terminal back (the shell's screen, mouse reporting off, the cursor
+/// shown) before the process stops; SIGCONT takes it again and redraws the whole UI.
+/// SIGTERM afterwards leaves the cursor visible (issue 13).
+#[test]
+fn suspend_and_resume_give_the_terminal_back_and_take_it_again() {
+    let bin = env!("CARGO_BIN_EXE_specmend");
+    let dir = std::env::temp_dir().join(format!("specmend-tstp-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let spec = dir.join("task.toml");
+    std::fs::copy(
+        format!("{}/specs/paper_example1.toml", env!("CARGO_MANIFEST_DIR")),
+        &spec,
+    )
+    .unwrap();
+    let spec = spec.display().to_string();
+    let Some(t) = Terminal::start(
+        "tstp",
+        &format!("echo SHELL-BEFORE; {bin} {spec}; echo EXITED:$?; sleep 30"),
+    ) else {
+        return;
+    };
+    t.wait_for("UNREALIZABLE");
+    let pid = process_running(bin, &spec).expect("the UI's process");
+    let cursor_shown = |t: &Terminal| {
+        t.tmux(&["display-message", "-p", "-t", &t.session, "#{cursor_flag}"])
+            .trim()
+            == "1"
+    };
+    let signal = |name: &str| {
+        Command::new("kill")
+            .args([name, &pid])
+            .status()
+            .expect("kill runs");
+    };
+    signal("-TSTP");
+    let stopped = t.wait("the shell's screen", |s| s.contains("SHELL-BEFORE"));
+    assert!(!stopped.contains("workspace"), "{stopped}");
+    assert!(!t.mouse_on(), "mouse reporting is off while stopped");
+    assert!(cursor_shown(&t), "the cursor is shown while stopped");
+    let state = std::fs::read_to_string(format!("/proc/{pid}/stat")).unwrap();
+    let state = state
+        .rsplit(')')
+        .next()
+        .unwrap()
+        .split_whitespace()
+        .next()
+        .unwrap()
+        .to_string();
+    assert_eq!(state, "T", "the process is stopped");
+    signal("-CONT");
+    let back = t.wait("the UI to come back", |s| s.contains("workspace"));
+    assert!(back.contains("UNREALIZABLE"), "{back}");
+    assert!(t.mouse_on(), "mouse reporting is on again");
+    signal("-TERM");
+    let after = t.wait_for("EXITED:");
+    assert!(after.contains("EXITED:143"), "{after}");
+    assert!(cursor_shown(&t), "the cursor is visible after SIGTERM");
+    let _ = std::fs::remove_dir_all(&dir);
+}
