@@ -58,10 +58,12 @@ pub fn run(
     let worker = worker::Worker::start(move || {
         let _ = worker_wake.send(Wake::Other);
     });
-    worker.submit(app.job());
     // `init` enters raw mode, the alternate screen and mouse reporting, and restores the
-    // terminal on panic; `restore` undoes it on every way out.
+    // terminal on panic; `restore` undoes it on every way out. The first job starts after
+    // it, so a worker panic always meets init's hook (which leaves the terminal to the UI),
+    // never ratatui's own (which would restore it under the running UI).
     let mut terminal = init();
+    worker.submit(app.job());
     restore_on_termination(wake_tx.clone());
     let input = Input::start(wake_tx.clone());
     let result = event_loop(&mut terminal, &mut app, &worker, &input, &wake_rx, wake_tx);
@@ -81,8 +83,18 @@ fn init() -> ratatui::DefaultTerminal {
     let terminal = ratatui::init();
     let _ = crossterm::execute!(std::io::stdout(), crossterm::event::EnableMouseCapture);
     let ratatui_hook = std::panic::take_hook();
+    let ui_thread = std::thread::current().id();
     std::panic::set_hook(Box::new(move |info| {
-        let _ = crossterm::execute!(std::io::stdout(), crossterm::event::DisableMouseCapture);
+        // A panic off the UI thread (the worker's) is caught there and shown in the UI
+        // (worker::guarded): the terminal stays the UI's, and nothing is printed over it.
+        if std::thread::current().id() != ui_thread {
+            return;
+        }
+        let _ = crossterm::execute!(
+            std::io::stdout(),
+            crossterm::event::DisableMouseCapture,
+            crossterm::cursor::Show
+        );
         ratatui_hook(info);
     }));
     terminal

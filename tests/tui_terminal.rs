@@ -397,3 +397,34 @@ fn suspend_and_resume_give_the_terminal_back_and_take_it_again() {
     assert!(cursor_shown(&t), "the cursor is visible after SIGTERM");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A panic in the worker (a bug, injected here) is shown in the UI as an internal error; the
+/// terminal stays the UI's (not half restored under a running UI), and `q` then quits
+/// cleanly (issue 13).
+#[test]
+fn a_panic_in_the_worker_is_shown_in_the_ui() {
+    let bin = env!("CARGO_BIN_EXE_specmend");
+    let spec = format!("{}/specs/paper_example1.toml", env!("CARGO_MANIFEST_DIR"));
+    let command = format!("SPECMEND_FAULT=worker-panic {bin} {spec}; echo EXITED:$?; sleep 30");
+    let Some(t) = Terminal::start("panic", &command) else {
+        return;
+    };
+    let shown = t.wait_for("internal error");
+    let words = shown.split_whitespace().collect::<Vec<_>>().join(" ");
+    assert!(words.contains("a bug in specmend"), "{shown}");
+    assert!(
+        shown.contains("workspace"),
+        "the UI is still drawn:\n{shown}"
+    );
+    assert!(
+        !shown.contains("panicked at"),
+        "no panic report over the UI:\n{shown}"
+    );
+    assert!(t.mouse_on(), "the UI still has the terminal");
+    t.keys("r");
+    t.wait_for("internal error");
+    t.keys("q");
+    let after = t.wait_for("EXITED:");
+    assert!(after.contains("EXITED:0"), "{after}");
+    assert!(!t.mouse_on());
+}

@@ -254,17 +254,20 @@ fn run_stages(
         state_budget: job.state_budget,
         control,
     };
-    let analysis = analyst
-        .analyse(
-            &job.source,
-            &job.path,
-            &job.accepted,
-            &job.rejected,
-            limits,
-            stage,
-        )
-        .map(Box::new)
-        .map_err(|e| e.to_string());
+    let analysis = guarded(analyst, |analyst| {
+        injected_fault();
+        analyst
+            .analyse(
+                &job.source,
+                &job.path,
+                &job.accepted,
+                &job.rejected,
+                limits,
+                stage,
+            )
+            .map(Box::new)
+            .map_err(|e| e.to_string())
+    });
     let pending = analysis.as_ref().is_ok_and(|a| a.pending);
     if !pending {
         release();
@@ -279,12 +282,43 @@ fn run_stages(
         return Flow::Next(Some(newer));
     }
     stage("solving the environment's side".into());
-    let execution = analyst.execution().map_err(|e| e.to_string());
+    let execution = guarded(analyst, |analyst| {
+        analyst.execution().map_err(|e| e.to_string())
+    });
     release();
     if send(generation, Update::Execution(execution)) {
         Flow::Next(None)
     } else {
         Flow::Stop
+    }
+}
+
+/// Runs `work`; a panic in it (a bug) becomes an error the UI shows beside the last good
+/// result instead of a thread that dies with the terminal half restored. The analyst, whose
+/// session may be half updated, starts afresh.
+fn guarded<T>(
+    analyst: &mut Analyst,
+    work: impl FnOnce(&mut Analyst) -> Result<T, String>,
+) -> Result<T, String> {
+    let caught = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| work(&mut *analyst)));
+    caught.unwrap_or_else(|payload| {
+        *analyst = Analyst::default();
+        let what = payload
+            .downcast_ref::<String>()
+            .map(String::as_str)
+            .or_else(|| payload.downcast_ref::<&str>().copied())
+            .unwrap_or("a panic");
+        Err(format!(
+            "internal error, a bug in specmend (please report it): {what}. The last good result is shown."
+        ))
+    })
+}
+
+/// Fault injection for the end-to-end test of [`guarded`]: `SPECMEND_FAULT=worker-panic`
+/// makes every analysis panic.
+fn injected_fault() {
+    if std::env::var_os("SPECMEND_FAULT").is_some_and(|v| v == "worker-panic") {
+        panic!("injected fault (SPECMEND_FAULT=worker-panic)");
     }
 }
 
