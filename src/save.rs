@@ -62,6 +62,11 @@ pub fn save(path: &Path, text: &str, expect: Expect<'_>) -> Result<(), SaveError
             f.write_all(text.as_bytes())?;
             f.sync_all()
         });
+    // A replaced file keeps its permissions (a private spec stays private).
+    let written = written.and_then(|()| match std::fs::metadata(path) {
+        Ok(old) => std::fs::set_permissions(&temporary, old.permissions()),
+        Err(_) => Ok(()),
+    });
     if let Err(e) = written {
         let _ = std::fs::remove_file(&temporary);
         return Err(io(e));
@@ -140,6 +145,20 @@ mod tests {
         assert_eq!(std::fs::read_to_string(&file).unwrap(), "forced");
         // No temporary file is left behind.
         assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn a_replaced_file_keeps_its_permissions() {
+        use std::os::unix::fs::PermissionsExt;
+        let dir = folder("mode");
+        let file = dir.join("task.toml");
+        std::fs::write(&file, "one").unwrap();
+        std::fs::set_permissions(&file, std::fs::Permissions::from_mode(0o600)).unwrap();
+        save(&file, "two", Expect::Holding("one")).unwrap();
+        let mode = std::fs::metadata(&file).unwrap().permissions().mode() & 0o777;
+        assert_eq!(mode, 0o600);
+        assert_eq!(std::fs::read_to_string(&file).unwrap(), "two");
         let _ = std::fs::remove_dir_all(&dir);
     }
 
