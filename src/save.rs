@@ -22,7 +22,7 @@ pub enum Expect<'a> {
 /// Why a file was not written (the messages leave the path to the caller's context).
 #[derive(Debug, thiserror::Error)]
 pub enum SaveError {
-    #[error("it exists; not replacing it (choose another name, or pass --force)")]
+    #[error("it exists; not replacing it")]
     Exists(PathBuf),
     #[error("it changed on disk since specmend read it; not overwriting it")]
     Changed(PathBuf),
@@ -33,6 +33,16 @@ pub enum SaveError {
         path: PathBuf,
         source: std::io::Error,
     },
+}
+
+impl SaveError {
+    /// The error as a command with a `--force` flag reports it.
+    pub fn with_force_hint(self) -> String {
+        match self {
+            SaveError::Exists(_) => format!("{self} (choose another name, or pass --force)"),
+            e => e.to_string(),
+        }
+    }
 }
 
 /// Writes `text` to `path` atomically, if what is there matches `expect`.

@@ -388,11 +388,8 @@ fn edit(
 /// free name beside it instead ([`write_alternative`]).
 pub fn write_revised(app: &mut App) {
     let target = app.revised_path();
-    // Ours while it holds what this session wrote: a later edit by the user is theirs.
-    let ours = app.written.as_ref() == Some(&target)
-        && std::fs::read_to_string(&target).ok() == app.written_text;
-    let may_replace = ours || app.overwrite_armed;
-    write_to(app, target, may_replace);
+    let armed = app.overwrite_armed;
+    write_to(app, target, armed);
 }
 
 /// Writes the accepted revisions to the free name [`write_revised`] offered.
@@ -402,13 +399,14 @@ pub fn write_alternative(app: &mut App) {
     }
 }
 
-fn write_to(app: &mut App, target: PathBuf, may_replace: bool) {
+/// `armed`: the user asked to replace a copy this session did not write (a second `w`).
+fn write_to(app: &mut App, target: PathBuf, armed: bool) {
     let before = app.message.clone();
-    write_file(app, target, may_replace);
+    write_file(app, target, armed);
     app.log_message(before.as_deref());
 }
 
-fn write_file(app: &mut App, target: PathBuf, may_replace: bool) {
+fn write_file(app: &mut App, target: PathBuf, armed: bool) {
     let text = match crate::revision::apply::with_revisions(&app.source, &app.accepted_revisions())
     {
         Ok(t) => t,
@@ -418,9 +416,11 @@ fn write_file(app: &mut App, target: PathBuf, may_replace: bool) {
         }
     };
     let existing = std::fs::read_to_string(&target).ok();
+    // Ours while it holds what this session wrote: a later edit by the user is theirs.
+    let ours = app.written.as_ref() == Some(&target) && existing == app.written_text;
     if let Some(existing) = &existing
         && *existing != text
-        && !may_replace
+        && !(ours || armed)
     {
         let alternative = free_name(&target);
         app.overwrite_armed = true;

@@ -3,89 +3,27 @@
 //! inputs, the controller answers). Every command shown is checked against the game read
 //! independently of the UI: the move is in the abstraction and breaks no safety formula.
 
-use ratatui::Terminal;
-use ratatui::backend::TestBackend;
-use ratatui::buffer::Buffer;
 use specmend::ir::logic::Game;
 use specmend::session::{Limits, Session};
 use specmend::simulate::eval::eval_formula;
 use specmend::tui::analysis::ControllerStep;
-use specmend::tui::app::{App, Effect, Key};
-use specmend::tui::theme::Theme;
-use specmend::tui::view;
-use specmend::tui::worker::Update;
+use specmend::tui::app::{App, Key};
 use std::path::PathBuf;
 
-fn spec(name: &str) -> String {
-    let path = PathBuf::from(format!("{}/specs/{name}", env!("CARGO_MANIFEST_DIR")));
-    std::fs::read_to_string(&path).unwrap()
-}
+mod tui_common;
+use tui_common::{frame, text};
 
-/// An app with its first analysis done (synchronously, as the worker would).
+/// Example tasks open in the dark theme; a key's re-synthesis runs at once.
 fn opened(name: &str) -> App {
-    opened_with(spec(name), PathBuf::from(format!("specs/{name}")))
+    tui_common::opened(name, "dark")
 }
 
-/// [`opened`] on a text of the test's own, named by `path`.
 fn opened_with(source: String, path: PathBuf) -> App {
-    let mut app = App::new(
-        source,
-        path.clone(),
-        path.display().to_string(),
-        Theme::named("dark").unwrap(),
-    );
-    app.show_times = false;
-    settle(&mut app);
-    app
-}
-
-/// Runs the pending job the way the worker does.
-fn settle(app: &mut App) {
-    let job = app.job();
-    let limits = specmend::session::Limits::new(job.node_budget, job.state_budget);
-    let mut analyst = specmend::tui::analysis::Analyst::default();
-    let result = analyst
-        .analyse(
-            &job.source,
-            &job.path,
-            &job.accepted,
-            &job.rejected,
-            limits,
-            &|_| {},
-        )
-        .map(Box::new)
-        .map_err(|e| e.to_string());
-    let pending = result.as_ref().is_ok_and(|a| a.pending);
-    app.finished(job.generation, Update::Analysis(result));
-    if pending {
-        let execution = analyst.execution().map_err(|e| e.to_string());
-        app.finished(job.generation, Update::Execution(execution));
-    }
+    tui_common::opened_with(source, path, "dark")
 }
 
 fn press(app: &mut App, key: Key) {
-    if app.key(key) == Effect::Synthesize {
-        settle(app);
-    }
-}
-
-fn frame(app: &App, width: u16, height: u16) -> Buffer {
-    let mut terminal = Terminal::new(TestBackend::new(width, height)).unwrap();
-    terminal.draw(|f| view::draw(f, app)).unwrap();
-    terminal.backend().buffer().clone()
-}
-
-fn text(buffer: &Buffer) -> String {
-    let area = buffer.area;
-    let mut out = String::new();
-    for y in 0..area.height {
-        let line: String = (0..area.width)
-            .map(|x| buffer[(x, y)].symbol().to_string())
-            .collect();
-        out.push_str(line.trim_end());
-        out.push('\n');
-    }
-    out
+    tui_common::press_settled(app, key);
 }
 
 /// The paper's Example 1 with its two revisions accepted by keyboard (the deadlock one, then

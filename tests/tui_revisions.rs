@@ -3,81 +3,18 @@
 //! colour; after an accept the selection moves to the new round's first open proposal; the
 //! round counter counts results of a new accepted set, not toggles or cancels.
 
-use ratatui::Terminal;
-use ratatui::backend::TestBackend;
-use ratatui::buffer::Buffer;
 use specmend::tui::app::{App, Effect, Key};
-use specmend::tui::theme::Theme;
-use specmend::tui::view;
-use specmend::tui::worker::Update;
-use std::path::PathBuf;
 
-// The helpers below are copied from tests/tui.rs.
+mod tui_common;
+use tui_common::{frame, text};
 
-fn spec(name: &str) -> (String, PathBuf) {
-    let path = PathBuf::from(format!("{}/specs/{name}", env!("CARGO_MANIFEST_DIR")));
-    (std::fs::read_to_string(&path).unwrap(), path)
-}
-
-/// An app with its first analysis done (synchronously, as the worker would).
+/// Example tasks open in the dark theme; a key's re-synthesis runs at once.
 fn opened(name: &str) -> App {
-    let (source, _) = spec(name);
-    let path = PathBuf::from(format!("specs/{name}"));
-    let mut app = App::new(
-        source,
-        path.clone(),
-        path.display().to_string(),
-        Theme::named("dark").unwrap(),
-    );
-    app.show_times = false;
-    settle(&mut app);
-    app
-}
-
-/// Runs the pending job the way the worker does (with the app's node and state budgets).
-fn settle(app: &mut App) {
-    let job = app.job();
-    let limits = specmend::session::Limits::new(job.node_budget, job.state_budget);
-    let mut analyst = specmend::tui::analysis::Analyst::default();
-    let result = analyst
-        .analyse(
-            &job.source,
-            &job.path,
-            &job.accepted,
-            &job.rejected,
-            limits,
-            &|_| {},
-        )
-        .map(Box::new)
-        .map_err(|e| e.to_string());
-    app.finished(job.generation, Update::Analysis(result));
+    tui_common::opened(name, "dark")
 }
 
 fn press(app: &mut App, key: Key) -> Effect {
-    let effect = app.key(key);
-    if effect == Effect::Synthesize {
-        settle(app);
-    }
-    effect
-}
-
-fn frame(app: &App, width: u16, height: u16) -> Buffer {
-    let mut terminal = Terminal::new(TestBackend::new(width, height)).unwrap();
-    terminal.draw(|f| view::draw(f, app)).unwrap();
-    terminal.backend().buffer().clone()
-}
-
-fn text(buffer: &Buffer) -> String {
-    let area = buffer.area;
-    let mut out = String::new();
-    for y in 0..area.height {
-        let line: String = (0..area.width)
-            .map(|x| buffer[(x, y)].symbol().to_string())
-            .collect();
-        out.push_str(line.trim_end());
-        out.push('\n');
-    }
-    out
+    tui_common::press_settled(app, key)
 }
 
 /// factory_grid: `x` on station_1's revision rejects it (the list says so in words, below

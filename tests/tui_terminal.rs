@@ -170,6 +170,20 @@ fn the_binary_runs_in_a_real_terminal_and_restores_it() {
     );
 }
 
+/// The paper example copied to a folder of its own (named by `what`), so the process running
+/// on it can be found ([`process_running`]): the folder and the copy's path.
+fn example_of_its_own(what: &str) -> (std::path::PathBuf, String) {
+    let dir = std::env::temp_dir().join(format!("specmend-{what}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let spec = dir.join("task.toml");
+    std::fs::copy(
+        format!("{}/specs/paper_example1.toml", env!("CARGO_MANIFEST_DIR")),
+        &spec,
+    )
+    .unwrap();
+    (dir, spec.display().to_string())
+}
+
 /// The process running `bin` on exactly `arg` (read from /proc).
 fn process_running(bin: &str, arg: &str) -> Option<String> {
     for entry in std::fs::read_dir("/proc").ok()?.flatten() {
@@ -187,16 +201,7 @@ fn process_running(bin: &str, arg: &str) -> Option<String> {
 #[test]
 fn sigterm_restores_the_terminal() {
     let bin = env!("CARGO_BIN_EXE_specmend");
-    // A copy with a name of its own, so the process can be found.
-    let dir = std::env::temp_dir().join(format!("specmend-term-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let spec = dir.join("task.toml");
-    std::fs::copy(
-        format!("{}/specs/paper_example1.toml", env!("CARGO_MANIFEST_DIR")),
-        &spec,
-    )
-    .unwrap();
-    let spec = spec.display().to_string();
+    let (dir, spec) = example_of_its_own("term");
     let Some(t) = Terminal::start("term", &format!("{bin} {spec}; echo EXITED:$?; sleep 30"))
     else {
         return;
@@ -344,15 +349,7 @@ fn the_theme_follows_the_terminal_and_the_last_choice() {
 #[test]
 fn suspend_and_resume_give_the_terminal_back_and_take_it_again() {
     let bin = env!("CARGO_BIN_EXE_specmend");
-    let dir = std::env::temp_dir().join(format!("specmend-tstp-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let spec = dir.join("task.toml");
-    std::fs::copy(
-        format!("{}/specs/paper_example1.toml", env!("CARGO_MANIFEST_DIR")),
-        &spec,
-    )
-    .unwrap();
-    let spec = spec.display().to_string();
+    let (dir, spec) = example_of_its_own("tstp");
     let Some(t) = Terminal::start(
         "tstp",
         &format!("echo SHELL-BEFORE; {bin} {spec}; echo EXITED:$?; sleep 30"),

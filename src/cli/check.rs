@@ -102,7 +102,7 @@ fn report(args: &CheckArgs) -> Result<(String, CheckReport), crate::Error> {
                 };
                 crate::save::save(out, &(text + "\n"), expect).map_err(|e| crate::Error::Io {
                     path: out.display().to_string(),
-                    source: std::io::Error::other(e.to_string()),
+                    source: std::io::Error::other(e.with_force_hint()),
                 })?;
             }
             None => eprintln!(

@@ -1,6 +1,5 @@
 //! `specmend new FILE`: a commented starter task to learn the format from and edit in the UI.
 
-use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// The starter task: a small grid with two regions, obstacles, a sensor and two goals,
@@ -57,59 +56,13 @@ fn describe(text: &str) -> String {
     )
 }
 
-/// Writes `text` to `path` all at once, only if `path` does not exist: the text goes to a
-/// temporary file in the same folder, which is then hard-linked to `path` (an atomic
-/// create-if-absent: a file that appeared meanwhile is not replaced, and no reader ever sees
-/// half a file). Where the file system has no hard links, a rename after an existence check.
-fn create_new(path: &Path, text: &str) -> Result<(), crate::Error> {
-    let io = |source: std::io::Error| crate::Error::Io {
-        path: path.display().to_string(),
-        source,
-    };
-    let exists = || {
-        io(std::io::Error::new(
-            std::io::ErrorKind::AlreadyExists,
-            "the file exists; `specmend new` never overwrites a file (choose another name, or open it with `specmend FILE`)",
-        ))
-    };
-    if path.symlink_metadata().is_ok() {
-        return Err(exists());
-    }
-    let folder = match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    let name = path
-        .file_name()
-        .ok_or_else(|| io(std::io::Error::other("not a file name")))?;
-    let temporary = folder.join(format!(
-        ".{}.specmend-new-{}",
-        name.to_string_lossy(),
-        std::process::id()
-    ));
-    std::fs::OpenOptions::new()
-        .write(true)
-        .create_new(true)
-        .open(&temporary)
-        .and_then(|mut f| {
-            f.write_all(text.as_bytes())?;
-            f.sync_all()
-        })
-        .map_err(io)?;
-    let placed = match std::fs::hard_link(&temporary, path) {
-        Err(e) if e.kind() != std::io::ErrorKind::AlreadyExists => {
-            if path.symlink_metadata().is_ok() {
-                Err(std::io::ErrorKind::AlreadyExists.into())
-            } else {
-                std::fs::rename(&temporary, path)
-            }
-        }
-        linked => linked,
-    };
-    let _ = std::fs::remove_file(&temporary);
-    match placed {
-        Ok(()) => Ok(()),
-        Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => Err(exists()),
-        Err(e) => Err(io(e)),
-    }
+/// Writes `text` to `path` only if nothing is there ([`crate::save`], as every write).
+fn create_new(path: &Path, text: &str) -> Result<(), String> {
+    crate::save::save(path, text, crate::save::Expect::Absent).map_err(|e| match e {
+        crate::save::SaveError::Exists(_) | crate::save::SaveError::Symlink(_) => format!(
+            "{}: the file exists; `specmend new` never overwrites a file (choose another name, or open it with `specmend FILE`)",
+            path.display()
+        ),
+        e => format!("{}: {e}", path.display()),
+    })
 }

@@ -406,7 +406,7 @@ fn write_out(
     use crate::save::{Expect, save};
     let failed = |path: &Path, e: crate::save::SaveError| crate::Error::Io {
         path: path.display().to_string(),
-        source: std::io::Error::other(e.to_string()),
+        source: std::io::Error::other(e.with_force_hint()),
     };
     let same_file = |a: &Path, b: &Path| match (a.canonicalize(), b.canonicalize()) {
         (Ok(a), Ok(b)) => a == b,

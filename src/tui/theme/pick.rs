@@ -66,36 +66,33 @@ pub fn starting(
 
 /// The remembered choice in `file`, if there is one.
 pub fn remembered(file: &Path) -> Option<String> {
-    let text = std::fs::read_to_string(file).ok()?;
+    let text = crate::load::read_text(file).ok()?;
     let name = text.trim();
     (!name.is_empty() && name.len() < 256).then(|| name.to_string())
 }
 
-/// Remembers `name` in `file` (a built-in theme only: a theme file may move). Written to a
-/// temporary file beside it and renamed over it, so a crash leaves the old choice or the new.
+/// Remembers `name` in `file` (a built-in theme only: a theme file may move), by
+/// [`crate::save`]: a crash leaves the old choice or the new.
 ///
 /// # Errors
 /// The directory cannot be made or the file written.
 pub fn remember(file: &Path, name: &str) -> std::io::Result<()> {
-    if builtin(name).is_none() {
+    if !is_builtin(name) {
         return Ok(());
     }
     if let Some(dir) = file.parent() {
         std::fs::create_dir_all(dir)?;
     }
-    let temporary = file.with_extension(format!("tmp-{}", std::process::id()));
-    std::fs::write(&temporary, format!("{name}\n"))?;
-    std::fs::rename(&temporary, file).inspect_err(|_| {
-        let _ = std::fs::remove_file(&temporary);
-    })
+    crate::save::save(file, &format!("{name}\n"), crate::save::Expect::Anything)
+        .map_err(|e| std::io::Error::other(e.to_string()))
+}
+
+fn is_builtin(name: &str) -> bool {
+    BUILT_IN.iter().any(|(n, _)| *n == name)
 }
 
 fn builtin(name: &str) -> Option<Theme> {
-    BUILT_IN
-        .iter()
-        .any(|(n, _)| *n == name)
-        .then(|| Theme::named(name).ok())
-        .flatten()
+    is_builtin(name).then(|| Theme::named(name).ok()).flatten()
 }
 
 fn names() -> String {

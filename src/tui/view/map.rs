@@ -32,14 +32,14 @@ pub fn width(app: &App) -> u16 {
 pub fn cell_at(app: &App, area: Rect, x: u16, y: u16) -> Option<(usize, usize)> {
     let a = app.analysis.as_ref()?;
     let ws = a.workspace.as_ref()?;
-    let (view, ..) = layout(app, a, area);
+    let (view, ..) = layout(app, a, &Marks::of(app, a), area);
     view.cell_at(x, y, (ws.rows, ws.cols))
 }
 
 /// Where map cell `(row, col)` is drawn when the map panel is `area`, if it is in view.
 pub fn position_of(app: &App, area: Rect, row: usize, col: usize) -> Option<(u16, u16)> {
     let a = app.analysis.as_ref().filter(|a| a.workspace.is_some())?;
-    let (view, ..) = layout(app, a, area);
+    let (view, ..) = layout(app, a, &Marks::of(app, a), area);
     view.position_of(row, col)
 }
 
@@ -63,7 +63,7 @@ pub fn draw(frame: &mut Frame<'_>, app: &App, area: Rect) {
         return;
     };
     let marks = Marks::of(app, a);
-    let (view, legend_rows, full) = layout(app, a, area);
+    let (view, legend_rows, full) = layout(app, a, &marks, area);
     let inner = block.inner(area);
     frame.render_widget(block.title(title(app, a, &view, area.width)), area);
     frame.render_widget(Paragraph::new(map_lines(app, a, &marks, &view)), inner);
@@ -83,25 +83,19 @@ pub fn draw(frame: &mut Frame<'_>, app: &App, area: Rect) {
 
 /// Rows `lines` take wrapped to `width`.
 fn legend_rows(lines: &[Line<'_>], width: u16) -> u16 {
-    u16::try_from(
-        Paragraph::new(lines.to_vec())
-            .wrap(Wrap { trim: false })
-            .line_count(width),
-    )
-    .unwrap_or(u16::MAX)
+    u16::try_from(super::wrapped_rows(lines, width)).unwrap_or(u16::MAX)
 }
 
 /// The viewport, the legend's rows and whether the legend is one entry a row, in the map
 /// panel `area`: one entry a row below the map when both fit, otherwise run together into as
 /// few rows as it takes (at most half the panel).
-fn layout(app: &App, a: &Analysis, area: Rect) -> (Viewport, u16, bool) {
+fn layout(app: &App, a: &Analysis, marks: &Marks<'_>, area: Rect) -> (Viewport, u16, bool) {
     let inner = Block::default().borders(Borders::ALL).inner(area);
     let (rows, cols) = a.workspace.as_ref().map_or((0, 0), |w| (w.rows, w.cols));
     let focus = focus(app, a);
-    let marks = Marks::of(app, a);
     // The auto zoom never draws blocks, so only a chosen level has a scale above 1.
     let scale = app.zoom.map_or(1, |z| LEVELS[z.min(LEVELS.len() - 1)].1);
-    let full_rows = legend_rows(&legend(app, a, &marks, scale, true), inner.width);
+    let full_rows = legend_rows(&legend(app, a, marks, scale, true), inner.width);
     let with_full = Rect {
         height: inner.height.saturating_sub(full_rows + 1),
         ..inner
@@ -113,7 +107,7 @@ fn layout(app: &App, a: &Analysis, area: Rect) -> (Viewport, u16, bool) {
         return (view, full_rows, true);
     }
     let compact_rows =
-        legend_rows(&legend(app, a, &marks, scale, false), inner.width).min(inner.height / 2);
+        legend_rows(&legend(app, a, marks, scale, false), inner.width).min(inner.height / 2);
     let rest = Rect {
         height: inner.height.saturating_sub(compact_rows + 1),
         ..inner

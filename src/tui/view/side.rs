@@ -526,10 +526,7 @@ struct Panel<'a> {
 impl Panel<'_> {
     /// Rows it takes at `width` columns with its border.
     fn rows(&self, width: u16) -> u16 {
-        let inner = width.saturating_sub(2);
-        let wrapped = Paragraph::new(self.lines.clone())
-            .wrap(Wrap { trim: false })
-            .line_count(inner);
+        let wrapped = super::wrapped_rows(&self.lines, width.saturating_sub(2));
         u16::try_from(wrapped).unwrap_or(u16::MAX).saturating_add(2)
     }
 

@@ -1,0 +1,90 @@
+//! What the headless UI tests share (`tests/tui.rs`, `tui_revisions.rs`,
+//! `tui_controller.rs`): a spec of `specs/`, an app with its first analysis done as the
+//! worker would do it, a frame drawn into ratatui's TestBackend and its text.
+// Each test crate uses its own part of this module.
+#![allow(dead_code)]
+
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use ratatui::buffer::Buffer;
+use specmend::tui::app::{App, Effect, Key};
+use specmend::tui::theme::Theme;
+use specmend::tui::view;
+use specmend::tui::worker::Update;
+use std::path::PathBuf;
+
+pub fn spec(name: &str) -> (String, PathBuf) {
+    let path = PathBuf::from(format!("{}/specs/{name}", env!("CARGO_MANIFEST_DIR")));
+    (std::fs::read_to_string(&path).unwrap(), path)
+}
+
+/// An app with its first analysis done (synchronously, as the worker would).
+pub fn opened(name: &str, theme: &str) -> App {
+    let (source, _) = spec(name);
+    // A relative path, so error messages in the frames do not depend on the checkout.
+    opened_with(source, PathBuf::from(format!("specs/{name}")), theme)
+}
+
+/// [`opened`] on a text of the test's own, named by `path`.
+pub fn opened_with(source: String, path: PathBuf, theme: &str) -> App {
+    let name = path.display().to_string();
+    let mut app = App::new(source, path, name, Theme::named(theme).unwrap());
+    app.show_times = false;
+    settle(&mut app);
+    app
+}
+
+/// Runs the pending job the way the worker does (with the app's node and state budgets).
+pub fn settle(app: &mut App) {
+    let job = app.job();
+    let limits = specmend::session::Limits::new(job.node_budget, job.state_budget);
+    let mut analyst = specmend::tui::analysis::Analyst::default();
+    match analyst.analyse(
+        &job.source,
+        &job.path,
+        &job.accepted,
+        &job.rejected,
+        limits,
+        &|_| {},
+    ) {
+        Ok(analysis) => {
+            let pending = analysis.pending;
+            app.finished(job.generation, Update::Analysis(Ok(Box::new(analysis))));
+            if pending {
+                let execution = analyst.execution().map_err(|e| e.to_string());
+                app.finished(job.generation, Update::Execution(execution));
+            }
+        }
+        Err(e) => {
+            app.finished(job.generation, Update::Analysis(Err(e.to_string())));
+        }
+    }
+}
+
+/// A key; a re-synthesis it asks for is run at once ([`settle`]).
+pub fn press_settled(app: &mut App, key: Key) -> Effect {
+    let effect = app.key(key);
+    if effect == Effect::Synthesize {
+        settle(app);
+    }
+    effect
+}
+
+pub fn frame(app: &App, width: u16, height: u16) -> Buffer {
+    let mut terminal = Terminal::new(TestBackend::new(width, height)).unwrap();
+    terminal.draw(|f| view::draw(f, app)).unwrap();
+    terminal.backend().buffer().clone()
+}
+
+pub fn text(buffer: &Buffer) -> String {
+    let area = buffer.area;
+    let mut out = String::new();
+    for y in 0..area.height {
+        let line: String = (0..area.width)
+            .map(|x| buffer[(x, y)].symbol().to_string())
+            .collect();
+        out.push_str(line.trim_end());
+        out.push('\n');
+    }
+    out
+}
