@@ -28,6 +28,10 @@ pub enum SaveError {
     Changed(PathBuf),
     #[error("it is a symbolic link; not writing through it into another file")]
     Symlink(PathBuf),
+    #[error("it is read-only; not replacing it (make it writable first if it should change)")]
+    ReadOnly(PathBuf),
+    #[error("its folder {} is not writable, so no file can be made there", .0.display())]
+    FolderNotWritable(PathBuf),
     #[error("{source}")]
     Io {
         path: PathBuf,
@@ -56,10 +60,16 @@ pub fn save(path: &Path, text: &str, expect: Expect<'_>) -> Result<(), SaveError
         source,
     };
     check(path, expect)?;
+    fault(Step::Checked);
     let folder = match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
         _ => PathBuf::from("."),
     };
+    // The permission bits are asked, not only the OS: root may write anywhere, but a
+    // read-only folder still says the user does not want files made in it.
+    if std::fs::metadata(&folder).is_ok_and(|m| m.permissions().readonly()) {
+        return Err(SaveError::FolderNotWritable(folder));
+    }
     let name = path
         .file_name()
         .map_or_else(|| "file".into(), |n| n.to_string_lossy().into_owned());
@@ -69,8 +79,15 @@ pub fn save(path: &Path, text: &str, expect: Expect<'_>) -> Result<(), SaveError
         .create_new(true)
         .open(&temporary)
         .and_then(|mut f| {
-            f.write_all(text.as_bytes())?;
-            f.sync_all()
+            fault(Step::TemporaryMade);
+            let (first, rest) = text.as_bytes().split_at(text.len() / 2);
+            f.write_all(first)?;
+            fault(Step::HalfWritten);
+            f.write_all(rest)?;
+            fault(Step::Written);
+            f.sync_all()?;
+            fault(Step::Synced);
+            Ok(())
         });
     // A replaced file keeps its permissions (a private spec stays private).
     let written = written.and_then(|()| match std::fs::metadata(path) {
@@ -79,11 +96,15 @@ pub fn save(path: &Path, text: &str, expect: Expect<'_>) -> Result<(), SaveError
     });
     if let Err(e) = written {
         let _ = std::fs::remove_file(&temporary);
-        return Err(io(e));
+        return Err(match e.kind() {
+            std::io::ErrorKind::PermissionDenied => SaveError::FolderNotWritable(folder),
+            _ => io(e),
+        });
     }
     // Checked again just before the rename, which is as close as a path-based write gets
     // to the user's last save.
     let placed = check(path, expect).and_then(|()| {
+        fault(Step::Rechecked);
         if expect == Expect::Absent {
             // Create-if-absent in one step: a link fails if the name appeared meanwhile.
             match std::fs::hard_link(&temporary, path) {
@@ -99,6 +120,7 @@ pub fn save(path: &Path, text: &str, expect: Expect<'_>) -> Result<(), SaveError
     });
     let _ = std::fs::remove_file(&temporary);
     placed?;
+    fault(Step::Renamed);
     // The rename itself is durable once the folder is synced.
     if let Ok(dir) = std::fs::File::open(&folder) {
         let _ = dir.sync_all();
@@ -106,10 +128,51 @@ pub fn save(path: &Path, text: &str, expect: Expect<'_>) -> Result<(), SaveError
     Ok(())
 }
 
+/// The steps of [`save`], in order: where the end-to-end test kills the process.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Step {
+    Checked,
+    TemporaryMade,
+    HalfWritten,
+    Written,
+    Synced,
+    Rechecked,
+    Renamed,
+}
+
+impl Step {
+    pub const ALL: [Step; 7] = [
+        Step::Checked,
+        Step::TemporaryMade,
+        Step::HalfWritten,
+        Step::Written,
+        Step::Synced,
+        Step::Rechecked,
+        Step::Renamed,
+    ];
+
+    /// The value of `SPECMEND_FAULT` that kills the process at this step.
+    pub fn fault_name(self) -> String {
+        format!("save-kill-{self:?}").to_lowercase()
+    }
+}
+
+/// Fault injection for the test that kills a write at every step:
+/// `SPECMEND_FAULT=save-kill-<step>` aborts the process there, as a SIGKILL or a power cut
+/// would (no destructor runs, nothing more is written).
+fn fault(step: Step) {
+    if std::env::var_os("SPECMEND_FAULT").is_some_and(|v| *v == *step.fault_name()) {
+        std::process::abort();
+    }
+}
+
 fn check(path: &Path, expect: Expect<'_>) -> Result<(), SaveError> {
     let meta = path.symlink_metadata();
     if meta.as_ref().is_ok_and(|m| m.file_type().is_symlink()) {
         return Err(SaveError::Symlink(path.to_path_buf()));
+    }
+    if expect != Expect::Absent && meta.as_ref().is_ok_and(|m| m.permissions().readonly()) {
+        return Err(SaveError::ReadOnly(path.to_path_buf()));
     }
     match (expect, meta.is_ok()) {
         (Expect::Absent, true) => Err(SaveError::Exists(path.to_path_buf())),
@@ -197,23 +260,35 @@ mod tests {
     }
 
     #[test]
-    fn a_failed_write_leaves_the_file_whole() {
-        // A folder that cannot be written: the temporary file cannot be made.
-        let dir = folder("readonly");
+    fn a_folder_that_is_not_writable_is_named_and_the_file_left_whole() {
+        use std::os::unix::fs::PermissionsExt;
+        let dir = folder("readonly-folder");
         let file = dir.join("task.toml");
         std::fs::write(&file, "whole").unwrap();
-        let mut perms = std::fs::metadata(&dir).unwrap().permissions();
-        std::os::unix::fs::PermissionsExt::set_mode(&mut perms, 0o555);
-        std::fs::set_permissions(&dir, perms.clone()).unwrap();
+        std::fs::set_permissions(&dir, std::fs::Permissions::from_mode(0o555)).unwrap();
         let result = save(&file, "new", Expect::Holding("whole"));
-        std::os::unix::fs::PermissionsExt::set_mode(&mut perms, 0o755);
-        std::fs::set_permissions(&dir, perms).unwrap();
-        // Root may write anyway; then the write is whole instead.
-        let now = std::fs::read_to_string(&file).unwrap();
-        match result {
-            Err(_) => assert_eq!(now, "whole"),
-            Ok(()) => assert_eq!(now, "new"),
+        std::fs::set_permissions(&dir, std::fs::Permissions::from_mode(0o755)).unwrap();
+        let e = result.expect_err("a read-only folder is refused (even for root)");
+        assert!(matches!(e, SaveError::FolderNotWritable(_)), "{e:?}");
+        assert!(e.to_string().contains("not writable"), "{e}");
+        assert_eq!(std::fs::read_to_string(&file).unwrap(), "whole");
+        assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn a_read_only_file_is_not_replaced_even_when_forced() {
+        use std::os::unix::fs::PermissionsExt;
+        let dir = folder("readonly-file");
+        let file = dir.join("task.toml");
+        std::fs::write(&file, "whole").unwrap();
+        std::fs::set_permissions(&file, std::fs::Permissions::from_mode(0o444)).unwrap();
+        for expect in [Expect::Holding("whole"), Expect::Anything] {
+            let e = save(&file, "new", expect).expect_err("read-only is refused");
+            assert!(matches!(e, SaveError::ReadOnly(_)), "{e:?}");
+            assert!(e.to_string().contains("read-only"), "{e}");
         }
+        assert_eq!(std::fs::read_to_string(&file).unwrap(), "whole");
         let _ = std::fs::remove_dir_all(&dir);
     }
 }

@@ -88,6 +88,9 @@ pub enum SimulateError {
         path: String,
         source: std::io::Error,
     },
+    /// An output file that was not written, and why ([`crate::save::SaveError`]).
+    #[error("{path}: {reason}")]
+    Write { path: String, reason: String },
 }
 
 /// A continuous task, loaded and solved: everything a [`World`] borrows.

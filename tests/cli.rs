@@ -689,6 +689,50 @@ fn outputs_never_replace_a_file_unasked() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// A write that cannot be made says why (issue 13): a read-only spec is not revised in
+/// place, a folder that is not writable gets no output, and both are left as they were. The
+/// permission bits are what counts, so this holds when the tests run as root too.
+#[test]
+fn read_only_files_and_folders_are_refused_with_the_reason() {
+    use std::os::unix::fs::PermissionsExt;
+    let dir = std::env::temp_dir().join(format!("specmend-readonly-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let spec = dir.join("task.toml");
+    let original = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/specs/paper_example1.toml"
+    ))
+    .unwrap();
+    std::fs::write(&spec, &original).unwrap();
+    let s = |p: &std::path::Path| p.to_str().unwrap().to_string();
+    std::fs::set_permissions(&spec, std::fs::Permissions::from_mode(0o444)).unwrap();
+    let in_place = specmend(&["revise", "--yes", "--in-place", &s(&spec)]);
+    assert_eq!(in_place.status.code(), Some(2));
+    let said = String::from_utf8_lossy(&in_place.stderr).into_owned();
+    assert!(
+        said.contains("task.toml") && said.contains("read-only"),
+        "{said}"
+    );
+    assert_eq!(std::fs::read_to_string(&spec).unwrap(), original);
+    std::fs::set_permissions(&spec, std::fs::Permissions::from_mode(0o644)).unwrap();
+    let locked = dir.join("locked");
+    std::fs::create_dir_all(&locked).unwrap();
+    std::fs::set_permissions(&locked, std::fs::Permissions::from_mode(0o555)).unwrap();
+    let out = locked.join("out.toml");
+    let refused = specmend(&["revise", "--yes", &s(&spec), "-o", &s(&out)]);
+    std::fs::set_permissions(&locked, std::fs::Permissions::from_mode(0o755)).unwrap();
+    assert_eq!(refused.status.code(), Some(2));
+    let said = String::from_utf8_lossy(&refused.stderr).into_owned();
+    assert!(
+        said.contains("locked") && said.contains("not writable"),
+        "{said}"
+    );
+    assert!(!out.exists());
+    assert_eq!(std::fs::read_dir(&locked).unwrap().count(), 0);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 /// A file that is no task is refused quickly and plainly (issue 13): `/dev/zero` is cut at
 /// the size limit instead of eating memory, random bytes are "not UTF-8", as a spec and as a
 /// theme.

@@ -257,6 +257,56 @@ fn goal_task_text_summary_and_every_step_csv() {
     assert!(rows[351].starts_with("0.350,1,"), "{}", rows[351]);
 }
 
+/// The outputs are never replaced unasked (issue 13): an existing CSV or SVG is refused
+/// before the run, naming it, and left as it was; `--force` replaces it whole.
+#[test]
+fn existing_outputs_are_kept_unless_forced() {
+    let dir = scratch("outputs");
+    let spec = write(&dir, "goal.toml", GOAL);
+    let csv = write(&dir, "mine.csv", "the user's own table\n");
+    let svg = dir.join("fresh.svg");
+    let args = |force: bool| {
+        let mut a = vec!["simulate", s(&spec), "--steps", "5", "--svg", s(&svg)];
+        a.extend(["--csv", s(&csv)]);
+        if force {
+            a.push("--force");
+        }
+        specmend(&a)
+    };
+    let refused = args(false);
+    assert_eq!(refused.status.code(), Some(2), "{}", text(&refused.stderr));
+    let said = text(&refused.stderr);
+    assert!(
+        said.contains("mine.csv") && said.contains("exists") && said.contains("--force"),
+        "{said}"
+    );
+    assert_eq!(
+        std::fs::read_to_string(&csv).unwrap(),
+        "the user's own table\n"
+    );
+    assert!(
+        !svg.exists(),
+        "nothing is written when an output is refused"
+    );
+    let forced = args(true);
+    assert_eq!(forced.status.code(), Some(0), "{}", text(&forced.stderr));
+    let rows = std::fs::read_to_string(&csv).unwrap();
+    assert!(rows.starts_with("time,sample,"), "{rows}");
+    assert_eq!(rows.lines().count(), 1 + 1 + 5);
+    assert!(
+        std::fs::read_to_string(&svg)
+            .unwrap()
+            .trim_end()
+            .ends_with("</svg>")
+    );
+    // No temporary file is left beside them.
+    let names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert!(names.iter().all(|n| !n.contains("specmend-")), "{names:?}");
+}
+
 #[test]
 fn scripted_inputs_errors_are_located_and_illegal_inputs_refused() {
     let dir = scratch("script");

@@ -2,7 +2,6 @@
 //! tool input (`DIR/<stem>.slugsin` and `DIR/<stem>.bdd`, see `src/slugs/export.rs`).
 
 use crate::slugs::export::{self, Naming};
-use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
 #[derive(clap::Args, Debug)]
@@ -116,18 +115,13 @@ fn export(args: &ExportArgs) -> Result<String, String> {
     Ok(report)
 }
 
-/// Writes `text` to `path`; without `force` only as a new file, so a file that appeared since
-/// the check is not overwritten either.
+/// Writes `text` to `path` atomically; without `force` only as a new file, so a file that
+/// appeared since the check is not overwritten either.
 fn write(path: &Path, text: &str, force: bool) -> Result<(), String> {
-    let mut options = std::fs::OpenOptions::new();
-    options.write(true);
-    if force {
-        options.create(true).truncate(true);
+    let expect = if force {
+        crate::save::Expect::Anything
     } else {
-        options.create_new(true);
-    }
-    options
-        .open(path)
-        .and_then(|mut f| f.write_all(text.as_bytes()))
-        .map_err(|e| error(path, format!("cannot write: {e}")))
+        crate::save::Expect::Absent
+    };
+    crate::save::save(path, text, expect).map_err(|e| error(path, e.with_force_hint()))
 }

@@ -8,8 +8,6 @@ use crate::simulate::csv::CsvWriter;
 use crate::simulate::inputs::Script;
 use crate::simulate::svg::{self, Trace};
 use crate::simulate::{self, Event, Options, Prepared, SimulateError, Summary, World};
-use std::fs::File;
-use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
 #[derive(clap::Args, Debug)]
@@ -48,6 +46,9 @@ pub struct SimulateArgs {
     /// Draw the workspace and the trajectory as SVG (the paper's Figure 6).
     #[arg(long, value_name = "OUT.svg")]
     pub svg: Option<PathBuf>,
+    /// Let --csv and --svg replace existing files (never through a symbolic link).
+    #[arg(long)]
+    pub force: bool,
     /// Print the summary as JSON on stdout.
     #[arg(long)]
     pub json: bool,
@@ -102,7 +103,37 @@ fn io_error(path: &Path) -> impl Fn(std::io::Error) -> SimulateError + '_ {
     }
 }
 
+/// Writes an output file atomically; an existing one only with `--force`.
+fn save_output(path: &Path, text: &str, force: bool) -> Result<(), SimulateError> {
+    let expect = if force {
+        crate::save::Expect::Anything
+    } else {
+        crate::save::Expect::Absent
+    };
+    crate::save::save(path, text, expect).map_err(|e| SimulateError::Write {
+        path: path.display().to_string(),
+        reason: e.with_force_hint(),
+    })
+}
+
+/// Refuses, before the simulation runs, outputs that would replace a file unasked.
+fn outputs_are_free(args: &SimulateArgs) -> Result<(), SimulateError> {
+    if args.force {
+        return Ok(());
+    }
+    for path in args.csv.iter().chain(&args.svg) {
+        if path.symlink_metadata().is_ok() {
+            return Err(SimulateError::Write {
+                path: path.display().to_string(),
+                reason: crate::save::SaveError::Exists(path.clone()).with_force_hint(),
+            });
+        }
+    }
+    Ok(())
+}
+
 fn simulate(args: &SimulateArgs) -> Result<Done, SimulateError> {
+    outputs_are_free(args)?;
     let source = check::read(&args.file)?;
     let limits =
         crate::session::Limits::new(args.node_budget, crate::session::DEFAULT_STATE_BUDGET);
@@ -134,13 +165,10 @@ fn simulate(args: &SimulateArgs) -> Result<Done, SimulateError> {
         start: args.start.clone(),
         script,
     };
+    // The CSV is kept in memory and written whole at the end (one atomic write).
     let mut csv = match &args.csv {
         Some(path) => {
-            let file = File::create(path).map_err(io_error(path))?;
-            Some(
-                CsvWriter::new(&world, BufWriter::new(file), args.csv_every_step)
-                    .map_err(io_error(path))?,
-            )
+            Some(CsvWriter::new(&world, Vec::new(), args.csv_every_step).map_err(io_error(path))?)
         }
         None => None,
     };
@@ -163,10 +191,12 @@ fn simulate(args: &SimulateArgs) -> Result<Done, SimulateError> {
         Ok(())
     })?;
     if let Some(c) = csv {
-        c.finish().map_err(io_error(&csv_path))?;
+        let bytes = c.finish().map_err(io_error(&csv_path))?;
+        let text = String::from_utf8(bytes).unwrap_or_default();
+        save_output(&csv_path, &text, args.force)?;
     }
     if let (Some(path), Some(t)) = (&args.svg, &trace) {
-        std::fs::write(path, svg::render(&world, t)).map_err(io_error(path))?;
+        save_output(path, &svg::render(&world, t), args.force)?;
     }
     let violations = summary
         .violations

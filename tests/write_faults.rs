@@ -1,0 +1,105 @@
+//! A write killed at every one of its steps leaves the user's file whole (issue 13): the
+//! process is aborted there (`SPECMEND_FAULT=save-kill-<step>`, as a SIGKILL or a power cut
+//! would end it: no destructor runs, nothing more is written), and the file then holds either
+//! the old text or the new one, byte for byte, never a cut one.
+
+use specmend::save::Step;
+use std::os::unix::process::ExitStatusExt;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn folder(what: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("specmend-faults-{what}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn example() -> String {
+    std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("specs/paper_example1.toml"))
+        .unwrap()
+}
+
+/// `specmend ARGS` with the fault at `step` (or none); its exit status.
+fn run(args: &[&str], step: Option<Step>) -> std::process::ExitStatus {
+    let mut command = Command::new(env!("CARGO_BIN_EXE_specmend"));
+    command.args(args).env_remove("SPECMEND_FAULT");
+    if let Some(step) = step {
+        command.env("SPECMEND_FAULT", step.fault_name());
+    }
+    command.output().expect("specmend runs").status
+}
+
+/// `revise --yes --in-place` killed at each step: before the rename the spec is the user's
+/// text exactly; after it, exactly the revised text a whole run writes.
+#[test]
+fn an_in_place_revision_killed_at_any_step_leaves_the_spec_whole() {
+    let dir = folder("in-place");
+    let spec = dir.join("task.toml");
+    let original = example();
+    // The text a run without faults writes.
+    std::fs::write(&spec, &original).unwrap();
+    let path = spec.to_str().unwrap();
+    assert!(run(&["revise", "--yes", "--in-place", path], None).success());
+    let revised = std::fs::read_to_string(&spec).unwrap();
+    assert_ne!(revised, original, "the example is revised");
+    for step in Step::ALL {
+        std::fs::write(&spec, &original).unwrap();
+        let status = run(&["revise", "--yes", "--in-place", path], Some(step));
+        assert_eq!(
+            status.signal(),
+            Some(6),
+            "{step:?}: the process was killed at the step ({status:?})"
+        );
+        let now = std::fs::read_to_string(&spec).unwrap();
+        let expected = if step == Step::Renamed {
+            &revised
+        } else {
+            &original
+        };
+        assert!(
+            now == *expected,
+            "{step:?}: the spec is neither the old text nor the new one whole:\n{now}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `revise -o` and `check --controller` to a new file, killed at each step: the name is
+/// either absent or holds the whole output, never part of it.
+#[test]
+fn a_new_output_killed_at_any_step_is_absent_or_whole() {
+    let dir = folder("new-output");
+    let spec = dir.join("task.toml");
+    std::fs::write(&spec, example()).unwrap();
+    let spec = spec.to_str().unwrap();
+    // A realizable task, for the controller.
+    let realizable = dir.join("revised.toml");
+    let realizable = realizable.to_str().unwrap();
+    assert!(run(&["revise", "--yes", spec, "-o", realizable], None).success());
+    let out = dir.join("out");
+    let out_path = out.to_str().unwrap();
+    let commands: [&[&str]; 2] = [
+        &["revise", "--yes", spec, "-o", out_path],
+        &["check", realizable, "--controller", out_path],
+    ];
+    for args in commands {
+        let _ = std::fs::remove_file(&out);
+        let whole_run = run(args, None);
+        assert!(whole_run.code().is_some(), "{args:?} ran to its end");
+        let whole = std::fs::read_to_string(&out).expect("a whole run writes the output");
+        for step in Step::ALL {
+            let _ = std::fs::remove_file(&out);
+            let status = run(args, Some(step));
+            assert_eq!(status.signal(), Some(6), "{args:?} {step:?}: {status:?}");
+            match std::fs::read_to_string(&out) {
+                Ok(now) => assert!(
+                    now == whole,
+                    "{args:?} {step:?}: a cut output was left:\n{now}"
+                ),
+                Err(e) => assert_eq!(e.kind(), std::io::ErrorKind::NotFound, "{step:?}"),
+            }
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
