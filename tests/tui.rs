@@ -388,6 +388,77 @@ fn edits_on_disk_are_watched_and_re_synthesized() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// A spec that is a symbolic link to a file in another directory is followed there: an edit
+/// of the target, saved in place or by an editor's rename, reaches the app through the real
+/// watcher (issue 13; before, only the link's own directory was watched and edits were
+/// never seen).
+#[test]
+fn a_linked_spec_is_watched_in_its_targets_directory() {
+    let (real_dir, real, source) = paper_example_on_disk("link-target");
+    let link_dir = std::env::temp_dir().join(format!("specmend-tui-link-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&link_dir);
+    std::fs::create_dir_all(&link_dir).unwrap();
+    let link = link_dir.join("task.toml");
+    std::os::unix::fs::symlink(&real, &link).unwrap();
+    let mut app = opened_with(source.clone(), link.clone(), "dark");
+    let watch = specmend::tui::watch::watch(&link).unwrap();
+    let changed = |w: &specmend::tui::watch::FileWatch| {
+        w.changes
+            .recv_timeout(std::time::Duration::from_secs(10))
+            .expect("the watcher reports the change to the link's target");
+        std::thread::sleep(std::time::Duration::from_millis(60));
+        while w.changes.try_recv().is_ok() {}
+    };
+    let relaxed = source.replace("safety = [\"sen' -> !r2'\"]", "safety = []");
+    assert_ne!(relaxed, source);
+    // Saved in place.
+    std::fs::write(&real, &relaxed).unwrap();
+    changed(&watch);
+    assert!(app.reload_from_disk());
+    settle(&mut app);
+    assert!(app.analysis.as_ref().unwrap().report.realizable);
+    // Saved by an editor: a new file renamed over the target.
+    std::fs::write(real_dir.join("task.toml.tmp"), &source).unwrap();
+    std::fs::rename(real_dir.join("task.toml.tmp"), &real).unwrap();
+    changed(&watch);
+    assert!(app.reload_from_disk());
+    settle(&mut app);
+    assert!(!app.analysis.as_ref().unwrap().report.realizable);
+    let _ = std::fs::remove_dir_all(&real_dir);
+    let _ = std::fs::remove_dir_all(&link_dir);
+}
+
+/// A named pipe or a directory put where the spec was is said, not read: reading a pipe
+/// would block the UI until some program wrote to it (issue 13).
+#[test]
+fn a_pipe_or_a_directory_in_the_specs_place_is_said_not_read() {
+    let (dir, file, source) = paper_example_on_disk("fifo");
+    let mut app = opened_with(source, file.clone(), "dark");
+    std::fs::remove_file(&file).unwrap();
+    let made = std::process::Command::new("mkfifo").arg(&file).status();
+    if made.is_ok_and(|s| s.success()) {
+        assert!(!app.reload_from_disk(), "the pipe is not read");
+        let state = app.file_state.clone().unwrap();
+        assert!(state.contains("not a regular file"), "{state}");
+        assert!(app.analysis.is_some(), "the last result stays");
+        std::fs::remove_file(&file).unwrap();
+    } else {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "mkfifo is part of coreutils"
+        );
+    }
+    std::fs::create_dir(&file).unwrap();
+    assert!(!app.reload_from_disk());
+    assert!(
+        app.file_state
+            .clone()
+            .unwrap()
+            .contains("is now a directory")
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 /// The first frame of every grid spec in `specs/` (continuous ones take seconds to solve and
 /// are covered by the library's tests).
 /// Every spec in `specs/`, debugged to realizable by keyboard as a new user would: the
@@ -1963,4 +2034,39 @@ fn random_bytes_over_the_file_are_not_called_gone() {
     assert!(!app.reload_from_disk());
     assert!(app.file_state.clone().unwrap().contains("is gone"));
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Every view draws at any size down to one cell without a panic (issue 13: a terminal
+/// resized to 1×1 and back): the main view, the help, the selection, play, the messages and
+/// a zoomed-out map, and draws the same whole frame afterwards.
+#[test]
+fn every_view_draws_down_to_one_cell() {
+    let sizes = [(1, 1), (2, 1), (1, 2), (3, 3), (12, 4), (40, 6), (80, 24)];
+    for name in ["paper_example1.toml", "factory_grid.toml"] {
+        let modes: [&[Key]; 6] = [
+            &[],
+            &[Key::Char('?')],
+            &[Key::Char('s'), Key::Char('J')],
+            &[Key::Char('p')],
+            &[Key::Char('m')],
+            &[Key::Char('-'), Key::Char('-')],
+        ];
+        for keys in modes {
+            let mut app = opened(name, "dark");
+            for key in keys {
+                press(&mut app, *key);
+            }
+            for (w, h) in sizes {
+                let shown = frame(&app, w, h);
+                assert_eq!(shown.area, Rect::new(0, 0, w, h), "{name} {keys:?}");
+            }
+            // And back: a whole frame again, the same as before the squeeze.
+            let before = text(&frame(&app, 110, 36));
+            for (w, h) in sizes {
+                frame(&app, w, h);
+            }
+            assert_eq!(text(&frame(&app, 110, 36)), before, "{name} {keys:?}");
+            assert!(before.trim().len() > 200, "{name} {keys:?}: {before}");
+        }
+    }
 }

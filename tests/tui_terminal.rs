@@ -425,3 +425,209 @@ fn a_panic_in_the_worker_is_shown_in_the_ui() {
     assert!(after.contains("EXITED:0"), "{after}");
     assert!(!t.mouse_on());
 }
+
+/// The screen's text with its whitespace folded (the status bar wraps long messages).
+fn words(screen: &str) -> String {
+    screen.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+/// The watched file survives anything (issue 13), with the real binary, the real watcher
+/// and a real terminal: deleted, replaced by a directory, by a dangling symbolic link, by
+/// 50 MB of bytes that are not UTF-8, by a 50 MB task, made unreadable, saved 100 times in
+/// one second. After each the UI answers a key (the help opens and closes), says what
+/// happened, keeps the last good verdict on screen, and recovers when a good file returns.
+#[test]
+fn the_watched_file_survives_anything() {
+    let bin = env!("CARGO_BIN_EXE_specmend");
+    let (dir, spec) = example_of_its_own("survive");
+    let file = std::path::PathBuf::from(&spec);
+    let original = std::fs::read_to_string(&file).unwrap();
+    let relaxed = original.replace("safety = [\"sen' -> !r2'\"]", "safety = []");
+    assert_ne!(
+        relaxed, original,
+        "the example's guarantee is where this test expects it"
+    );
+    let Some(t) = Terminal::start(
+        "survive",
+        &format!("{bin} {spec}; echo EXITED:$?; sleep 30"),
+    ) else {
+        return;
+    };
+    t.wait_for("UNREALIZABLE");
+    let verdict = |realizable: bool| {
+        move |s: &str| {
+            // The status bar wraps over up to three rows; the verdict starts its first.
+            let word = if realizable {
+                " REALIZABLE "
+            } else {
+                " UNREALIZABLE "
+            };
+            let bar: Vec<&str> = s
+                .lines()
+                .rev()
+                .filter(|l| !l.trim().is_empty())
+                .take(3)
+                .collect();
+            bar.iter().any(|l| l.starts_with(word)) && !s.contains("synthesizing")
+        }
+    };
+    // Saved the way editors do: a new file renamed over the old one.
+    let save = |text: &str| {
+        let temporary = dir.join("task.toml.tmp");
+        std::fs::write(&temporary, text).unwrap();
+        std::fs::rename(&temporary, &file).unwrap();
+    };
+    let answers_a_key = |t: &Terminal| {
+        t.keys("?");
+        t.wait_for("keys (any key closes)");
+        t.keys("q");
+        t.wait("the help to close", |s| {
+            !s.contains("keys (any key closes)")
+        });
+    };
+    let clear = |file: &std::path::Path| {
+        if file.is_dir() {
+            std::fs::remove_dir(file).unwrap();
+        } else if file.symlink_metadata().is_ok() {
+            std::fs::remove_file(file).unwrap();
+        }
+    };
+    save(&relaxed);
+    t.wait("the relaxed task's verdict", verdict(true));
+    // What happens to the file, how, and what the UI then says.
+    type Disruption<'a> = (&'a str, Box<dyn Fn() + 'a>, &'a str);
+    let disruptions: Vec<Disruption> = vec![
+        ("deleted", Box::new(|| clear(&file)), "the file is gone"),
+        (
+            "a directory",
+            Box::new(|| std::fs::create_dir(&file).unwrap()),
+            "the file is now a directory",
+        ),
+        (
+            "a dangling link",
+            Box::new(|| std::os::unix::fs::symlink(dir.join("nothing.toml"), &file).unwrap()),
+            "the file is gone",
+        ),
+        (
+            "50 MB that are not UTF-8",
+            Box::new(|| {
+                let bytes: Vec<u8> = (0..50_000_000u32)
+                    .map(|i| (i.wrapping_mul(2_654_435_761) >> 24) as u8 | 0x80)
+                    .collect();
+                std::fs::write(&file, bytes).unwrap();
+            }),
+            "not UTF-8",
+        ),
+    ];
+    for (what, disrupt, said) in &disruptions {
+        clear(&file);
+        disrupt();
+        let shown = t.wait(&format!("the UI to say the file is {what}"), |s| {
+            words(s).contains(said)
+        });
+        assert!(
+            verdict(true)(&shown),
+            "{what}: the last good verdict stays:\n{shown}"
+        );
+        answers_a_key(&t);
+        clear(&file);
+        // A good file returns: read again, the message gone.
+        save(if *what == "deleted" {
+            &original
+        } else {
+            &relaxed
+        });
+        let back = t.wait(&format!("recovery after {what}"), |s| {
+            !words(s).contains(said) && verdict(*what != "deleted")(s)
+        });
+        assert!(!words(&back).contains("cannot be read"), "{back}");
+        if *what == "deleted" {
+            save(&relaxed);
+            t.wait("the relaxed verdict again", verdict(true));
+        }
+    }
+    // A 50 MB task (the example and 50 MB of comments): the UI answers keys while it is
+    // read and solved, and then shows its verdict.
+    let mut big = original.clone();
+    let comment = format!("# {}\n", "x".repeat(998));
+    big.reserve(50_000_000);
+    while big.len() < 50_000_000 {
+        big.push_str(&comment);
+    }
+    save(&big);
+    answers_a_key(&t);
+    t.wait("the 50 MB task's verdict", verdict(false));
+    // Unreadable: only when not root (root reads any file).
+    let root = Command::new("id")
+        .arg("-u")
+        .output()
+        .is_ok_and(|o| String::from_utf8_lossy(&o.stdout).trim() == "0");
+    if !root {
+        use std::os::unix::fs::PermissionsExt;
+        save(&relaxed);
+        t.wait("the relaxed verdict", verdict(true));
+        std::fs::set_permissions(&file, std::fs::Permissions::from_mode(0o000)).unwrap();
+        std::fs::write(dir.join("touch"), "").unwrap();
+        save_metadata_event(&file);
+        t.wait("the UI to say the file cannot be read", |s| {
+            words(s).contains("cannot be read")
+        });
+        std::fs::set_permissions(&file, std::fs::Permissions::from_mode(0o644)).unwrap();
+    }
+    // 100 saves in one second settle on the last.
+    for k in 0..100 {
+        save(if k % 2 == 0 { &original } else { &relaxed });
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    save(&original);
+    let settled = t.wait("the last save's verdict", verdict(false));
+    let settled = words(&settled);
+    assert!(
+        !settled.contains("the file is") && !settled.contains("cannot be read"),
+        "{settled}"
+    );
+    answers_a_key(&t);
+    t.keys("q");
+    let after = t.wait_for("EXITED:");
+    assert!(after.contains("EXITED:0"), "{after}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A change of the file's permissions is an event for the watcher (inotify's attribute
+/// change); touching it makes sure one is sent.
+fn save_metadata_event(file: &std::path::Path) {
+    let _ = Command::new("touch").arg("-c").arg(file).status();
+}
+
+/// A terminal resized to 1×1 and back does not end the UI (issue 13): it draws what fits
+/// and the whole frame again at the old size.
+#[test]
+fn a_one_by_one_terminal_and_back() {
+    let bin = env!("CARGO_BIN_EXE_specmend");
+    let spec = format!("{}/specs/paper_example1.toml", env!("CARGO_MANIFEST_DIR"));
+    let Some(t) = Terminal::start("tiny", &format!("{bin} {spec}; echo EXITED:$?; sleep 30"))
+    else {
+        return;
+    };
+    t.wait_for("UNREALIZABLE");
+    for (x, y) in [
+        ("1", "1"),
+        ("2", "1"),
+        ("1", "3"),
+        ("7", "2"),
+        ("110", "32"),
+    ] {
+        t.tmux(&["resize-window", "-t", &t.session, "-x", x, "-y", y]);
+        std::thread::sleep(Duration::from_millis(300));
+        assert!(
+            !t.screen().contains("EXITED:"),
+            "the UI ended at {x}×{y}:\n{}",
+            t.screen()
+        );
+    }
+    let back = t.wait("the whole frame again", |s| s.contains("workspace"));
+    assert!(back.contains("UNREALIZABLE"), "{back}");
+    t.keys("q");
+    let after = t.wait_for("EXITED:");
+    assert!(after.contains("EXITED:0"), "{after}");
+}

@@ -267,6 +267,18 @@ impl App {
     /// Re-reads the file after a change on disk; `true` when its text changed (then the
     /// caller re-synthesizes). A missing file is survived: the last text and result stay.
     pub fn reload_from_disk(&mut self) -> bool {
+        // Only a regular file is read: a named pipe put in its place would block the UI.
+        if let Ok(meta) = std::fs::metadata(&self.path)
+            && !meta.is_file()
+        {
+            let what = if meta.is_dir() {
+                "is now a directory"
+            } else {
+                "is not a regular file (a pipe or a device)"
+            };
+            self.file_state = Some(format!("the file {what}: last version shown"));
+            return false;
+        }
         match crate::load::read_text(&self.path) {
             Ok(text) => {
                 self.file_state = None;

@@ -1,6 +1,8 @@
 //! Watching the spec file (notify): the parent directory is watched, so editors that save by
 //! writing a new file and renaming it over the old one keep working; events for other files
-//! are ignored. The event loop debounces them and re-reads the file.
+//! are ignored. A spec that is a symbolic link is watched twice: the link where it is (it may
+//! be replaced or retargeted) and the file it points to, in that file's own directory (where
+//! the edits happen). The event loop debounces the events and re-reads the file.
 
 use notify::{RecommendedWatcher, RecursiveMode, Watcher};
 use std::path::{Path, PathBuf};
@@ -29,26 +31,43 @@ pub fn watch(file: &Path) -> Result<FileWatch, String> {
 /// As [`watch`].
 pub fn watch_and_wake(file: &Path, wake: impl Fn() + Send + 'static) -> Result<FileWatch, String> {
     let file: PathBuf = std::path::absolute(file).map_err(|e| e.to_string())?;
-    let dir = file
-        .parent()
-        .map_or_else(|| PathBuf::from("."), Path::to_path_buf);
-    let name = file.file_name().map(std::ffi::OsStr::to_os_string);
+    let mut watched = vec![file.clone()];
+    if let Ok(target) = std::fs::canonicalize(&file)
+        && target != file
+    {
+        watched.push(target);
+    }
+    let folders: Vec<PathBuf> = watched
+        .iter()
+        .map(|f| {
+            f.parent()
+                .map_or_else(|| PathBuf::from("."), Path::to_path_buf)
+        })
+        .collect();
+    let names: Vec<(PathBuf, std::ffi::OsString)> = folders
+        .iter()
+        .zip(&watched)
+        .filter_map(|(dir, f)| Some((dir.clone(), f.file_name()?.to_os_string())))
+        .collect();
     let (tx, rx) = channel();
     let mut watcher = notify::recommended_watcher(move |event: notify::Result<notify::Event>| {
         if let Ok(event) = event
-            && event
-                .paths
-                .iter()
-                .any(|p| p.file_name().map(std::ffi::OsStr::to_os_string) == name)
+            && event.paths.iter().any(|p| {
+                names
+                    .iter()
+                    .any(|(dir, name)| p.parent() == Some(dir) && p.file_name() == Some(name))
+            })
         {
             let _ = tx.send(());
             wake();
         }
     })
-    .map_err(|e| format!("cannot watch {}: {e}", dir.display()))?;
-    watcher
-        .watch(&dir, RecursiveMode::NonRecursive)
-        .map_err(|e| format!("cannot watch {}: {e}", dir.display()))?;
+    .map_err(|e| format!("cannot watch {}: {e}", folders[0].display()))?;
+    for dir in folders.iter().collect::<std::collections::BTreeSet<_>>() {
+        watcher
+            .watch(dir, RecursiveMode::NonRecursive)
+            .map_err(|e| format!("cannot watch {}: {e}", dir.display()))?;
+    }
     Ok(FileWatch {
         _watcher: watcher,
         changes: rx,

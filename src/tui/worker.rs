@@ -58,11 +58,14 @@ pub fn expand(counter: &Arc<Counter>, states: &[usize]) -> Update {
         .lock()
         .unwrap_or_else(PoisonError::into_inner);
     let listed = explorer.strategy().states.len();
-    let result = states
-        .iter()
-        .filter(|&&id| id < listed)
-        .try_for_each(|&id| explorer.expand(id).map(|_| ()))
-        .map_err(|e| e.to_string());
+    // A panic here (a bug) must not kill the expander thread: play mode would wait forever.
+    let result = caught(|| {
+        states
+            .iter()
+            .filter(|&&id| id < listed)
+            .try_for_each(|&id| explorer.expand(id).map(|_| ()))
+            .map_err(|e| e.to_string())
+    });
     Update::Expanded {
         counter: counter.clone(),
         result,
@@ -300,18 +303,34 @@ fn guarded<T>(
     analyst: &mut Analyst,
     work: impl FnOnce(&mut Analyst) -> Result<T, String>,
 ) -> Result<T, String> {
-    let caught = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| work(&mut *analyst)));
-    caught.unwrap_or_else(|payload| {
+    let mut panicked = true;
+    let result = caught(|| {
+        let result = work(&mut *analyst);
+        panicked = false;
+        result
+    });
+    if panicked {
         *analyst = Analyst::default();
-        let what = payload
-            .downcast_ref::<String>()
-            .map(String::as_str)
-            .or_else(|| payload.downcast_ref::<&str>().copied())
-            .unwrap_or("a panic");
-        Err(format!(
-            "internal error, a bug in specmend (please report it): {what}. The last good result is shown."
-        ))
-    })
+    }
+    result
+}
+
+/// Runs `work`, a panic in it becoming the error the UI shows.
+fn caught<T>(work: impl FnOnce() -> Result<T, String>) -> Result<T, String> {
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(work))
+        .unwrap_or_else(|payload| Err(internal_error(payload.as_ref())))
+}
+
+/// A caught panic as the UI says it.
+fn internal_error(payload: &(dyn std::any::Any + Send)) -> String {
+    let what = payload
+        .downcast_ref::<String>()
+        .map(String::as_str)
+        .or_else(|| payload.downcast_ref::<&str>().copied())
+        .unwrap_or("a panic");
+    format!(
+        "internal error, a bug in specmend (please report it): {what}. The last good result is shown."
+    )
 }
 
 /// Fault injection for the end-to-end test of [`guarded`]: `SPECMEND_FAULT=worker-panic`
@@ -329,5 +348,22 @@ impl Drop for Worker {
         // A running job stops at its next BDD operation; the process may exit before that.
         self.cancel();
         let _ = self.handle.take();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_panic_becomes_the_error_the_ui_shows() {
+        let said = caught::<()>(|| panic!("a bug at {}", 7)).unwrap_err();
+        assert!(
+            said.starts_with("internal error, a bug in specmend"),
+            "{said}"
+        );
+        assert!(said.contains("a bug at 7"), "{said}");
+        assert_eq!(caught(|| Ok::<_, String>(3)), Ok(3));
+        assert_eq!(caught::<()>(|| Err("plain".into())), Err("plain".into()));
     }
 }
