@@ -103,3 +103,41 @@ fn a_new_output_killed_at_any_step_is_absent_or_whole() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A real SIGKILL at times spread over a whole `revise --yes --in-place` run: whenever it
+/// lands, the spec is the old text or the revised one, whole.
+#[test]
+fn a_sigkill_at_any_moment_of_an_in_place_revision_leaves_the_spec_whole() {
+    let dir = folder("sigkill");
+    let spec = dir.join("task.toml");
+    let original = example();
+    std::fs::write(&spec, &original).unwrap();
+    let path = spec.to_str().unwrap();
+    let started = std::time::Instant::now();
+    assert!(run(&["revise", "--yes", "--in-place", path], None).success());
+    let whole_run = started.elapsed();
+    let revised = std::fs::read_to_string(&spec).unwrap();
+    let trials = 24;
+    let mut killed = 0;
+    for k in 0..trials {
+        std::fs::write(&spec, &original).unwrap();
+        let mut child = Command::new(env!("CARGO_BIN_EXE_specmend"))
+            .args(["revise", "--yes", "--in-place", path])
+            .env_remove("SPECMEND_FAULT")
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .unwrap();
+        std::thread::sleep(whole_run * k / trials);
+        let _ = child.kill();
+        let status = child.wait().unwrap();
+        killed += usize::from(status.signal() == Some(9));
+        let now = std::fs::read_to_string(&spec).unwrap();
+        assert!(
+            now == original || now == revised,
+            "trial {k}: the spec was cut by the kill:\n{now}"
+        );
+    }
+    assert!(killed > 0, "no trial killed the process before its end");
+    let _ = std::fs::remove_dir_all(&dir);
+}
