@@ -100,6 +100,15 @@ fn init() -> ratatui::DefaultTerminal {
     terminal
 }
 
+/// Fault injection for the end-to-end test of the panic hook: `SPECMEND_FAULT=ui-panic`
+/// panics on the UI thread once the analysis is on screen.
+fn injected_ui_fault(app: &App) {
+    if app.analysis.is_some() && std::env::var_os("SPECMEND_FAULT").is_some_and(|v| v == "ui-panic")
+    {
+        panic!("injected fault (SPECMEND_FAULT=ui-panic)");
+    }
+}
+
 /// Undoes [`init`], the cursor included (the terminal object, which would show it when
 /// dropped, is not dropped on a signal's way out).
 fn restore() {
@@ -240,6 +249,7 @@ fn event_loop(
     let mut reload_at: Option<std::time::Instant> = None;
     loop {
         terminal.draw(|f| view::draw(f, app))?;
+        injected_ui_fault(app);
         // Sleep until something happens (or until a debounced reload is due).
         let woke = match reload_at {
             Some(at) => {

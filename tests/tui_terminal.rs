@@ -198,24 +198,64 @@ fn process_running(bin: &str, arg: &str) -> Option<String> {
     None
 }
 
+/// Whether the terminal shows its cursor.
+fn cursor_shown(t: &Terminal) -> bool {
+    t.tmux(&["display-message", "-p", "-t", &t.session, "#{cursor_flag}"])
+        .trim()
+        == "1"
+}
+
+/// SIGTERM, SIGHUP and SIGINT each end the UI with the terminal restored: the shell's
+/// screen back, mouse reporting off, the cursor shown (issue 13: it stayed hidden).
 #[test]
-fn sigterm_restores_the_terminal() {
+fn sigterm_sighup_and_sigint_restore_the_terminal() {
     let bin = env!("CARGO_BIN_EXE_specmend");
-    let (dir, spec) = example_of_its_own("term");
-    let Some(t) = Terminal::start("term", &format!("{bin} {spec}; echo EXITED:$?; sleep 30"))
-    else {
+    for (signal, code) in [("TERM", 143), ("HUP", 129), ("INT", 130)] {
+        let (dir, spec) = example_of_its_own(&format!("sig{signal}"));
+        let name = format!("sig{signal}");
+        let Some(t) = Terminal::start(&name, &format!("{bin} {spec}; echo EXITED:$?; sleep 30"))
+        else {
+            return;
+        };
+        t.wait_for("UNREALIZABLE");
+        assert!(!cursor_shown(&t), "the UI hides the cursor");
+        let pid = process_running(bin, &spec).expect("the UI's process");
+        Command::new("kill")
+            .args([&format!("-{signal}"), &pid])
+            .status()
+            .expect("kill runs");
+        let s = t.wait_for("EXITED:");
+        assert!(s.contains(&format!("EXITED:{code}")), "SIG{signal}: {s}");
+        assert!(
+            !s.contains("workspace"),
+            "SIG{signal}: the UI is still on screen:\n{s}"
+        );
+        assert!(!t.mouse_on(), "SIG{signal}: mouse reporting is off");
+        assert!(cursor_shown(&t), "SIG{signal}: the cursor is shown");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
+
+/// A panic on the UI thread (a bug, injected here) restores the terminal before its report
+/// is printed: the report is readable on the shell's screen, the cursor shown, mouse
+/// reporting off.
+#[test]
+fn a_panic_in_the_ui_restores_the_terminal() {
+    let bin = env!("CARGO_BIN_EXE_specmend");
+    let spec = format!("{}/specs/paper_example1.toml", env!("CARGO_MANIFEST_DIR"));
+    let command = format!("SPECMEND_FAULT=ui-panic {bin} {spec}; echo EXITED:$?; sleep 30");
+    let Some(t) = Terminal::start("uipanic", &command) else {
         return;
     };
-    t.wait_for("UNREALIZABLE");
-    let pid = process_running(bin, &spec).expect("the UI's process");
-    Command::new("kill")
-        .args(["-TERM", &pid])
-        .status()
-        .expect("kill runs");
     let s = t.wait_for("EXITED:");
-    assert!(s.contains("EXITED:143"), "{s}");
+    assert!(s.contains("EXITED:101"), "{s}");
+    assert!(
+        s.contains("injected fault"),
+        "the panic's report is shown:\n{s}"
+    );
     assert!(!s.contains("workspace"), "the UI is still on screen:\n{s}");
-    let _ = std::fs::remove_dir_all(&dir);
+    assert!(!t.mouse_on());
+    assert!(cursor_shown(&t));
 }
 
 /// The why view in the real binary: a door grid whose robot may never enter the door (the
@@ -358,11 +398,6 @@ fn suspend_and_resume_give_the_terminal_back_and_take_it_again() {
     };
     t.wait_for("UNREALIZABLE");
     let pid = process_running(bin, &spec).expect("the UI's process");
-    let cursor_shown = |t: &Terminal| {
-        t.tmux(&["display-message", "-p", "-t", &t.session, "#{cursor_flag}"])
-            .trim()
-            == "1"
-    };
     let signal = |name: &str| {
         Command::new("kill")
             .args([name, &pid])
