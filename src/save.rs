@@ -83,6 +83,7 @@ pub fn save(path: &Path, text: &str, expect: Expect<'_>) -> Result<(), SaveError
             let (first, rest) = text.as_bytes().split_at(text.len() / 2);
             f.write_all(first)?;
             fault(Step::HalfWritten);
+            disk_full_at(Step::HalfWritten)?;
             f.write_all(rest)?;
             fault(Step::Written);
             f.sync_all()?;
@@ -155,6 +156,20 @@ impl Step {
     pub fn fault_name(self) -> String {
         format!("save-kill-{self:?}").to_lowercase()
     }
+}
+
+/// The value of `SPECMEND_FAULT` that fills the disk halfway through the text.
+pub const DISK_FULL_FAULT: &str = "save-disk-full";
+
+/// Fault injection for the full-disk test: with `SPECMEND_FAULT=save-disk-full` the write
+/// fails at `step` as a full disk makes it fail (ENOSPC).
+fn disk_full_at(step: Step) -> std::io::Result<()> {
+    if step == Step::HalfWritten
+        && std::env::var_os("SPECMEND_FAULT").is_some_and(|v| v == DISK_FULL_FAULT)
+    {
+        return Err(std::io::Error::from_raw_os_error(28));
+    }
+    Ok(())
 }
 
 /// Fault injection for the test that kills a write at every step:

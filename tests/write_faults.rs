@@ -141,3 +141,32 @@ fn a_sigkill_at_any_moment_of_an_in_place_revision_leaves_the_spec_whole() {
     assert!(killed > 0, "no trial killed the process before its end");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A disk that fills halfway through the text (ENOSPC, injected): `revise --in-place`
+/// exits 2 saying so, and the spec is whole with no temporary file left (issue 13: the spec
+/// was cut to its first 4096 bytes).
+#[test]
+fn a_full_disk_leaves_the_spec_whole_and_says_so() {
+    let dir = folder("full");
+    let spec = dir.join("task.toml");
+    let original = example();
+    std::fs::write(&spec, &original).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_specmend"))
+        .args(["revise", "--yes", "--in-place", spec.to_str().unwrap()])
+        .env("SPECMEND_FAULT", specmend::save::DISK_FULL_FAULT)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let said = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        said.contains("task.toml") && said.contains("No space left on device"),
+        "{said}"
+    );
+    assert_eq!(std::fs::read_to_string(&spec).unwrap(), original);
+    assert_eq!(
+        std::fs::read_dir(&dir).unwrap().count(),
+        1,
+        "no temporary file is left"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
