@@ -611,12 +611,10 @@ fn slugs_names_the_bdd_library_refuses_are_read() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// `revise -o` and `check --controller` never replace a file unasked (issue 13): an existing
-/// OUT is refused and left as it was, `--force` replaces it, a symbolic link is never
-/// written through, and `-o` naming the input is `--in-place` (the revised text replaces it).
-#[test]
-fn outputs_never_replace_a_file_unasked() {
-    let dir = std::env::temp_dir().join(format!("specmend-outputs-{}", std::process::id()));
+/// A fresh folder named by `what` holding a copy of the paper example: the folder, the
+/// copy's path and its text.
+fn example_in(what: &str) -> (std::path::PathBuf, std::path::PathBuf, String) {
+    let dir = std::env::temp_dir().join(format!("specmend-{what}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     let spec = dir.join("task.toml");
@@ -626,6 +624,15 @@ fn outputs_never_replace_a_file_unasked() {
     ))
     .unwrap();
     std::fs::write(&spec, &original).unwrap();
+    (dir, spec, original)
+}
+
+/// `revise -o` and `check --controller` never replace a file unasked (issue 13): an existing
+/// OUT is refused and left as it was, `--force` replaces it, a symbolic link is never
+/// written through, and `-o` naming the input is `--in-place` (the revised text replaces it).
+#[test]
+fn outputs_never_replace_a_file_unasked() {
+    let (dir, spec, original) = example_in("outputs");
     let out = dir.join("out.toml");
     std::fs::write(&out, "the user's own file").unwrap();
     let s = |p: &std::path::Path| p.to_str().unwrap().to_string();
@@ -695,16 +702,7 @@ fn outputs_never_replace_a_file_unasked() {
 #[test]
 fn read_only_files_and_folders_are_refused_with_the_reason() {
     use std::os::unix::fs::PermissionsExt;
-    let dir = std::env::temp_dir().join(format!("specmend-readonly-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    let spec = dir.join("task.toml");
-    let original = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/specs/paper_example1.toml"
-    ))
-    .unwrap();
-    std::fs::write(&spec, &original).unwrap();
+    let (dir, spec, original) = example_in("readonly");
     let s = |p: &std::path::Path| p.to_str().unwrap().to_string();
     std::fs::set_permissions(&spec, std::fs::Permissions::from_mode(0o444)).unwrap();
     let in_place = specmend(&["revise", "--yes", "--in-place", &s(&spec)]);

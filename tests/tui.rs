@@ -336,6 +336,17 @@ fn paper_example_on_disk(what: &str) -> (PathBuf, PathBuf, String) {
     (dir, file, source)
 }
 
+/// Waits for the watcher's report of a change, and lets the burst of events it belongs to
+/// pass.
+fn changed(watch: &specmend::tui::watch::FileWatch) {
+    watch
+        .changes
+        .recv_timeout(std::time::Duration::from_secs(10))
+        .expect("the watcher reports the change");
+    std::thread::sleep(std::time::Duration::from_millis(60));
+    while watch.changes.try_recv().is_ok() {}
+}
+
 /// A file edit on disk reaches the app through the real watcher and re-synthesizes; a
 /// broken save shows the error with the last good result; a deleted file is survived.
 #[test]
@@ -351,13 +362,6 @@ fn edits_on_disk_are_watched_and_re_synthesized() {
     settle(&mut app);
     assert!(!app.analysis.as_ref().unwrap().report.realizable);
     let watch = specmend::tui::watch::watch(&file).unwrap();
-    let changed = |w: &specmend::tui::watch::FileWatch| {
-        w.changes
-            .recv_timeout(std::time::Duration::from_secs(10))
-            .expect("the watcher reports the change");
-        std::thread::sleep(std::time::Duration::from_millis(60));
-        while w.changes.try_recv().is_ok() {}
-    };
     // Without the sensor guarantee the task is realizable. Saved the way editors do: a new
     // file renamed over the old one.
     let relaxed = source.replace("safety = [\"sen' -> !r2'\"]", "safety = []");
@@ -402,13 +406,6 @@ fn a_linked_spec_is_watched_in_its_targets_directory() {
     std::os::unix::fs::symlink(&real, &link).unwrap();
     let mut app = opened_with(source.clone(), link.clone(), "dark");
     let watch = specmend::tui::watch::watch(&link).unwrap();
-    let changed = |w: &specmend::tui::watch::FileWatch| {
-        w.changes
-            .recv_timeout(std::time::Duration::from_secs(10))
-            .expect("the watcher reports the change to the link's target");
-        std::thread::sleep(std::time::Duration::from_millis(60));
-        while w.changes.try_recv().is_ok() {}
-    };
     let relaxed = source.replace("safety = [\"sen' -> !r2'\"]", "safety = []");
     assert_ne!(relaxed, source);
     // Saved in place.
