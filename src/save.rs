@@ -73,7 +73,9 @@ pub fn save(path: &Path, text: &str, expect: Expect<'_>) -> Result<(), SaveError
     let name = path
         .file_name()
         .map_or_else(|| "file".into(), |n| n.to_string_lossy().into_owned());
-    let temporary = folder.join(format!(".{name}.specmend-{}", std::process::id()));
+    let prefix = format!(".{name}.specmend-");
+    remove_stale_temporaries(&folder, &prefix);
+    let temporary = folder.join(format!("{prefix}{}", std::process::id()));
     let written = std::fs::OpenOptions::new()
         .write(true)
         .create_new(true)
@@ -127,6 +129,24 @@ pub fn save(path: &Path, text: &str, expect: Expect<'_>) -> Result<(), SaveError
         let _ = dir.sync_all();
     }
     Ok(())
+}
+
+/// Removes the temporary files (`prefix` + a process id) that a write of the same name left
+/// when its process was killed: they hold no text the user wrote (the file itself is whole).
+fn remove_stale_temporaries(folder: &Path, prefix: &str) {
+    let Ok(entries) = std::fs::read_dir(folder) else {
+        return;
+    };
+    for entry in entries.flatten() {
+        let name = entry.file_name();
+        let Some(pid) = name.to_str().and_then(|n| n.strip_prefix(prefix)) else {
+            continue;
+        };
+        let alive = Path::new("/proc").join(pid).exists();
+        if pid.parse::<u32>().is_ok() && !alive {
+            let _ = std::fs::remove_file(entry.path());
+        }
+    }
 }
 
 /// The steps of [`save`], in order: where the end-to-end test kills the process.
@@ -304,6 +324,25 @@ mod tests {
             assert!(e.to_string().contains("read-only"), "{e}");
         }
         assert_eq!(std::fs::read_to_string(&file).unwrap(), "whole");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn a_killed_writes_temporary_file_is_removed_by_the_next_write() {
+        let dir = folder("stale");
+        let file = dir.join("task.toml");
+        std::fs::write(&file, "one").unwrap();
+        // A process id above the kernel's largest (4194304) was never alive.
+        let stale = dir.join(".task.toml.specmend-99999999");
+        std::fs::write(&stale, "half").unwrap();
+        let other = dir.join(".other.toml.specmend-99999999");
+        std::fs::write(&other, "not ours to remove").unwrap();
+        save(&file, "two", Expect::Holding("one")).unwrap();
+        assert!(!stale.exists());
+        assert!(
+            other.exists(),
+            "only the temporaries of this name are removed"
+        );
         let _ = std::fs::remove_dir_all(&dir);
     }
 }

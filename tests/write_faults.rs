@@ -62,6 +62,15 @@ fn an_in_place_revision_killed_at_any_step_leaves_the_spec_whole() {
             "{step:?}: the spec is neither the old text nor the new one whole:\n{now}"
         );
     }
+    // The killed runs' temporary files are removed by the next whole write.
+    std::fs::write(&spec, &original).unwrap();
+    assert!(run(&["revise", "--yes", "--in-place", path], None).success());
+    let left: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .flatten()
+        .map(|e| e.file_name())
+        .collect();
+    assert_eq!(left, ["task.toml"], "temporary files are left behind");
     let _ = std::fs::remove_dir_all(&dir);
 }
 
