@@ -175,6 +175,9 @@ enum Wake {
     Other,
     /// Back from a suspension: the screen must be drawn whole.
     Redraw,
+    /// The file, read on another thread after a change: the number of the read (only the
+    /// latest counts) and what it found.
+    FileRead(u64, Result<std::sync::Arc<str>, String>),
 }
 
 /// The thread reading the terminal, paused while `$EDITOR` owns it.
@@ -247,6 +250,9 @@ fn event_loop(
     };
     app.watching = watch.is_some();
     let mut reload_at: Option<std::time::Instant> = None;
+    // Reads of the file after a change run on threads of their own, so a large file never
+    // holds up the keys; reads are numbered and only the latest is taken.
+    let mut reads_started = 0u64;
     loop {
         terminal.draw(|f| view::draw(f, app))?;
         injected_ui_fault(app);
@@ -279,8 +285,21 @@ fn event_loop(
         }
         if reload_at.is_some_and(|at| std::time::Instant::now() >= at) {
             reload_at = None;
-            effects.push(app.update(Msg::FileChanged));
+            reads_started += 1;
+            let (number, path, tx) = (reads_started, app.path.clone(), wake_tx.clone());
+            std::thread::spawn(move || {
+                let _ = tx.send(Wake::FileRead(number, app::read_spec(&path)));
+            });
         }
+        let woke = match woke {
+            Some(Wake::FileRead(number, read)) => {
+                if number == reads_started {
+                    effects.push(app.update(Msg::FileRead(read)));
+                }
+                None
+            }
+            other => other,
+        };
         if let Some(Wake::Terminal(event)) = woke
             && let Some(msg) = message(terminal, app, &event)?
         {

@@ -133,7 +133,8 @@ fn a_parse_error_keeps_the_last_good_result_on_screen() {
     let good = app.analysis.as_ref().unwrap().report.realizable;
     app.source = app
         .source
-        .replace("liveness = [\"A\", \"B\"]", "liveness = [\"A\", \"B & \"]");
+        .replace("liveness = [\"A\", \"B\"]", "liveness = [\"A\", \"B & \"]")
+        .into();
     settle(&mut app);
     assert!(app.error.is_some());
     assert_eq!(app.analysis.as_ref().unwrap().report.realizable, good);
@@ -390,6 +391,28 @@ fn edits_on_disk_are_watched_and_re_synthesized() {
     let shown = text(&frame(&app, 100, 40));
     assert!(shown.contains("is gone"), "{shown}");
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Reading the watched file is not a change: the UI's own reads after a change must not ask
+/// for another read (issue 13: a 50 MB file was read again and again, and its state never
+/// reached the screen; a small one was re-read about thirty times a second, for ever).
+#[test]
+fn reading_the_watched_file_is_not_a_change() {
+    let (dir, file, source) = paper_example_on_disk("reads");
+    let watch = specmend::tui::watch::watch(&file).unwrap();
+    for _ in 0..5 {
+        assert_eq!(std::fs::read_to_string(&file).unwrap(), source);
+    }
+    assert!(
+        watch
+            .changes
+            .recv_timeout(std::time::Duration::from_millis(500))
+            .is_err(),
+        "a read was reported as a change"
+    );
+    std::fs::write(&file, "[sys]\n").unwrap();
+    changed(&watch);
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// A spec that is a symbolic link to a file in another directory is followed there: an edit
@@ -930,7 +953,7 @@ fn worker_job(generation: u64, name: &str) -> specmend::tui::worker::Job {
     let (source, path) = spec(name);
     specmend::tui::worker::Job {
         generation,
-        source,
+        source: source.into(),
         path,
         accepted: Vec::new(),
         rejected: Vec::new(),
@@ -1109,7 +1132,7 @@ fn a_session_runs_through_update_with_the_real_worker_and_watcher() {
     worker.submit(app.job());
     pump(&mut app, &worker);
     assert!(app.error.is_none(), "{:?}", app.error);
-    assert_eq!(app.source, relaxed);
+    assert_eq!(*app.source, *relaxed);
     assert!(app.analysis.as_ref().unwrap().report.realizable);
     // Nothing changed since: no job.
     assert_eq!(app.update(Msg::FileChanged), Effect::None);

@@ -45,7 +45,7 @@ fn example_revised() -> App {
 /// (not through the UI): the game the controller's moves are checked against.
 fn game_of(app: &App) -> Game {
     let mut session = Session::open(
-        app.source.clone(),
+        app.source.to_string(),
         app.path.clone(),
         Limits::default(),
         &mut |_, _| {},

@@ -38,6 +38,8 @@ pub enum Msg {
     Worker(Done),
     /// The watched file changed on disk (debounced), or the editor returned: read it again.
     FileChanged,
+    /// The file as another thread read it after a change ([`read_spec`]).
+    FileRead(Result<std::sync::Arc<str>, String>),
 }
 
 /// What the runtime does after a message.
@@ -82,8 +84,9 @@ impl Entry {
 
 /// Everything on screen.
 pub struct App {
-    /// The file as read (never modified by the UI).
-    pub source: String,
+    /// The file as read (never modified by the UI); shared with the worker's jobs, which a
+    /// 50 MB file would otherwise make slow to copy on every job.
+    pub source: std::sync::Arc<str>,
     pub path: PathBuf,
     /// What the title bar calls the task.
     pub name: String,
@@ -161,6 +164,7 @@ pub struct App {
 
 impl App {
     pub fn new(source: String, path: PathBuf, name: String, theme: Theme) -> App {
+        let source: std::sync::Arc<str> = source.into();
         App {
             source,
             path,
@@ -267,35 +271,24 @@ impl App {
     /// Re-reads the file after a change on disk; `true` when its text changed (then the
     /// caller re-synthesizes). A missing file is survived: the last text and result stay.
     pub fn reload_from_disk(&mut self) -> bool {
-        // Only a regular file is read: a named pipe put in its place would block the UI.
-        if let Ok(meta) = std::fs::metadata(&self.path)
-            && !meta.is_file()
-        {
-            let what = if meta.is_dir() {
-                "is now a directory"
-            } else {
-                "is not a regular file (a pipe or a device)"
-            };
-            self.file_state = Some(format!("the file {what}: last version shown"));
-            return false;
-        }
-        match crate::load::read_text(&self.path) {
+        self.file_read(read_spec(&self.path))
+    }
+
+    /// Takes the file's text (or why it cannot be read) after a change on disk; `true` when
+    /// the text changed.
+    pub fn file_read(&mut self, read: Result<std::sync::Arc<str>, String>) -> bool {
+        match read {
             Ok(text) => {
                 self.file_state = None;
-                if text == self.source {
+                if *text == *self.source {
                     return false;
                 }
                 self.source = text;
                 self.message = Some(RELOADING.into());
                 true
             }
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
-                self.file_state = Some(format!("the file is gone ({e}): last version shown"));
-                false
-            }
-            Err(e) => {
-                self.file_state =
-                    Some(format!("the file cannot be read ({e}): last version shown"));
+            Err(state) => {
+                self.file_state = Some(state);
                 false
             }
         }
@@ -483,9 +476,10 @@ impl App {
                 Effect::None
             }
             Msg::Worker(done) => self.finished(done.generation, done.update),
-            Msg::FileChanged => {
+            Msg::FileChanged => self.update(Msg::FileRead(read_spec(&self.path))),
+            Msg::FileRead(read) => {
                 let before = self.message.clone();
-                let changed = self.reload_from_disk();
+                let changed = self.file_read(read);
                 self.log_message(before.as_deref());
                 if changed {
                     Effect::Synthesize
@@ -689,4 +683,29 @@ impl App {
             .map_or_else(|| "task".into(), |s| s.to_string_lossy().into_owned());
         self.path.with_file_name(format!("{stem}.revised.toml"))
     }
+}
+
+/// Reads the watched file, or says why it cannot be (what the status bar shows, the last
+/// version staying on screen). Any thread may run it: the UI's event loop reads on another
+/// thread, so a large file never holds up the keys.
+pub fn read_spec(path: &std::path::Path) -> Result<std::sync::Arc<str>, String> {
+    // Only a regular file is read: a named pipe put in its place would block until some
+    // program wrote to it.
+    if let Ok(meta) = std::fs::metadata(path)
+        && !meta.is_file()
+    {
+        let what = if meta.is_dir() {
+            "is now a directory"
+        } else {
+            "is not a regular file (a pipe or a device)"
+        };
+        return Err(format!("the file {what}: last version shown"));
+    }
+    crate::load::read_text(path).map(Into::into).map_err(|e| {
+        if e.kind() == std::io::ErrorKind::NotFound {
+            format!("the file is gone ({e}): last version shown")
+        } else {
+            format!("the file cannot be read ({e}): last version shown")
+        }
+    })
 }

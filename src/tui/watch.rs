@@ -51,7 +51,10 @@ pub fn watch_and_wake(file: &Path, wake: impl Fn() + Send + 'static) -> Result<F
         .collect();
     let (tx, rx) = channel();
     let mut watcher = notify::recommended_watcher(move |event: notify::Result<notify::Event>| {
+        // Reading the file is an event too (open, close without writing): specmend's own
+        // reads must not count as changes, or every read would ask for another.
         if let Ok(event) = event
+            && !matches!(event.kind, notify::EventKind::Access(_))
             && event.paths.iter().any(|p| {
                 names
                     .iter()

@@ -23,7 +23,7 @@ use std::thread::JoinHandle;
 /// One synthesis request.
 pub struct Job {
     pub generation: u64,
-    pub source: String,
+    pub source: std::sync::Arc<str>,
     pub path: PathBuf,
     /// The accepted proposals, in the order they were accepted.
     pub accepted: Vec<Proposal>,
