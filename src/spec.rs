@@ -3,6 +3,7 @@
 pub mod ast;
 mod continuous;
 mod formula;
+pub mod limits;
 mod load;
 mod names;
 mod report;

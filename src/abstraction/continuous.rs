@@ -27,9 +27,13 @@ use crate::abstraction::dynamics::{CoordinateKind, Model, model_named};
 use crate::ir::logic::{Factored, Field};
 use crate::spec::{ContinuousRobot, Workspace};
 use std::f64::consts::{PI, TAU};
+use std::time::{Duration, Instant};
 
 /// Numerical slack when a reach box exactly touches a cell boundary.
 const TOUCH: f64 = 1e-9;
+
+/// How often the abstraction asks its progress callback whether to go on, within a command.
+const ASK_EVERY: Duration = Duration::from_millis(50);
 
 /// One axis of the state grid.
 #[derive(Clone, Debug, PartialEq)]
@@ -185,7 +189,8 @@ pub enum AbstractionError {
     TooLarge(u32),
 }
 
-/// Progress of the abstraction: `(commands done, commands)`; returning `false` cancels.
+/// Progress of the abstraction: `(commands done, commands)`; returning `false` cancels. Asked
+/// before each command and, within a long one, again every 50 ms with the same figures.
 pub type Progress<'a> = &'a mut dyn FnMut(usize, usize) -> bool;
 
 /// The abstraction of `robot` on `ws`.
@@ -210,10 +215,14 @@ pub fn build(
     let internal_bits: u32 = internal.iter().map(|&i| grid.fields[i].width).sum();
     let commands = u32::try_from(grid.inputs.len()).unwrap_or(u32::MAX);
     let mut ranges = vec![Vec::new(); (commands as usize) << internal_bits];
+    // Progress is also asked between the table's rows, at most every [`ASK_EVERY`]: one
+    // command's integrations can take seconds (many headings, a long `tau`), and the
+    // terminal UI's `c` must stop them then, not at the next command.
     for (command, input) in grid.inputs.iter().enumerate() {
         if !progress(command, grid.inputs.len()) {
             return Err(AbstractionError::Cancelled);
         }
+        let mut asked = Instant::now();
         let l = model.jacobian_bound(input);
         let r0: Vec<f64> = grid.axes.iter().map(|a| a.width / 2.0).collect();
         let r = componentwise(&l, &r0, grid.tau);
@@ -221,6 +230,12 @@ pub fn build(
             let indices: Vec<u32> = grid.fields.iter().map(|f| f.get(internal_code)).collect();
             if internal.iter().any(|&i| indices[i] >= grid.axes[i].count) {
                 continue;
+            }
+            if asked.elapsed() >= ASK_EVERY {
+                if !progress(command, grid.inputs.len()) {
+                    return Err(AbstractionError::Cancelled);
+                }
+                asked = Instant::now();
             }
             // Positions at 0: the models do not read them.
             let centre: Vec<f64> = grid
@@ -271,6 +286,25 @@ fn successor_range(axis: &Axis, delta: f64, end: f64, r: f64) -> (i32, i32) {
     // Cells are half-open (`[c − η/2, c + η/2)`, as `Axis::index_of` assigns them), and so is
     // the set a cell's states reach: a cell that only touches the reach box is not a
     // successor (otherwise a robot at rest would "move" into its neighbours).
+    // A reach box wider than the grid (a long `tau`'s growth bound, up to infinity) is
+    // clamped to a cell or two past the grid on each side: every value in the grid stays a
+    // successor and the command still leaves the grid, so the table is the same, but its
+    // loops stay as long as the axis (a saturated `i32` range is billions of offsets). A
+    // cyclic axis wraps instead: a range far wider than the axis, or not finite, is all of
+    // it (as the rounded range below would be).
+    let count = f64::from(axis.count);
+    let (min, max) = match axis.kind {
+        CoordinateKind::Position => (-count - 1.0, count + 1.0),
+        CoordinateKind::Bounded => (-2.0, count + 1.0),
+        CoordinateKind::Cyclic => {
+            if !(hi - lo).is_finite() || hi - lo > 2.0 * count + 4.0 {
+                return (0, axis.count as i32 - 1);
+            }
+            (f64::NEG_INFINITY, f64::INFINITY)
+        }
+    };
+    let clamp = |v: f64, nan: f64| if v.is_nan() { nan } else { v.clamp(min, max) };
+    let (lo, hi) = (clamp(lo, min), clamp(hi, max));
     let (lo, hi) = ((lo + TOUCH).ceil() as i32, (hi - TOUCH).floor() as i32);
     if axis.kind == CoordinateKind::Cyclic
         && i64::from(hi) - i64::from(lo) + 1 >= i64::from(axis.count)

@@ -32,6 +32,14 @@ pub fn successors(
     } else {
         1 + i64::from(robot.slip)
     };
+    // The successors are a straight line: when its far end is on the map, all of it is.
+    // Checked first so that a huge `slip` allocates nothing (4294967295 asked for 17 GB).
+    if command != Command::Stay {
+        let (r, c) = (row + dr * steps, col + dc * steps);
+        if r < 0 || c < 0 || r >= rows || c >= cols {
+            return None;
+        }
+    }
     let mut out = Vec::with_capacity(steps as usize);
     for step in 1..=steps {
         let (r, c) = if command == Command::Stay {

@@ -4,6 +4,7 @@
 use toml::de::DeTable;
 
 use super::ast::{ContinuousRobot, Span};
+use super::limits;
 use super::report::{Diagnostic, clip};
 use super::value::{self, Value};
 use crate::abstraction::dynamics::{CoordinateKind, model_named};
@@ -91,8 +92,9 @@ pub(crate) fn read(
         }
     }
     let mut states = 1.0;
+    let mut internal = 1.0;
     for (i, c) in coordinates.iter().enumerate() {
-        states *= match c.kind {
+        let count = match c.kind {
             CoordinateKind::Position => {
                 let length = if i == 0 { extent.0 } else { extent.1 };
                 (length / eta[i]).floor()
@@ -103,6 +105,10 @@ pub(crate) fn read(
                 ((hi - lo) / eta[i]).floor() + 1.0
             }
         };
+        states *= count;
+        if c.kind != CoordinateKind::Position {
+            internal *= count;
+        }
     }
     if states > MAX_STATES {
         return Err(Diagnostic::new(
@@ -112,6 +118,20 @@ pub(crate) fn read(
             ),
         ));
     }
+    // As the abstraction counts them (`abstraction::continuous::state_grid`).
+    let per_input: Vec<f64> = input_bounds
+        .iter()
+        .zip(&mu)
+        .map(|(&(lo, hi), &m)| ((hi - lo) / m + 1e-9).floor() + 1.0)
+        .collect();
+    let mu_span = value::span(need("mu")?.span());
+    let commands = limits::input_grid(mu_span, &mu, &per_input, internal)?;
+    limits::integration(
+        value::span(tau_value.span()),
+        tau,
+        crate::abstraction::dynamics::integrate::STEP,
+        commands * internal,
+    )?;
     let epsilon_value = need("epsilon")?;
     let epsilon = value::number(epsilon_value, "`epsilon` in [robot]")?;
     // NaN passes every comparison below silently; infinity would make every region empty.

@@ -46,11 +46,7 @@ pub(crate) fn task(source: &str) -> Result<(Task, Vec<Diagnostic>), Diagnostic> 
             .note("expected [robot] with model = \"grid\", \"unicycle\" or \"double-integrator\"")
             .note(FORMAT_POINTER)
     })?;
-    let extent = (
-        workspace.cols as f64 * workspace.cell_size,
-        workspace.rows as f64 * workspace.cell_size,
-    );
-    let robot = robot::read(source, robot_table, robot_header, cells, extent)?;
+    let robot = robot::read(source, robot_table, robot_header, &workspace)?;
     let commands: Vec<Command> = match &robot {
         Robot::Grid(grid) => grid.commands.clone(),
         Robot::Continuous { .. } => Vec::new(),
@@ -169,7 +165,15 @@ impl SectionReader<'_> {
         let section = format!("{player} {key}");
         let resolve = |name: &str, span: Span| self.names.resolve(name, span);
         let mut out = Vec::new();
-        for text in value::string_or_strings(self.source, v, &format!("`{key}` in [{player}]"))? {
+        let texts = value::string_or_strings(self.source, v, &format!("`{key}` in [{player}]"))?;
+        if let Some(extra) = texts.get(super::limits::MAX_ENTRIES) {
+            return Err(super::limits::too_many_entries(
+                extra.content(),
+                &format!("[{player}] {key}"),
+                texts.len(),
+            ));
+        }
+        for text in texts {
             let expr = formula::parse(text.text, &text.origin, &resolve)?;
             let located = Located {
                 expr,

@@ -4,7 +4,7 @@ use std::collections::BTreeMap;
 
 use toml::de::DeTable;
 
-use super::ast::{Command, GridRobot, Robot, Span};
+use super::ast::{Command, GridRobot, Robot, Span, Workspace};
 use super::names::cell_index;
 use super::report::{Diagnostic, clip};
 use super::value::{self, Value};
@@ -12,21 +12,22 @@ use super::value::{self, Value};
 const MODELS: [&str; 3] = ["grid", "unicycle", "double-integrator"];
 const GRID_KEYS: [&str; 4] = ["model", "commands", "slip", "moves"];
 
-/// `cells` is the number of map cells (for the `x1..xN` keys of `[robot.moves]`).
+/// `ws` gives the cell names (the `x1..xN` keys of `[robot.moves]`), the map's size (for the
+/// limits on `slip`) and its extent (for a continuous model's grid).
 pub(crate) fn read(
     source: &str,
     table: &DeTable<'_>,
     header: Span,
-    cells: usize,
-    extent: (f64, f64),
+    ws: &Workspace,
 ) -> Result<Robot, Diagnostic> {
+    let extent = (ws.cols as f64 * ws.cell_size, ws.rows as f64 * ws.cell_size);
     let model_value = value::get(table, "model").ok_or_else(|| {
         Diagnostic::new(header, "[robot] has no `model`")
             .note(format!("expected `model = ` one of: {}", quoted(&MODELS)))
     })?;
     let model = value::string(source, model_value, "`model` in [robot]")?;
     match model.text {
-        "grid" => read_grid(source, table, cells).map(Robot::Grid),
+        "grid" => read_grid(source, table, ws).map(Robot::Grid),
         "unicycle" | "double-integrator" => {
             super::continuous::read(table, header, model.text, extent).map(Robot::Continuous)
         }
@@ -49,7 +50,8 @@ fn all_commands() -> String {
     Command::ALL.map(Command::name).join(", ")
 }
 
-fn read_grid(source: &str, table: &DeTable<'_>, cells: usize) -> Result<GridRobot, Diagnostic> {
+fn read_grid(source: &str, table: &DeTable<'_>, ws: &Workspace) -> Result<GridRobot, Diagnostic> {
+    let cells = ws.rows * ws.cols;
     value::check_keys(table, &GRID_KEYS, "in [robot] (model \"grid\")")?;
     let commands = match value::get(table, "commands") {
         None => Command::ALL.to_vec(),
@@ -57,7 +59,18 @@ fn read_grid(source: &str, table: &DeTable<'_>, cells: usize) -> Result<GridRobo
     };
     let slip = match value::get(table, "slip") {
         None => 0,
-        Some(v) => value::small_uint(v, "`slip` in [robot]")?,
+        Some(v) => {
+            let slip = value::small_uint(v, "`slip` in [robot]")?;
+            let free = cells - ws.obstacles.len();
+            super::limits::grid_slip(
+                value::span(v.span()),
+                slip,
+                (ws.rows, ws.cols),
+                free,
+                commands.len(),
+            )?;
+            slip
+        }
     };
     let mut moves = BTreeMap::new();
     if let Some(moves_value) = value::get(table, "moves") {
