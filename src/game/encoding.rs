@@ -13,6 +13,32 @@ use biodivine_lib_bdd::{
     Bdd, BddNode, BddPointer, BddVariable, BddVariableSet, BddVariableSetBuilder,
 };
 use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
+
+/// A multiplicative hash for the unique table's small integer keys: SipHash, the default,
+/// was a tenth of building a large grid's move table, and the keys are not attacker-chosen.
+#[derive(Default)]
+struct NodeHasher(u64);
+
+impl Hasher for NodeHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(u64::from(b));
+        }
+    }
+    fn write_u16(&mut self, n: u16) {
+        self.write_u64(u64::from(n));
+    }
+    fn write_u32(&mut self, n: u32) {
+        self.write_u64(u64::from(n));
+    }
+    fn write_u64(&mut self, n: u64) {
+        self.0 = (self.0.rotate_left(5) ^ n).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+}
 
 /// The bits of one game variable.
 #[derive(Clone, Debug)]
@@ -150,6 +176,9 @@ impl Encoding {
     /// The set `{ value ∈ values }` of one variable's bits (`bits`, least significant first),
     /// built directly as nodes in `O(|values| · |bits|)`, with no BDD operations.
     pub fn value_set(&self, bits: &[BddVariable], values: &[u32]) -> Bdd {
+        if bits.len() <= 32 {
+            return self.packed_rows_to_bdd(bits, values.iter().map(|&v| u128::from(v)).collect());
+        }
         let rows: Vec<Vec<bool>> = values
             .iter()
             .map(|&value| (0..bits.len()).map(|b| (value >> b) & 1 == 1).collect())
@@ -164,6 +193,17 @@ impl Encoding {
         let num_vars = self.num_vars();
         if rows.is_empty() {
             return self.set.mk_false();
+        }
+        if vars.len() <= 128 {
+            let packed = rows
+                .iter()
+                .map(|r| {
+                    r.iter()
+                        .enumerate()
+                        .fold(0u128, |p, (i, &b)| p | u128::from(b) << i)
+                })
+                .collect();
+            return self.packed_rows_to_bdd(vars, packed);
         }
         // Permute columns into BDD order.
         let mut order: Vec<usize> = (0..vars.len()).collect();
@@ -181,17 +221,71 @@ impl Encoding {
     }
 }
 
+impl Encoding {
+    /// [`Self::rows_to_bdd`] for at most 128 `vars`, each row packed in a `u128` (bit `i` is
+    /// the value of `vars[i]`). Sorting and splitting machine words instead of `Vec<bool>`s
+    /// made a 1000×1000 grid's move table (5·10⁶ rows) build in about a second instead of
+    /// half a minute, and without a heap allocation per row.
+    pub fn packed_rows_to_bdd(&self, vars: &[BddVariable], rows: Vec<u128>) -> Bdd {
+        assert!(
+            vars.len() <= 128,
+            "packed rows have at most 128 columns (engine invariant)"
+        );
+        if rows.is_empty() {
+            return self.set.mk_false();
+        }
+        let mut order: Vec<usize> = (0..vars.len()).collect();
+        order.sort_by_key(|&i| vars[i]);
+        let sorted_vars: Vec<BddVariable> = order.iter().map(|&i| vars[i]).collect();
+        // Column `order[rank]` moves to bit `127 − rank`: numeric order is the rows'
+        // lexicographic order in BDD variable order.
+        // One table per byte of a row: the key bits of each of its 256 values.
+        let mut rank_of = vec![0; vars.len()];
+        for (rank, &column) in order.iter().enumerate() {
+            rank_of[column] = rank;
+        }
+        let bytes = vars.len().div_ceil(8);
+        let tables: Vec<[u128; 256]> = (0..bytes)
+            .map(|byte| {
+                let mut table = [0u128; 256];
+                for (value, key) in table.iter_mut().enumerate() {
+                    for bit in 0..8 {
+                        let column = byte * 8 + bit;
+                        if value >> bit & 1 == 1 && column < vars.len() {
+                            *key |= 1u128 << (127 - rank_of[column]);
+                        }
+                    }
+                }
+                table
+            })
+            .collect();
+        let mut keys: Vec<u128> = rows
+            .into_iter()
+            .map(|r| {
+                tables.iter().enumerate().fold(0u128, |k, (byte, table)| {
+                    k | table[(r >> (8 * byte)) as usize & 0xff]
+                })
+            })
+            .collect();
+        keys.sort_unstable();
+        keys.dedup();
+        let mut builder = NodeBuilder::new(self.num_vars());
+        let root = builder.build_packed(&sorted_vars, &keys, 0);
+        builder.finish(root)
+    }
+}
+
 /// Builds a reduced BDD bottom-up from sorted rows, with a unique table.
 struct NodeBuilder {
     nodes: Vec<BddNode>,
-    unique: HashMap<(u16, u32, u32), u32>,
+    unique: HashMap<(u16, u32, u32), u32, BuildHasherDefault<NodeHasher>>,
 }
 
 impl NodeBuilder {
     fn new(num_vars: u16) -> Self {
         Self {
             nodes: vec![BddNode::mk_zero(num_vars), BddNode::mk_one(num_vars)],
-            unique: HashMap::new(),
+            unique: HashMap::default(),
         }
     }
 
@@ -211,6 +305,40 @@ impl NodeBuilder {
             return low;
         }
         let var = vars[depth];
+        let key = (u16::try_from(var.to_index()).unwrap_or(u16::MAX), low, high);
+        if let Some(&p) = self.unique.get(&key) {
+            return p;
+        }
+        let index = u32::try_from(self.nodes.len()).unwrap_or(u32::MAX);
+        self.nodes.push(BddNode::mk_node(
+            var,
+            BddPointer::from_index(low as usize),
+            BddPointer::from_index(high as usize),
+        ));
+        self.unique.insert(key, index);
+        index
+    }
+
+    /// [`Self::build`] over packed rows (column `depth` at bit `127 − depth`).
+    fn build_packed(&mut self, vars: &[BddVariable], rows: &[u128], depth: usize) -> u32 {
+        if rows.is_empty() {
+            return 0;
+        }
+        if depth == vars.len() {
+            return 1;
+        }
+        let bit = 1u128 << (127 - depth);
+        let split = rows.partition_point(|r| r & bit == 0);
+        let low = self.build_packed(vars, &rows[..split], depth + 1);
+        let high = self.build_packed(vars, &rows[split..], depth + 1);
+        self.node(vars[depth], low, high)
+    }
+
+    /// The node `(var, low, high)`, reduced and shared.
+    fn node(&mut self, var: BddVariable, low: u32, high: u32) -> u32 {
+        if low == high {
+            return low;
+        }
         let key = (u16::try_from(var.to_index()).unwrap_or(u16::MAX), low, high);
         if let Some(&p) = self.unique.get(&key) {
             return p;

@@ -31,6 +31,27 @@ fn explicit(enc: &Encoding, motion: &Motion, entries: &[(u32, u32, Vec<u32>)]) -
     let mut delta_vars: Vec<BddVariable> = y.current.clone();
     delta_vars.extend(&u.next);
     delta_vars.extend(&y.next);
+    let avail_vars: Vec<BddVariable> = delta_vars[..y.current.len() + u.next.len()].to_vec();
+    if delta_vars.len() <= 128 {
+        // Packed rows: bit `i` is column `i` of `delta_vars` (cell, then command, then
+        // successor), one machine word per row.
+        let (cell_bits, command_bits) = (y.current.len(), u.next.len());
+        let mut delta_rows = Vec::new();
+        let mut avail_rows = Vec::with_capacity(entries.len());
+        for (cell, command, successors) in entries {
+            let prefix = u128::from(*cell) | u128::from(*command) << cell_bits;
+            avail_rows.push(prefix);
+            delta_rows.extend(
+                successors
+                    .iter()
+                    .map(|&s| prefix | u128::from(s) << (cell_bits + command_bits)),
+            );
+        }
+        return (
+            enc.packed_rows_to_bdd(&delta_vars, delta_rows),
+            enc.packed_rows_to_bdd(&avail_vars, avail_rows),
+        );
+    }
     let mut delta_rows = Vec::new();
     let mut avail_rows = Vec::new();
     for (cell, command, successors) in entries {
@@ -43,7 +64,6 @@ fn explicit(enc: &Encoding, motion: &Motion, entries: &[(u32, u32, Vec<u32>)]) -
             delta_rows.push(row);
         }
     }
-    let avail_vars: Vec<BddVariable> = delta_vars[..y.current.len() + u.next.len()].to_vec();
     (
         enc.rows_to_bdd(&delta_vars, delta_rows),
         enc.rows_to_bdd(&avail_vars, avail_rows),
