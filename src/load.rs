@@ -79,6 +79,11 @@ pub fn load_with_progress(
 /// `source`).
 fn task_origins(task: &Task, source: &str) -> Origins {
     let mut origins = Origins::new();
+    // Byte offsets of the line starts: a formula's line is a binary search, not a count of
+    // the newlines before it (quadratic: 10⁶ liveness entries ran for minutes).
+    let line_starts: Vec<usize> = std::iter::once(0)
+        .chain(source.match_indices('\n').map(|(i, _)| i + 1))
+        .collect();
     let sections = [
         (Section::EnvInit, &task.env.init),
         (Section::SysInit, &task.sys.init),
@@ -89,8 +94,8 @@ fn task_origins(task: &Task, source: &str) -> Origins {
     ];
     for (section, list) in sections {
         for (index, located) in list.iter().enumerate() {
-            let before = source.get(..located.span.start).unwrap_or(source);
-            let line = before.matches('\n').count() + 1;
+            let start = located.span.start.min(source.len());
+            let line = line_starts.partition_point(|&l| l <= start);
             let text = located.text.clone();
             origins.insert(Part { section, index }, Origin { line, text });
         }
