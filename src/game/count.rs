@@ -19,6 +19,31 @@ pub fn serialize<S: serde::Serializer>(count: &f64, s: S) -> Result<S::Ok, S::Er
     }
 }
 
+/// The valuations of `set` with `unconstrained` of its BDD variables left out (`set` must not
+/// depend on them): `|set| / 2^unconstrained`. Past 1023 variables `Bdd::cardinality` is
+/// infinite, and the quotient of two infinities was `NaN` (200 slugs integers printed
+/// "initial positions: NaN"); then the exact count is divided instead, and only a count
+/// beyond `f64` itself is infinite.
+pub fn of(set: &biodivine_lib_bdd::Bdd, unconstrained: usize) -> f64 {
+    let fast = set.cardinality();
+    if fast.is_finite() {
+        return fast / 2f64.powi(i32::try_from(unconstrained).unwrap_or(i32::MAX));
+    }
+    let exact = set.exact_cardinality() >> unconstrained;
+    let bits = exact.bits();
+    if bits > 1024 {
+        return f64::INFINITY;
+    }
+    // The top 64 bits, scaled back: exact to the 53 bits an `f64` has.
+    let shift = bits.saturating_sub(64);
+    let top = (&exact >> shift)
+        .to_u64_digits()
+        .first()
+        .copied()
+        .unwrap_or(0);
+    top as f64 * 2f64.powi(i32::try_from(shift).unwrap_or(i32::MAX))
+}
+
 /// A count as people read it: `32`, or `1.209e24` past what digits can show.
 pub fn display(count: f64) -> String {
     if count < 1e15 {

@@ -340,13 +340,13 @@ impl SymbolicGame {
     /// Number of current-state valuations in `set` (next-state bits ignored).
     pub fn count_current(&self, set: &Bdd) -> f64 {
         let next_bits = self.enc.num_vars() as usize - self.enc.current_bits().len();
-        set.cardinality() / 2f64.powi(i32::try_from(next_bits).unwrap_or(i32::MAX))
+        crate::game::count::of(set, next_bits)
     }
 
     /// Number of valuations of `over` in `set`, which must depend on no other bits.
     pub fn count_over(&self, set: &Bdd, over: usize) -> f64 {
         let others = self.enc.num_vars() as usize - over;
-        set.cardinality() / 2f64.powi(i32::try_from(others).unwrap_or(i32::MAX))
+        crate::game::count::of(set, others)
     }
 }
 
