@@ -1,0 +1,304 @@
+//! Issue 13, "Bounded resources": inputs that used to hang, abort or eat gigabytes (a huge
+//! `slip`, a tiny `mu`, a huge `tau`, a 1000×1000 map, 10⁶ `moves` or liveness entries, 200
+//! slugs integers) end in a clean result of the real binary: exit 2 with a located error that
+//! names the key, or a verdict. Each run has a watchdog (a hang fails the test); nothing here
+//! asserts a time.
+
+use std::path::PathBuf;
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+/// Longer than any of these runs takes in a debug build on a busy machine; only a hang
+/// reaches it.
+const WATCHDOG: Duration = Duration::from_secs(90);
+
+fn manifest(path: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(path)
+}
+
+/// Writes `text` as `name` in a fresh temporary directory of this test.
+fn write(name: &str, text: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!(
+        "specmend-bounds-{}-{}",
+        std::process::id(),
+        name.replace('.', "-")
+    ));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join(name);
+    std::fs::write(&file, text).unwrap();
+    file
+}
+
+/// Runs the binary with `args`, killing it after [`WATCHDOG`] (then the test fails as hung).
+fn run(args: &[&std::ffi::OsStr]) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_specmend"))
+        .args(args)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("run specmend");
+    let started = Instant::now();
+    loop {
+        if child.try_wait().expect("wait for specmend").is_some() {
+            return child.wait_with_output().expect("collect the output");
+        }
+        if started.elapsed() > WATCHDOG {
+            let _ = child.kill();
+            let out = child.wait_with_output().expect("collect the output");
+            panic!(
+                "hung: specmend {args:?} ran past {WATCHDOG:?}\n{}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+fn check(file: &std::path::Path, extra: &[&str]) -> Output {
+    let mut args: Vec<&std::ffi::OsStr> = vec!["check".as_ref()];
+    args.extend(extra.iter().map(|a| std::ffi::OsStr::new(*a)));
+    args.push(file.as_os_str());
+    run(&args)
+}
+
+/// Exit 2 (a clean error, not 101 panic, 134 abort or a kill), with a message on stderr that
+/// names the file and `line`, and contains every one of `words`.
+fn assert_clean_error(out: &Output, line: usize, words: &[&str]) {
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "expected a clean error (exit 2), got {:?}\n{stderr}",
+        out.status
+    );
+    assert!(
+        stderr.contains(&format!(".toml:{line}:")),
+        "the error is not located at line {line}:\n{stderr}"
+    );
+    for word in words {
+        assert!(stderr.contains(word), "missing {word:?} in:\n{stderr}");
+    }
+}
+
+/// The paper's factory unicycle with one `[robot]` line replaced: `key = value`.
+fn unicycle_with(key: &str, value: &str) -> (String, usize) {
+    let text = std::fs::read_to_string(manifest("specs/factory_unicycle.toml")).unwrap();
+    let mut line = 0;
+    let lines: Vec<String> = text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| {
+            if l.starts_with(&format!("{key} = ")) {
+                line = i + 1;
+                format!("{key} = {value}")
+            } else {
+                l.to_string()
+            }
+        })
+        .collect();
+    assert!(line > 0, "no `{key}` in the factory unicycle");
+    (lines.join("\n"), line)
+}
+
+/// A `side`×`side` free grid, one input, one region `a` of every cell; `robot` and `sys`
+/// are appended to their sections.
+fn grid(side: usize, robot: &str, sys: &str) -> String {
+    let row = format!("  \"{}\",\n", ".".repeat(side));
+    format!(
+        "[workspace]\ncell = 1.0\nmap = [\n{}]\nregions = {{ a = \".\" }}\n\n[robot]\nmodel = \"grid\"\n{robot}\n\n[env]\ninputs = [\"s\"]\n\n[sys]\n{sys}\n",
+        row.repeat(side)
+    )
+}
+
+#[test]
+fn a_huge_slip_ends_with_a_verdict() {
+    // Every move would leave the map, so only `stay` is available: a verdict, and nothing
+    // allocated per landing cell.
+    let text = grid(4, "slip = 4294967295", "liveness = [\"a\"]");
+    let out = check(&write("slip.toml", &text), &[]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{stdout}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(stdout.contains("realizable"), "{stdout}");
+}
+
+#[test]
+fn a_slip_with_too_many_moves_is_an_error_at_slip() {
+    let text = grid(1000, "slip = 500", "liveness = [\"a\"]");
+    let line = text.lines().position(|l| l.starts_with("slip")).unwrap() + 1;
+    let out = check(&write("slip_moves.toml", &text), &[]);
+    assert_clean_error(
+        &out,
+        line,
+        &["`slip = 500` makes", "lower `slip` to at most 3"],
+    );
+}
+
+#[test]
+fn a_tiny_mu_is_an_error_at_mu() {
+    let (text, line) = unicycle_with("mu", "[1e-9, 1e-9]");
+    let out = check(&write("mu.toml", &text), &[]);
+    assert_clean_error(
+        &out,
+        line,
+        &["`mu` makes", "commands", "raise `mu` to about"],
+    );
+}
+
+#[test]
+fn a_fine_mu_with_many_headings_is_an_error_at_mu() {
+    let (text, _) = unicycle_with("mu", "[0.02, 0.02]");
+    let (text, line) = {
+        let eta_line = text.lines().position(|l| l.starts_with("eta")).unwrap();
+        let mu_line = text.lines().position(|l| l.starts_with("mu")).unwrap() + 1;
+        let mut lines: Vec<&str> = text.lines().collect();
+        lines[eta_line] = "eta = [0.15, 0.15, 0.01]";
+        (lines.join("\n"), mu_line)
+    };
+    let out = check(&write("table.toml", &text), &[]);
+    assert_clean_error(&out, line, &["successor table of", "raise `mu`"]);
+}
+
+#[test]
+fn a_huge_tau_is_an_error_at_tau() {
+    let (text, line) = unicycle_with("tau", "1e9");
+    let text = text.replace("epsilon = 0.3", "epsilon = 1e12");
+    let out = check(&write("tau.toml", &text), &[]);
+    assert_clean_error(
+        &out,
+        line,
+        &["`tau = 1000000000` needs", "lower `tau` to at most"],
+    );
+}
+
+#[test]
+fn a_long_tau_within_the_steps_ends_with_a_verdict() {
+    // Within the integration limit, but a growth bound of e^(L·τ): the reach boxes cover the
+    // whole grid, and the successor table must stay as long as the axes.
+    let (text, _) = unicycle_with("tau", "5");
+    let text = text.replace("epsilon = 0.3", "epsilon = 100");
+    let out = check(&write("tau5.toml", &text), &[]);
+    assert_eq!(
+        out.status.code(),
+        Some(1),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+#[test]
+fn a_tiny_eta_is_an_error_at_eta() {
+    let (text, line) = unicycle_with("eta", "[1e-9, 1e-9, 1e-9]");
+    let out = check(&write("eta.toml", &text), &[]);
+    assert_clean_error(&out, line, &["`eta` asks for", "abstract states"]);
+}
+
+#[test]
+fn nan_or_inf_in_any_float_is_an_error_at_that_key() {
+    for (key, value) in [
+        ("tau", "nan"),
+        ("tau", "inf"),
+        ("eta", "[nan, 0.15, 0.15]"),
+        ("eta", "[0.15, inf, 0.15]"),
+        ("mu", "[0.2, nan]"),
+        ("mu", "[inf, 0.2]"),
+        ("v", "[0.2, nan]"),
+        ("v", "[0.2, inf]"),
+        ("omega", "[nan, 1.0]"),
+        ("omega", "[-inf, 1.0]"),
+        ("epsilon", "nan"),
+        ("epsilon", "-inf"),
+    ] {
+        let (text, line) = unicycle_with(key, value);
+        let out = check(&write(&format!("nan_{key}.toml"), &text), &[]);
+        assert_clean_error(&out, line, &[&format!("`{key}`")]);
+    }
+    let text = grid(4, "", "").replace("cell = 1.0", "cell = nan");
+    assert_clean_error(&check(&write("cell.toml", &text), &[]), 2, &["`cell`"]);
+}
+
+#[test]
+fn counts_past_f64_print_inf_and_null_not_nan() {
+    // 200 integers of 8 bits: 800 input bits (2^800 starts, an `f64`) and 1600 bits of
+    // positions (past `f64`: inf in text, null in JSON).
+    let mut text = String::from("[INPUT]\n");
+    for i in 0..100 {
+        text.push_str(&format!("a{i}:0...255\n"));
+    }
+    text.push_str("\n[OUTPUT]\n");
+    for i in 0..100 {
+        text.push_str(&format!("b{i}:0...255\n"));
+    }
+    text.push_str("\n[SYS_LIVENESS]\nb0 = 1\n");
+    let file = write("ints.structuredslugs", &text);
+    let out = check(&file, &[]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{stdout}");
+    assert!(!stdout.contains("NaN"), "{stdout}");
+    assert!(stdout.contains("initial positions: 6.668e240"), "{stdout}");
+    assert!(stdout.contains("positions: inf"), "{stdout}");
+    let out = check(&file, &["--json"]);
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(json["positions"], serde_json::Value::Null, "{json}");
+    assert!(
+        json["initial_positions"].as_f64().unwrap() > 6e240,
+        "{json}"
+    );
+    assert!(json["winning_initial"].as_f64().unwrap() > 6e240, "{json}");
+}
+
+#[test]
+fn a_1000_by_1000_map_ends_with_a_verdict() {
+    let text = grid(1000, "", "liveness = [\"a\"]");
+    let out = check(&write("grid1000.toml", &text), &[]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{stdout}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(stdout.contains("realizable"), "{stdout}");
+}
+
+#[test]
+fn a_million_moves_entries_end_with_a_verdict() {
+    let mut text = grid(1000, "", "liveness = [\"a\"]");
+    text.push_str("\n[robot.moves]\n");
+    for cell in 1..=1_000_000 {
+        text.push_str(&format!("x{cell} = [\"N\"]\n"));
+    }
+    // `[robot.moves]` after `[sys]` is still the robot's table in TOML.
+    let out = check(&write("moves.toml", &text), &[]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(
+        out.status.code(),
+        Some(1),
+        "{stdout}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(stdout.contains("unrealizable"), "{stdout}");
+}
+
+#[test]
+fn a_million_liveness_entries_are_an_error_at_the_first_extra_one() {
+    let mut text = String::from(
+        "[workspace]\ncell = 1.0\nmap = [\"....\"]\nregions = { a = \".\" }\n\n[robot]\nmodel = \"grid\"\n\n[sys]\nliveness = [\n",
+    );
+    let first = text.lines().count() + 1;
+    text.push_str(&"  \"a\",\n".repeat(1_000_000));
+    text.push_str("]\n");
+    let out = check(&write("liveness.toml", &text), &[]);
+    assert_clean_error(
+        &out,
+        first + 10_000,
+        &[
+            "[sys] liveness has 1000000 entries; at most 10000",
+            "entry 10001",
+        ],
+    );
+}
