@@ -55,6 +55,10 @@ struct Args {
     /// is walked on demand.
     #[arg(long, default_value_t = crate::session::DEFAULT_STATE_BUDGET)]
     state_budget: usize,
+    /// The memory cap, GiB (any subcommand, and the UI): past it the run stops with an error
+    /// naming what it was building, instead of being killed. 0 for no cap.
+    #[arg(long, global = true, value_name = "GIB", default_value_t = crate::memory::DEFAULT_CAP_GIB)]
+    memory_cap: f64,
 }
 
 #[derive(Subcommand, Debug)]
@@ -93,6 +97,7 @@ pub fn run() -> i32 {
             return code;
         }
     };
+    crate::memory::set_cap_gib(args.memory_cap);
     match args.command {
         Some(Command::Check(a)) => check::run(&a),
         Some(Command::Trace(a)) => trace::run(&a),

@@ -12,6 +12,13 @@ pub enum GameError {
     TooManyVariables(usize),
     #[error("cancelled")]
     Cancelled,
+    #[error(
+        "{exceeded} while building the BDD for {what}; the task is too large for this cap (raise it with --memory-cap GIB, or make the task smaller)"
+    )]
+    Memory {
+        what: String,
+        exceeded: crate::memory::Exceeded,
+    },
 }
 
 pub mod cooperative;

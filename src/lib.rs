@@ -21,6 +21,7 @@ pub mod explain;
 pub mod game;
 pub mod ir;
 pub mod load;
+pub mod memory;
 pub mod revision;
 pub mod save;
 pub mod session;

@@ -9,6 +9,7 @@ use std::path::{Path, PathBuf};
 /// the ones each may import (ARCHITECTURE.md).
 fn allowed() -> BTreeMap<&'static str, Vec<&'static str>> {
     let library = vec![
+        "memory",
         "diagnostic",
         "save",
         "spec",
@@ -33,6 +34,7 @@ fn allowed() -> BTreeMap<&'static str, Vec<&'static str>> {
     BTreeMap::from([
         ("ir", vec!["ir::logic", "ir::lower"]),
         ("diagnostic", vec![]),
+        ("memory", vec![]),
         ("ir::logic", vec![]),
         ("slugs::dddmp", vec!["diagnostic"]),
         ("abstraction::dynamics", vec![]),
@@ -40,7 +42,7 @@ fn allowed() -> BTreeMap<&'static str, Vec<&'static str>> {
         ("spec", vec!["diagnostic", "abstraction::dynamics"]),
         (
             "abstraction",
-            vec!["spec", "abstraction::dynamics", "ir::logic"],
+            vec!["spec", "abstraction::dynamics", "ir::logic", "memory"],
         ),
         (
             "ir::lower",
@@ -51,7 +53,7 @@ fn allowed() -> BTreeMap<&'static str, Vec<&'static str>> {
             "load",
             vec!["spec", "slugs", "ir::lower", "abstraction", "ir::logic"],
         ),
-        ("game", vec!["ir::logic"]),
+        ("game", vec!["ir::logic", "memory"]),
         (
             "strategy",
             vec![

@@ -187,6 +187,10 @@ pub enum AbstractionError {
     NoFreeCell,
     #[error("the abstraction needs {0} bits per cell; at most 30 are supported")]
     TooLarge(u32),
+    #[error(
+        "{1} while building {0}; raise the cap with --memory-cap GIB, or make the task smaller (a coarser `eta` or `mu`, a smaller map)"
+    )]
+    Memory(&'static str, crate::memory::Exceeded),
 }
 
 /// Progress of the abstraction: `(commands done, commands)`; returning `false` cancels. Asked
@@ -234,6 +238,12 @@ pub fn build(
             if asked.elapsed() >= ASK_EVERY {
                 if !progress(command, grid.inputs.len()) {
                     return Err(AbstractionError::Cancelled);
+                }
+                if let Some(exceeded) = crate::memory::over() {
+                    return Err(AbstractionError::Memory(
+                        "the abstraction's successor table",
+                        exceeded,
+                    ));
                 }
                 asked = Instant::now();
             }

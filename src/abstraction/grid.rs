@@ -2,6 +2,7 @@
 //! lets a move overshoot, `[robot.moves]` restricts commands per cell, and a command is
 //! available only if every successor is a free cell inside the map.
 
+use crate::abstraction::continuous::AbstractionError;
 use crate::ir::logic::MoveTable;
 use crate::spec::{Command, GridRobot, Workspace};
 
@@ -97,16 +98,24 @@ pub fn free_cells(ws: &Workspace) -> Vec<u32> {
 }
 
 /// The whole move table; commands are numbered by their position in `robot.commands`.
-pub fn move_table(ws: &Workspace, robot: &GridRobot) -> MoveTable {
+///
+/// # Errors
+/// The memory cap ([`crate::memory`]), asked every 4096 cells.
+pub fn move_table(ws: &Workspace, robot: &GridRobot) -> Result<MoveTable, AbstractionError> {
     let mut entries = Vec::new();
     for cell in free_cells(ws) {
+        if cell % 4096 == 0
+            && let Some(exceeded) = crate::memory::over()
+        {
+            return Err(AbstractionError::Memory("the grid's move table", exceeded));
+        }
         for (index, &command) in robot.commands.iter().enumerate() {
             if let Some(succ) = successors(ws, robot, cell, command) {
                 entries.push((cell, u32::try_from(index).unwrap_or(u32::MAX), succ));
             }
         }
     }
-    MoveTable::Explicit(entries)
+    Ok(MoveTable::Explicit(entries))
 }
 
 /// Centre of a cell in metres, `(x, y)` with `x` to the east and `y` to the south.

@@ -1,7 +1,8 @@
 //! BDD operations under a node budget: every result larger than the budget becomes
 //! [`GameError::NodeBudget`] instead of a process that eats all memory. Every operation also
 //! checks its job's cancellation token ([`Control`]), so the terminal UI can stop a synthesis
-//! it no longer needs between two BDD operations.
+//! it no longer needs between two BDD operations, and the process's memory cap
+//! ([`crate::memory`]), so a task too large for it stops with an error naming the BDD.
 
 use crate::game::GameError;
 use crate::game::relprod;
@@ -82,9 +83,20 @@ impl Ops {
         }
     }
 
-    fn check(&self, bdd: Bdd) -> Result<Bdd, GameError> {
+    /// Cancellation, then the memory cap (one atomic load each).
+    fn interrupted(&self) -> Option<GameError> {
         if self.control.is_cancelled() {
-            Err(GameError::Cancelled)
+            return Some(GameError::Cancelled);
+        }
+        crate::memory::over().map(|exceeded| GameError::Memory {
+            what: self.what.to_string(),
+            exceeded,
+        })
+    }
+
+    fn check(&self, bdd: Bdd) -> Result<Bdd, GameError> {
+        if let Some(e) = self.interrupted() {
+            Err(e)
         } else if bdd.size() > self.budget {
             Err(self.over())
         } else {
@@ -93,8 +105,8 @@ impl Ops {
     }
 
     fn apply(&self, a: &Bdd, b: &Bdd, op: OpFn) -> Result<Bdd, GameError> {
-        if self.control.is_cancelled() {
-            return Err(GameError::Cancelled);
+        if let Some(e) = self.interrupted() {
+            return Err(e);
         }
         Bdd::binary_op_with_limit(self.budget, a, b, op).ok_or_else(|| self.over())
     }

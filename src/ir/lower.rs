@@ -140,7 +140,7 @@ pub fn compile_with_progress(
             let free_cells = grid::free_cells(ws);
             let cells = u32::try_from(ws.rows * ws.cols).unwrap_or(u32::MAX);
             let commands = u32::try_from(robot.commands.len()).unwrap_or(u32::MAX);
-            let moves = grid::move_table(ws, robot);
+            let moves = grid::move_table(ws, robot)?;
             (
                 commands,
                 free_cells,
