@@ -302,3 +302,71 @@ fn a_million_liveness_entries_are_an_error_at_the_first_extra_one() {
         ],
     );
 }
+
+#[test]
+fn a_memory_cap_stops_a_large_map_with_an_error_naming_what_was_built() {
+    // The 1000×1000 map needs some hundreds of MiB; under a cap of 0.05 GiB the move table
+    // stops with exit 2 and says what to change, and the allocator never aborts (134).
+    let text = grid(1000, "", "liveness = [\"a\"]");
+    let out = check(&write("cap.toml", &text), &["--memory-cap", "0.05"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{:?}\n{stderr}", out.status);
+    for word in [
+        "past the cap of 51 MiB",
+        "the grid's move table",
+        "--memory-cap",
+    ] {
+        assert!(stderr.contains(word), "missing {word:?} in:\n{stderr}");
+    }
+}
+
+#[test]
+fn cancelling_session_open_stops_the_abstraction_within_a_command() {
+    use specmend::game::ops::Control;
+    use specmend::session::{Limits, Session};
+    // One command (v and omega fixed) and 6284 headings: a single command of several seconds
+    // of integration, within the limits. Cancelled 200 ms in, the abstraction must stop
+    // inside that command: it never reports its end (done == total), and `open` is
+    // cancelled.
+    let (text, _) = unicycle_with("eta", "[0.15, 0.15, 0.001]");
+    let text = [
+        ("v", "[0.2, 0.2]"),
+        ("omega", "[0.0, 0.0]"),
+        ("tau", "1.5"),
+        ("epsilon", "0.5"),
+    ]
+    .iter()
+    .fold(text, |t, (key, value)| {
+        let line = t
+            .lines()
+            .find(|l| l.starts_with(&format!("{key} = ")))
+            .unwrap()
+            .to_string();
+        t.replace(&line, &format!("{key} = {value}"))
+    });
+    let path = write("cancel.toml", &text);
+    let control = Control::new();
+    let limits = Limits {
+        control: control.clone(),
+        ..Limits::new(specmend::check::DEFAULT_NODE_BUDGET, 1000)
+    };
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let mut finished = false;
+        let result = Session::open(text, path, limits, &mut |done, total| {
+            finished |= done == total;
+        });
+        let _ = tx.send((result.err().map(|e| e.to_string()), finished));
+    });
+    std::thread::sleep(Duration::from_millis(200));
+    control.cancel();
+    let (error, finished) = rx
+        .recv_timeout(WATCHDOG)
+        .expect("hung: Session::open was not cancelled");
+    let error = error.expect("a cancelled open is an error");
+    assert!(error.contains("cancelled"), "{error}");
+    assert!(
+        !finished,
+        "the abstraction ran to its end before stopping: {error}"
+    );
+}
