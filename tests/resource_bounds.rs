@@ -31,7 +31,12 @@ fn write(name: &str, text: &str) -> PathBuf {
 
 /// Runs the binary with `args`, killing it after [`WATCHDOG`] (then the test fails as hung).
 fn run(args: &[&std::ffi::OsStr]) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_specmend"))
+    run_program(env!("CARGO_BIN_EXE_specmend").as_ref(), args)
+}
+
+/// [`run`] of any program (`prlimit` wrapping specmend).
+fn run_program(program: &std::ffi::OsStr, args: &[&std::ffi::OsStr]) -> Output {
+    let mut child = Command::new(program)
         .args(args)
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
@@ -115,7 +120,23 @@ fn a_huge_slip_ends_with_a_verdict() {
     // Every move would leave the map, so only `stay` is available: a verdict, and nothing
     // allocated per landing cell.
     let text = grid(4, "slip = 4294967295", "liveness = [\"a\"]");
-    let out = check(&write("slip.toml", &text), &[]);
+    let file = write("slip.toml", &text);
+    // Under an address-space limit (as on a machine without overcommit) the old 17 GB
+    // allocation aborted; without `prlimit` the run is still checked for a verdict.
+    let prlimit = std::path::Path::new("/usr/bin/prlimit");
+    let out = if prlimit.exists() {
+        run_program(
+            prlimit.as_os_str(),
+            &[
+                "--as=8589934592".as_ref(),
+                env!("CARGO_BIN_EXE_specmend").as_ref(),
+                "check".as_ref(),
+                file.as_os_str(),
+            ],
+        )
+    } else {
+        check(&file, &[])
+    };
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert_eq!(
         out.status.code(),

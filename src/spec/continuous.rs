@@ -116,7 +116,17 @@ pub(crate) fn read(
             format!(
                 "`eta` asks for {states:.0} abstract states; at most {MAX_STATES:.0} are supported"
             ),
-        ));
+        )
+        .note(format!(
+            "raise `eta` to about [{}] (a uniformly coarser grid)",
+            eta.iter()
+                .map(|e| format!(
+                    "{:.3}",
+                    e * (states / MAX_STATES).powf(1.0 / eta.len() as f64) * 1.01
+                ))
+                .collect::<Vec<_>>()
+                .join(", ")
+        )));
     }
     // As the abstraction counts them (`abstraction::continuous::state_grid`).
     let per_input: Vec<f64> = input_bounds
