@@ -69,7 +69,18 @@ impl Script {
                     (sample, rest, label.len() + 1)
                 }
                 None => {
-                    let next = entries.last().map_or(0, |e| e.sample + 1);
+                    let next = match entries.last() {
+                        None => 0,
+                        Some(prev) => prev.sample.checked_add(1).ok_or_else(|| {
+                            fail(
+                                1,
+                                format!(
+                                    "no sample follows sample {} (line {}), the largest there is",
+                                    prev.sample, prev.line
+                                ),
+                            )
+                        })?,
+                    };
                     (next, body, 0)
                 }
             };
