@@ -10,10 +10,13 @@
 //! `src/abstraction`, and by the size of the game), not buggy: TOML tasks with more than 256
 //! cells, a slip above 2 or a continuous model, and games of more than 16 state bits (slugs'
 //! 16×16 moving obstacle, 24 bits, takes 24 s here: the node budget bounds the nodes an
-//! operation builds, not the pairs its product visits).
+//! operation builds, not the pairs its product visits), and games whose environment has more
+//! than 8 bits (a round's counterstrategy explorer lists the environment's valuations of
+//! every state it expands: 12 input bits took over 30 s here, bounded by the state budget).
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
+use specmend::ir::logic::{Game, Owner};
 use specmend::session::{Limits, Session};
 use specmend::spec::Robot;
 use std::path::{Path, PathBuf};
@@ -24,11 +27,13 @@ const STATE_BUDGET: usize = 2_000;
 const MAX_CELLS: usize = 256;
 const MAX_SLIP: u32 = 2;
 const MAX_BITS: u32 = 16;
+const MAX_ENV_BITS: u32 = 8;
 
-/// The game's state bits (every variable of both players, unprimed).
-fn bits(game: &specmend::ir::logic::Game) -> u32 {
+/// The game's state bits (unprimed) of the variables `owned` picks.
+fn bits(game: &Game, owned: impl Fn(Owner) -> bool) -> u32 {
     game.variables
         .iter()
+        .filter(|v| owned(v.owner))
         .map(|v| u32::BITS - v.domain.saturating_sub(1).leading_zeros())
         .sum()
 }
@@ -59,7 +64,12 @@ fuzz_target!(|data: &[u8]| {
         return;
     }
     match specmend::load::load(text, Path::new(path)) {
-        Ok(loaded) if bits(&loaded.game) > MAX_BITS => return,
+        Ok(loaded)
+            if bits(&loaded.game, |_| true) > MAX_BITS
+                || bits(&loaded.game, |o| o == Owner::Env) > MAX_ENV_BITS =>
+        {
+            return;
+        }
         Err(_) => return, // the session would report the same error
         Ok(_) => {}
     }
