@@ -13,7 +13,8 @@
 #
 # Prints a Markdown table: executions (libFuzzer's final stat::number_of_executed_units),
 # exec/s, coverage (`cov:` edges and `ft:` features of the last status line), corpus files,
-# and the artifacts the run wrote. Exits 1 if any target found a crash, timeout or OOM.
+# and the artifacts the run wrote. Exits 1 if any target found a crash, timeout or OOM (a
+# slow unit, over 10 s but finished, is only noted).
 # Runs at nice 10 with one job: the machine is shared.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -53,15 +54,18 @@ for t in "${targets[@]}"; do
   cov=$(sed -n 's/.* cov: \([0-9]*\).*/\1/p' <<< "$status")
   ft=$(sed -n 's/.* ft: \([0-9]*\).*/\1/p' <<< "$status")
   files=$(find "fuzz/corpus/$t" -type f | wc -l)
-  artifacts=$(find "fuzz/artifacts/$t" -type f -newer "$mark" -printf '%f ')
-  new=$(find "fuzz/artifacts/$t" -type f -newer "$mark" | wc -l)
+  # crash-, timeout-, oom-, leak- are findings; slow-unit- (a unit that took over 10 s but
+  # finished) is only noted.
+  artifacts=$(find "fuzz/artifacts/$t" -type f -newer "$mark" ! -name 'slow-unit-*' -printf '%f ')
+  slow=$(find "fuzz/artifacts/$t" -type f -newer "$mark" -name 'slow-unit-*' | wc -l)
   rm -f "$mark"
-  if ((rc != 0 || new > 0)); then
+  if ((rc != 0)) || [[ -n $artifacts ]]; then
     found=1
-    outcome="**exit $rc, $new new:** ${artifacts:-see log}"
+    outcome="**exit $rc:** ${artifacts:-see $log}"
   else
     outcome="none"
   fi
+  ((slow)) && outcome+=" ($slow slow unit$( ((slow > 1)) && echo s), see $log)"
   rows+=("| $t | $started | ${execs:-?} | ${rate:-?} | ${cov:-?} | ${ft:-?} | $files | $outcome |")
 done
 
