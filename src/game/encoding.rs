@@ -301,22 +301,7 @@ impl NodeBuilder {
         let split = rows.partition_point(|r| !r[depth]);
         let low = self.build(vars, &rows[..split], depth + 1);
         let high = self.build(vars, &rows[split..], depth + 1);
-        if low == high {
-            return low;
-        }
-        let var = vars[depth];
-        let key = (u16::try_from(var.to_index()).unwrap_or(u16::MAX), low, high);
-        if let Some(&p) = self.unique.get(&key) {
-            return p;
-        }
-        let index = u32::try_from(self.nodes.len()).unwrap_or(u32::MAX);
-        self.nodes.push(BddNode::mk_node(
-            var,
-            BddPointer::from_index(low as usize),
-            BddPointer::from_index(high as usize),
-        ));
-        self.unique.insert(key, index);
-        index
+        self.node(vars[depth], low, high)
     }
 
     /// [`Self::build`] over packed rows (column `depth` at bit `127 − depth`).
