@@ -352,3 +352,45 @@ fn a_slugs_file_shows_the_outputs_the_controller_sets() {
         "{said}"
     );
 }
+
+/// A goal of one position (a region) is credited at the step where the robot is in it while
+/// the controller heads for it — not one step later, on the move out (the controller pane
+/// once said "fulfilled" at step 13 for a goal reached at step 12). Each credit is checked
+/// by evaluating the goal's formula at that step, independently of the controller.
+#[test]
+fn a_goal_is_credited_at_the_step_that_reaches_it() {
+    let mut checked = 0;
+    for app in [example_revised(), opened("patrol_grid.toml")] {
+        let game = game_of(&app);
+        let run = app.analysis.as_ref().unwrap().run.clone().unwrap();
+        let holds = |goal: usize, s: &ControllerStep| {
+            eval_formula(&game.sys_liveness[goal], &s.values, None)
+        };
+        for (k, s) in run.steps.iter().enumerate() {
+            let pursued_here = holds(s.rank, s);
+            match &s.reached {
+                Some(f) => {
+                    assert!(!f.by_move, "step {k}: these goals name no next position");
+                    assert_eq!(f.goal, s.rank, "step {k}: the goal pursued here");
+                    assert!(
+                        holds(f.goal, s),
+                        "step {k}: credited where it does not hold"
+                    );
+                    checked += 1;
+                }
+                None => assert!(!pursued_here, "step {k}: the goal holds here, uncredited"),
+            }
+            // The rank moves on right after the step that fulfils it (one goal: it stays).
+            if let Some(next) = run.steps.get(k + 1)
+                && game.sys_liveness.len() > 1
+            {
+                assert_eq!(
+                    next.rank != s.rank,
+                    pursued_here,
+                    "step {k}: the controller goes on to the next goal after fulfilling one"
+                );
+            }
+        }
+    }
+    assert!(checked >= 3, "only {checked} goals credited");
+}

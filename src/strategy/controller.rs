@@ -289,6 +289,27 @@ impl<'a> Chooser<'a> {
         let step = valuations::point(&self.g.enc, values, Some(succ));
         self.g.sys_live[rank].eval_in(&step) && self.z_next.eval_in(&step)
     }
+
+    /// Whether goal `Js_rank` speaks of one position only (it names nothing primed): then it
+    /// is fulfilled *at* a position, the one where it holds, and [`Self::reaches`] sees it one
+    /// step later, on the move out of that position. A goal that names the next position is
+    /// fulfilled by a move.
+    pub fn goal_is_of_a_position(&self, rank: usize) -> bool {
+        let support = self.g.sys_live[rank].support_set();
+        !self
+            .g
+            .enc
+            .vars
+            .iter()
+            .flat_map(|bits| &bits.next)
+            .any(|b| support.contains(b))
+    }
+
+    /// Whether the goal `Js_rank`, a goal of one position ([`Self::goal_is_of_a_position`]),
+    /// holds at `values`.
+    pub fn goal_holds_at(&self, rank: usize, values: &[u32]) -> bool {
+        self.g.sys_live[rank].eval_in(&valuations::point(&self.g.enc, values, None))
+    }
 }
 
 /// Writes the values of the variables `which` (bits concatenated in variable order) into `values`.

@@ -47,14 +47,37 @@ pub struct ControllerStep {
     pub inputs: Vec<(String, bool)>,
     /// The goal pursued from here, as written.
     pub pursuing: String,
-    /// The goal the move here fulfilled (`Js_i` on the step, into the winning region: the
-    /// controller goes on to the next goal).
-    pub reached: Option<String>,
+    /// The goal fulfilled at this step, if any: a goal of one position (`kitchen`) where it
+    /// holds, a goal of a move (`kitchen'`) by the move into here.
+    pub reached: Option<Fulfilled>,
     /// How many cells the abstraction allowed after the command (1 on a grid).
     pub outcomes: usize,
     /// Which of them the robot landed in.
     pub outcome: usize,
     pub placed: PlacedStep,
+}
+
+/// A goal fulfilled at a step of an execution.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Fulfilled {
+    /// The goal's index in `[sys] liveness`.
+    pub goal: usize,
+    /// The goal as written.
+    pub text: String,
+    /// Whether the move into the step fulfilled it (a goal that names the next position),
+    /// rather than the position itself.
+    pub by_move: bool,
+}
+
+impl Fulfilled {
+    /// "here the robot fulfils GF kitchen" / "the move here fulfilled GF kitchen'".
+    pub fn sentence(&self) -> String {
+        if self.by_move {
+            format!("the move here fulfilled GF {}", self.text)
+        } else {
+            format!("here the robot fulfils GF {}", self.text)
+        }
+    }
 }
 
 /// An execution of the controller from the first winning initial position.
@@ -100,7 +123,41 @@ impl Controller {
         Ok(initial_states(&self.game, &self.solution)?
             .into_iter()
             .find(|v| chooser.wins(v))
-            .map(|values| self.label(values, 0, None, (1, 0))))
+            .map(|values| {
+                let reached = self.fulfilled_at(&chooser, None, &values, 0);
+                self.label(values, 0, reached, (1, 0))
+            }))
+    }
+
+    /// The goal fulfilled at `values` (pursuing `rank` there), reached from `from`
+    /// (pursuing `from_rank`; `None` at the start): a goal of one position where it holds —
+    /// the fixpoint's rank only moves on after it, on the move out — and a goal of a move by
+    /// the move that fulfils it. `None` when the task has no goal.
+    fn fulfilled_at(
+        &self,
+        chooser: &Chooser<'_>,
+        from: Option<(&[u32], usize)>,
+        values: &[u32],
+        rank: usize,
+    ) -> Option<Fulfilled> {
+        if self.loaded.game.sys_liveness.is_empty() {
+            return None;
+        }
+        let by_position =
+            chooser.goal_is_of_a_position(rank) && chooser.goal_holds_at(rank, values);
+        let by_move = from.is_some_and(|(from, from_rank)| {
+            !chooser.goal_is_of_a_position(from_rank) && chooser.reaches(from, from_rank, values)
+        });
+        let goal = match (by_position, by_move) {
+            (true, _) => rank,
+            (false, true) => from.map_or(rank, |(_, r)| r),
+            (false, false) => return None,
+        };
+        Some(Fulfilled {
+            goal,
+            text: self.goal(goal),
+            by_move: !by_position,
+        })
     }
 
     /// The inputs the environment may set at `at` (`ρe`), in value order: each is `at`'s
@@ -155,9 +212,7 @@ impl Controller {
             return Err(ControllerError::Unrealizable);
         };
         let rank = chooser.next_rank(&from.values, from.rank, &landed);
-        let reached = chooser
-            .reaches(&from.values, from.rank, &landed)
-            .then(|| self.goal(from.rank));
+        let reached = self.fulfilled_at(chooser, Some((&from.values, from.rank)), &landed, rank);
         Ok(self.label(landed, rank, reached, (outcomes.len(), taken)))
     }
 
@@ -188,6 +243,9 @@ impl Controller {
         let goals = self.game.sys_live.len().max(1);
         // The step each goal was first fulfilled at.
         let mut reached: Vec<Option<usize>> = vec![None; goals];
+        if let Some(f) = &first.reached {
+            reached[f.goal % goals] = Some(0);
+        }
         let mut steps = vec![first];
         let ending = loop {
             let at = &steps[steps.len() - 1];
@@ -215,8 +273,8 @@ impl Controller {
                     .into();
             };
             let next = self.answer_with(&chooser, at, inputs, None)?;
-            if next.reached.is_some() {
-                reached[at.rank % goals].get_or_insert(steps.len());
+            if let Some(f) = &next.reached {
+                reached[f.goal % goals].get_or_insert(steps.len());
             }
             steps.push(next);
         };
@@ -254,7 +312,7 @@ impl Controller {
         &self,
         values: Vec<u32>,
         rank: usize,
-        reached: Option<String>,
+        reached: Option<Fulfilled>,
         (outcomes, outcome): (usize, usize),
     ) -> ControllerStep {
         let game = &self.loaded.game;

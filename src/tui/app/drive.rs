@@ -196,7 +196,7 @@ fn legal_at(controller: &Controller, at: &ControllerStep) -> (Vec<Vec<u32>>, Opt
     }
 }
 
-/// "you set sen: the robot takes S to x3; that fulfilled GF r2".
+/// "you set sen: the robot takes S to x3; here the robot fulfils GF r2".
 fn answered(next: &ControllerStep) -> String {
     let answer = match &next.outputs {
         Some(outputs) => format!("the controller sets {outputs}"),
@@ -214,8 +214,8 @@ fn answered(next: &ControllerStep) -> String {
             next.outcomes
         ));
     }
-    if let Some(goal) = &next.reached {
-        said.push_str(&format!("; that fulfilled GF {goal}"));
+    if let Some(fulfilled) = &next.reached {
+        said.push_str(&format!("; {}", fulfilled.sentence()));
     }
     said
 }

@@ -245,11 +245,8 @@ fn controller_panel<'a>(app: &'a App, run: &'a ControllerRun) -> Panel<'a> {
             t.style(Role::Title),
         ));
         lines.extend(position_lines(s));
-        if let Some(goal) = &s.reached {
-            lines.push(Line::styled(
-                format!("the move here fulfilled GF {goal}"),
-                t.style(Role::Good),
-            ));
+        if let Some(fulfilled) = &s.reached {
+            lines.push(Line::styled(fulfilled.sentence(), t.style(Role::Good)));
         }
     }
     lines.push(Line::styled(run.ending.clone(), t.style(Role::Good)));
