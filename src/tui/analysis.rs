@@ -201,6 +201,15 @@ impl Analyst {
         session.set_decisions(accepted.to_vec(), rejected.to_vec());
         let round = session.round(&|what| stage(what.to_string()))?;
         let mut analysis = of_round(session.written(), round);
+        if analysis.report.realizable && analysis.report.vacuous {
+            // Realizable only because the robot can make the environment break its
+            // assumptions: the why view says which ones (the round itself diagnoses only
+            // unrealizable tasks).
+            stage("finding the assumptions the robot can break".into());
+            let d = session.diagnose(crate::diagnosis::Options::default())?;
+            let task = session.written().task.as_ref().map(|(task, _)| task);
+            analysis.why = Some(Why::new(d, task));
+        }
         if analysis.report.realizable {
             let solved = session.solve()?;
             let controller = Controller::new(solved.loaded, solved.game, solved.solution);

@@ -111,6 +111,11 @@ pub struct App {
     pub busy: bool,
     /// A message in the status bar (written file, theme error, …).
     pub message: Option<String>,
+    /// The last message that spoke of the result on screen ("nothing to cancel", "the task
+    /// is realizable: …"): while the status bar still shows it, the next job or the next
+    /// result clears it, for it may no longer hold. Other messages tell of something done
+    /// (a file written) and stay until replaced.
+    message_of_result: Option<String>,
     /// The round of Algorithm 1 on screen: 1 for the first result, one more for each result
     /// with another set of accepted revisions than the one before (toggles whose job was
     /// cancelled, and rejections, do not count).
@@ -186,6 +191,7 @@ impl App {
             generation: 0,
             busy: false,
             message: None,
+            message_of_result: None,
             round: 1,
             show_times: true,
             embedded: false,
@@ -306,8 +312,29 @@ impl App {
             .collect()
     }
 
+    /// Shows `text` in the status bar as a word on the result on screen, which the next job
+    /// or result clears ([`Self::message_of_result`]).
+    pub(super) fn say_of_result(&mut self, text: impl Into<String>) {
+        let text = text.into();
+        self.message = Some(text.clone());
+        self.message_of_result = Some(text);
+    }
+
+    /// Clears a message that speaks of the result on screen, or says the file is being
+    /// re-synthesized or was cancelled: a new job or result makes it stale.
+    fn clear_stale_message(&mut self) {
+        let of_result = self.message.is_some() && self.message == self.message_of_result;
+        if of_result || matches!(self.message.as_deref(), Some(RELOADING | CANCELLED)) {
+            self.message = None;
+        }
+        self.message_of_result = None;
+    }
+
     /// The next synthesis job (and marks the UI busy).
     pub fn job(&mut self) -> Job {
+        if self.message.as_deref() != Some(RELOADING) {
+            self.clear_stale_message();
+        }
         self.generation += 1;
         self.busy = true;
         Job {
@@ -353,9 +380,7 @@ impl App {
             Update::Analysis(result) => {
                 self.busy = false;
                 self.stage = None;
-                if matches!(self.message.as_deref(), Some(RELOADING | CANCELLED)) {
-                    self.message = None;
-                }
+                self.clear_stale_message();
                 match result {
                     Ok(a) => {
                         let first = self.analysis.is_none();
@@ -401,7 +426,7 @@ impl App {
     fn cancel(&mut self) -> Effect {
         let pending = self.analysis.as_ref().is_some_and(|a| a.pending);
         if !self.busy && !pending {
-            self.message = Some("nothing to cancel".into());
+            self.say_of_result("nothing to cancel");
             return Effect::None;
         }
         // Updates of the cancelled job are dropped from now on.
@@ -590,7 +615,7 @@ impl App {
                         }
                     },
                     None if self.analysis.as_ref().is_some_and(|a| a.run.is_some()) => {
-                        self.message = Some("the task is realizable: no failure to jump to".into());
+                        self.say_of_result("the task is realizable: no failure to jump to");
                         self.step
                     }
                     None => 0,

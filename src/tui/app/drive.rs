@@ -55,11 +55,11 @@ impl App {
             match controller.start() {
                 Ok(Some(first)) => path.push(first),
                 Ok(None) => {
-                    self.message = Some("nothing to play: no initial position".into());
+                    self.say_of_result("nothing to play: no initial position");
                     return Effect::None;
                 }
                 Err(e) => {
-                    self.message = Some(format!("nothing to play: {e}"));
+                    self.say_of_result(format!("nothing to play: {e}"));
                     return Effect::None;
                 }
             }

@@ -83,7 +83,7 @@ impl App {
                 effect
             }
             None => {
-                self.message = Some("nothing to play: the counterstrategy is not ready yet".into());
+                self.say_of_result("nothing to play: the counterstrategy is not ready yet");
                 Effect::None
             }
         }

@@ -37,7 +37,7 @@ impl App {
             Some(_) => Some("this round has no diagnosis"),
         };
         match refusal {
-            Some(why_not) => self.message = Some(why_not.into()),
+            Some(why_not) => self.say_of_result(why_not),
             None => {
                 self.why = Some(0);
                 self.cursor = None;
