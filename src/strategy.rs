@@ -10,4 +10,5 @@ pub mod json;
 pub mod relevance;
 pub mod trace;
 pub mod valuations;
+pub mod words;
 pub mod zones;

@@ -4,6 +4,7 @@ use crate::check::DEFAULT_NODE_BUDGET;
 use crate::session::{DEFAULT_STATE_BUDGET, Limits, Session};
 use crate::strategy::counter::CounterError;
 use crate::strategy::trace::{Ending, Trace};
+use crate::strategy::words;
 use std::path::PathBuf;
 
 #[derive(clap::Args, Debug)]
@@ -93,17 +94,6 @@ fn trace(args: &TraceArgs, source: String, path: PathBuf) -> Result<Option<Trace
     session.trace()
 }
 
-fn flags(values: &[(String, bool)]) -> String {
-    if values.is_empty() {
-        return "-".into();
-    }
-    values
-        .iter()
-        .map(|(n, v)| if *v { n.clone() } else { format!("!{n}") })
-        .collect::<Vec<_>>()
-        .join(" ")
-}
-
 /// The trace as a table, then how it ends.
 pub fn render(name: &str, t: &Trace) -> String {
     let mut out = format!("{name}: unrealizable; the environment wins this execution:\n");
@@ -113,14 +103,10 @@ pub fn render(name: &str, t: &Trace) -> String {
         .map(|s| {
             [
                 s.cell.clone(),
-                if s.regions.is_empty() {
-                    "-".into()
-                } else {
-                    s.regions.join(",")
-                },
+                words::regions_label(&s.regions),
                 s.command.clone().unwrap_or_else(|| "-".into()),
-                flags(&s.inputs),
-                flags(&s.next_inputs),
+                words::inputs_label(&s.inputs),
+                words::inputs_label(&s.next_inputs),
             ]
         })
         .collect();
@@ -160,28 +146,12 @@ pub fn render(name: &str, t: &Trace) -> String {
     match &t.ending {
         Ending::Deadlock { broken } => {
             let last = t.steps.len().saturating_sub(1);
-            let sets = t
-                .steps
-                .last()
-                .map(|s| flags(&s.next_inputs))
-                .unwrap_or_default();
             out.push_str(&format!(
-                "deadlock at step {last}: the environment sets {sets} and every available command breaks a guarantee:\n"
+                "deadlock at step {last}: {}\n",
+                words::deadlock_sentence(t)
             ));
-            if broken.is_empty() {
-                out.push_str("  no command is available here\n");
-            }
-            // One line per command: the first cell it breaks a guarantee in, and how many more.
-            for (b, more) in crate::strategy::trace::by_command(broken) {
-                let others = match more {
-                    0 => String::new(),
-                    1 => " (or 1 other cell)".into(),
-                    n => format!(" (or {n} other cells)"),
-                };
-                out.push_str(&format!(
-                    "  {} may lead to {}{others}, breaking `{}`\n",
-                    b.command, b.cell, b.guarantee
-                ));
+            for line in words::broken_moves(broken) {
+                out.push_str(&format!("  {line}\n"));
             }
         }
         Ending::Livelock {
@@ -190,7 +160,8 @@ pub fn render(name: &str, t: &Trace) -> String {
         } => {
             let last = t.steps.len().saturating_sub(1);
             out.push_str(&format!(
-                "livelock: step {last} returns to step {cycle_start} (↻); going around forever, the robot never fulfils `GF {blocked_goal}` while the environment keeps its assumptions\n"
+                "livelock: step {last} returns to step {cycle_start} (↻); {}\n",
+                words::livelock_sentence(*cycle_start, blocked_goal)
             ));
         }
     }

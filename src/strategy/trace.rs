@@ -248,14 +248,7 @@ impl<'a> Names<'a> {
     }
 
     fn goal(&self, index: usize) -> String {
-        match &self.loaded.task {
-            Some((task, _)) => task
-                .sys
-                .liveness
-                .get(index)
-                .map_or_else(|| "true".into(), |l| l.text.clone()),
-            None => format!("sys liveness #{}", index + 1),
-        }
+        crate::strategy::words::goal_text(self.loaded, index)
     }
 
     fn inputs(&self, cs: &CounterStrategy, values: &[u32]) -> Vec<(String, bool)> {

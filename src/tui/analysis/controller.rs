@@ -297,14 +297,7 @@ impl Controller {
 
     /// The text of system goal `rank`.
     fn goal(&self, rank: usize) -> String {
-        match &self.loaded.task {
-            Some((task, _)) => task
-                .sys
-                .liveness
-                .get(rank)
-                .map_or_else(|| "true".into(), |l| l.text.clone()),
-            None => format!("sys liveness #{}", rank + 1),
-        }
+        crate::strategy::words::goal_text(&self.loaded, rank)
     }
 
     /// A position named for the panels and placed on the map.

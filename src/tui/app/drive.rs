@@ -27,17 +27,7 @@ pub struct Drive {
     step: usize,
 }
 
-/// `sen !door`: the inputs that are on by name, the others with `!`; "no inputs".
-pub fn inputs_label(inputs: &[(String, bool)]) -> String {
-    if inputs.is_empty() {
-        return "no inputs".into();
-    }
-    inputs
-        .iter()
-        .map(|(n, on)| if *on { n.clone() } else { format!("!{n}") })
-        .collect::<Vec<_>>()
-        .join(" ")
-}
+pub use crate::strategy::words::inputs_label;
 
 impl App {
     /// `p` on a realizable task: the user takes over the environment at the execution's

@@ -5,8 +5,9 @@
 //! place of the first two while it is open.
 
 use crate::strategy::trace::Ending;
+use crate::strategy::words::{self, inputs_label};
 use crate::tui::analysis::{ControllerRun, ControllerStep};
-use crate::tui::app::{App, inputs_label};
+use crate::tui::app::App;
 use crate::tui::theme::Role;
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -168,12 +169,6 @@ fn trace_panel(app: &App) -> Panel<'_> {
         Some(tr) => {
             let step = app.step.min(tr.steps.len().saturating_sub(1));
             if let Some(s) = tr.steps.get(step) {
-                let flags = |v: &[(String, bool)]| -> String {
-                    v.iter()
-                        .map(|(n, b)| if *b { n.clone() } else { format!("!{n}") })
-                        .collect::<Vec<_>>()
-                        .join(" ")
-                };
                 lines.push(Line::styled(
                     format!("step {} of {}", step, tr.steps.len().saturating_sub(1)),
                     t.style(Role::Title),
@@ -181,49 +176,38 @@ fn trace_panel(app: &App) -> Panel<'_> {
                 lines.push(Line::from(format!(
                     "cell {}  regions {}  moved by {}",
                     s.cell,
-                    if s.regions.is_empty() {
-                        "-".into()
-                    } else {
-                        s.regions.join(",")
-                    },
+                    words::regions_label(&s.regions),
                     s.command.clone().unwrap_or_else(|| "-".into())
                 )));
                 lines.push(Line::from(format!(
                     "inputs {}  env sets next {}",
-                    flags(&s.inputs),
-                    flags(&s.next_inputs)
+                    words::inputs_label(&s.inputs),
+                    words::inputs_label(&s.next_inputs)
                 )));
-                lines.push(Line::from(format!(
-                    "the environment keeps the robot from GF {}",
-                    s.blocking
-                )));
+                lines.push(Line::from(words::keeps_from(&s.blocking)));
             }
             let ending = match &tr.ending {
                 Ending::Deadlock { broken } if step + 1 == tr.steps.len() => {
-                    let mut text =
-                        "deadlock here: every available command breaks a guarantee".to_string();
-                    let commands = crate::strategy::trace::by_command(broken);
-                    if let Some((b, _)) = commands.first() {
-                        let others = match commands.len() - 1 {
+                    let moves = words::broken_moves(broken);
+                    let mut text = format!("deadlock here: {}", words::deadlock_sentence(tr));
+                    if let Some(first) = moves.first() {
+                        let others = match moves.len() - 1 {
                             0 => String::new(),
                             1 => "; and 1 other command".into(),
                             n => format!("; and {n} other commands"),
                         };
-                        text.push_str(&format!(
-                            " ({} may lead to {}, breaking `{}`{others})",
-                            b.command, b.cell, b.guarantee
-                        ));
-                    } else {
-                        text = "deadlock here: no possible system moves".into();
+                        text.push_str(&format!(" ({first}{others})"));
                     }
                     text
                 }
                 Ending::Deadlock { .. } => "ends in a deadlock (f jumps there)".into(),
-                Ending::Livelock { cycle_start, .. } => {
-                    format!(
-                        "livelock: the steps from {cycle_start} on repeat forever (f jumps there)"
-                    )
-                }
+                Ending::Livelock {
+                    cycle_start,
+                    blocked_goal,
+                } => format!(
+                    "livelock: {} (f jumps there)",
+                    words::livelock_sentence(*cycle_start, blocked_goal)
+                ),
             };
             lines.push(Line::styled(ending, t.style(Role::Bad)));
         }
@@ -263,11 +247,7 @@ fn controller_panel<'a>(app: &'a App, run: &'a ControllerRun) -> Panel<'a> {
 /// Where a controller step has the robot: its cell, regions and command, the inputs, the
 /// goal it heads for.
 fn position_lines(s: &ControllerStep) -> [Line<'static>; 3] {
-    let regions = if s.regions.is_empty() {
-        "-".into()
-    } else {
-        s.regions.join(",")
-    };
+    let regions = words::regions_label(&s.regions);
     let place = match &s.outputs {
         Some(outputs) => format!("outputs {outputs}"),
         None => format!(
