@@ -325,7 +325,8 @@ impl Session {
 }
 
 /// Whether `candidate` was rejected already: every formula of it is in one of `rejected`.
-fn refused_by(rejected: &[Proposal], candidate: &Proposal) -> bool {
+/// The one test of "rejected" for every front end.
+pub fn refused_by(rejected: &[Proposal], candidate: &Proposal) -> bool {
     !candidate.revisions.is_empty()
         && candidate.revisions.iter().all(|r| {
             rejected.iter().any(|p| {

@@ -436,11 +436,21 @@ fn write_to(app: &mut App, target: PathBuf, armed: bool) {
 }
 
 fn write_file(app: &mut App, target: PathBuf, armed: bool) {
-    let text = match crate::revision::apply::with_revisions(&app.source, &app.accepted_revisions())
-    {
-        Ok(t) => t,
-        Err(e) => {
+    // The session's revised text, computed on the worker with the result on screen: byte
+    // for byte what `specmend revise -o` writes for the same decisions.
+    let revised = app.analysis.as_ref().map(|a| a.revised_text.clone());
+    let text = match revised {
+        Some(Ok(t)) if *t == *app.source => {
+            app.message = Some("nothing to write: no revision is accepted".into());
+            return;
+        }
+        Some(Ok(t)) => t.to_string(),
+        Some(Err(e)) => {
             app.message = Some(format!("not written: {e}"));
+            return;
+        }
+        None => {
+            app.message = Some("nothing to write yet: no result".into());
             return;
         }
     };

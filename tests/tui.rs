@@ -4,7 +4,6 @@
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
-use specmend::tui::analysis::analyse;
 use specmend::tui::app::{App, Effect, Key};
 use specmend::tui::theme::{self, Glyph, Role, Theme};
 use specmend::tui::view;
@@ -12,7 +11,7 @@ use specmend::tui::worker::Update;
 use std::path::{Path, PathBuf};
 
 mod tui_common;
-use tui_common::{frame, opened, opened_with, settle, spec, text};
+use tui_common::{frame, opened, opened_with, settle, settle_verdict, spec, text};
 
 fn press(app: &mut App, key: Key) {
     let effect = app.key(key);
@@ -89,7 +88,7 @@ fn paper_example_after_accepting_the_deadlock_revision_shows_the_livelock() {
     press(&mut app, Key::Enter);
     press(&mut app, Key::Char(' '));
     assert_eq!(app.accepted.len(), 1);
-    assert_eq!(app.round, 2);
+    assert_eq!(app.round(), 2);
     press(&mut app, Key::Enter);
     let shown = text(&frame(&app, 100, 30));
     assert!(
@@ -527,21 +526,6 @@ fn every_spec_is_debugged_to_realizable_by_keyboard() {
         }
         assert!(!app.analysis.as_ref().unwrap().report.vacuous, "{name}");
     }
-}
-
-/// Runs the pending job up to its verdict and revisions (not a continuous model's execution).
-fn settle_verdict(app: &mut App) {
-    let job = app.job();
-    let result = analyse(
-        &job.source,
-        &job.path,
-        &job.accepted,
-        job.node_budget,
-        &|_| {},
-    )
-    .map(|(a, _)| Box::new(a))
-    .map_err(|e| e.to_string());
-    app.finished(job.generation, Update::Analysis(result));
 }
 
 /// Each theme's full frame with its styles (foreground, background, modifiers of every

@@ -83,7 +83,7 @@ fn rejecting_the_last_open_proposal_resynthesizes() {
     assert_eq!(app.entries().len(), 1);
     let rejected = app.entries()[0].proposal.clone();
     assert_eq!(press(&mut app, Key::Char('x')), Effect::Synthesize);
-    assert_eq!(app.round, 1, "a rejection is not a new round");
+    assert_eq!(app.round(), 1, "a rejection is not a new round");
     // The worker's job carries the rejection: the round goes on to the livelock step, as
     // Algorithm 1 does when no deadlock revision is taken, and the deadlock revision is
     // listed as rejected, not proposed again.
@@ -115,7 +115,7 @@ fn after_an_accept_the_selection_moves_to_the_first_open_proposal() {
         .position(|e| e.open())
         .expect("round 2 proposes");
     assert_eq!(app.selected, open);
-    assert_eq!(app.round, 2);
+    assert_eq!(app.round(), 2);
 }
 
 /// "round N" counts results with a new accepted set: not the toggle itself, not a toggle
@@ -123,17 +123,17 @@ fn after_an_accept_the_selection_moves_to_the_first_open_proposal() {
 #[test]
 fn the_round_counts_results_of_algorithm_1_not_toggles_or_cancels() {
     let mut app = opened("paper_example1.toml");
-    assert_eq!(app.round, 1);
+    assert_eq!(app.round(), 1);
     assert_eq!(app.key(Key::Char(' ')), Effect::Synthesize);
     let _job = app.job(); // the runtime submits it
-    assert_eq!(app.round, 1, "the toggle alone is not a round");
+    assert_eq!(app.round(), 1, "the toggle alone is not a round");
     assert_eq!(app.key(Key::Char('c')), Effect::Cancel);
     assert!(app.accepted.is_empty(), "the cancel undid the toggle");
-    assert_eq!(app.round, 1);
+    assert_eq!(app.round(), 1);
     assert_eq!(press(&mut app, Key::Char('r')), Effect::Synthesize);
-    assert_eq!(app.round, 1, "the same accepted set again");
+    assert_eq!(app.round(), 1, "the same accepted set again");
     assert!(text(&frame(&app, 110, 36)).contains("round 1"));
     press(&mut app, Key::Char(' '));
-    assert_eq!(app.round, 2);
+    assert_eq!(app.round(), 2);
     assert!(text(&frame(&app, 110, 36)).contains("round 2"));
 }

@@ -135,6 +135,14 @@ pub struct Analysis {
     /// The round's diagnosis (an unrealizable round without proposals: the robot is to
     /// blame, or the paper's revisions found nothing), placed on the map: the why view.
     pub why: Option<Why>,
+    /// Which round of Algorithm 1 this is, as the session counts them ([`Round::number`]).
+    pub round: usize,
+    /// The accepted proposals it was computed with, as the session holds them.
+    pub accepted: Vec<Proposal>,
+    /// The spec's text with those revisions written in, as `specmend revise -o` writes it
+    /// ([`Session::revised_text`], computed on the worker): what `w` writes. The error as the
+    /// user should read it, when the revisions cannot be written into the text.
+    pub revised_text: Result<Arc<str>, String>,
     pub elapsed_ms: f64,
 }
 
@@ -201,6 +209,11 @@ impl Analyst {
         session.set_decisions(accepted.to_vec(), rejected.to_vec());
         let round = session.round(&|what| stage(what.to_string()))?;
         let mut analysis = of_round(session.written(), round);
+        analysis.accepted = session.accepted().to_vec();
+        analysis.revised_text = session
+            .revised_text()
+            .map(Arc::from)
+            .map_err(|e| e.to_string());
         if analysis.report.realizable && analysis.report.vacuous {
             // Realizable only because the robot can make the environment break its
             // assumptions: the why view says which ones (the round itself diagnoses only
@@ -268,6 +281,7 @@ fn of_round(written: &crate::check::Loaded, round: Round) -> Analysis {
         marks.entry(c).or_insert(Mark::Cut);
     }
     let pending = !round.report.realizable && written.is_continuous();
+    let number = round.number;
     Analysis {
         pending,
         report: round.report,
@@ -284,6 +298,9 @@ fn of_round(written: &crate::check::Loaded, round: Round) -> Analysis {
         why: round
             .diagnosis
             .map(|d| Why::new(d, written.task.as_ref().map(|(task, _)| task))),
+        round: number,
+        accepted: Vec::new(),
+        revised_text: Err("not computed".into()),
         elapsed_ms: 0.0,
     }
 }

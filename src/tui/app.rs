@@ -14,7 +14,7 @@ pub use play::{Play, command_label};
 use super::analysis::Analysis;
 use super::theme::Theme;
 use super::worker::{Done, Job, Update};
-use crate::revision::{Proposal, Revision};
+use crate::revision::Proposal;
 use std::path::PathBuf;
 use std::sync::Arc;
 
@@ -116,10 +116,6 @@ pub struct App {
     /// result clears it, for it may no longer hold. Other messages tell of something done
     /// (a file written) and stay until replaced.
     message_of_result: Option<String>,
-    /// The round of Algorithm 1 on screen: 1 for the first result, one more for each result
-    /// with another set of accepted revisions than the one before (toggles whose job was
-    /// cancelled, and rejections, do not count).
-    pub round: usize,
     /// Show times in the status bar (off for deterministic snapshots).
     pub show_times: bool,
     /// The embedded example (no file on disk to watch, edit or write next to).
@@ -142,8 +138,9 @@ pub struct App {
     pub why: Option<usize>,
     /// What the running job is computing.
     pub stage: Option<String>,
-    /// The accepted proposals of the analysis on screen (a cancel goes back to them).
-    pub shown_accepted: Vec<Proposal>,
+    /// `w` (or `w` at the quit question) was pressed while the result for the current
+    /// decisions was still being computed: the write follows when it is in.
+    write_when_ready: Option<Effect>,
     /// The revised copy this session wrote and the text it wrote there (it may be replaced
     /// without asking while it still holds that text).
     pub written: Option<PathBuf>,
@@ -192,7 +189,6 @@ impl App {
             busy: false,
             message: None,
             message_of_result: None,
-            round: 1,
             show_times: true,
             embedded: false,
             watching: false,
@@ -203,7 +199,7 @@ impl App {
             drive: None,
             why: None,
             stage: None,
-            shown_accepted: Vec::new(),
+            write_when_ready: None,
             written: None,
             written_text: None,
             overwrite_armed: false,
@@ -300,16 +296,38 @@ impl App {
         }
     }
 
-    /// The revisions the next job adds to the file, without those a later accepted proposal
-    /// covers ([`Proposal::covers`]: they add nothing once it is in).
-    pub fn accepted_revisions(&self) -> Vec<Revision> {
-        let covered: Vec<&Revision> = self.accepted.iter().flat_map(|p| &p.covers).collect();
-        self.accepted
-            .iter()
-            .flat_map(|p| p.revisions.iter())
-            .filter(|r| !covered.contains(r))
-            .cloned()
-            .collect()
+    /// The round of Algorithm 1 on screen, as the session counts them: 1 for the task as read,
+    /// one more for each new set of accepted revisions (1 while the first is computed).
+    pub fn round(&self) -> usize {
+        self.analysis.as_ref().map_or(1, |a| a.round)
+    }
+
+    /// The accepted proposals of the result on screen (a cancel goes back to them).
+    fn shown_accepted(&self) -> Vec<Proposal> {
+        self.analysis
+            .as_ref()
+            .map_or_else(Vec::new, |a| a.accepted.clone())
+    }
+
+    /// Whether the result on screen was computed with the decisions the user has made (no
+    /// toggle is still being synthesized): its revised text is theirs.
+    pub fn result_is_current(&self) -> bool {
+        !self.busy
+            && self
+                .analysis
+                .as_ref()
+                .is_some_and(|a| a.accepted == self.accepted)
+    }
+
+    /// `w`: the write of the result on screen's revised text, or, while the result for the
+    /// current decisions is computed, the same write as soon as it is in.
+    pub(super) fn write(&mut self, effect: Effect) -> Effect {
+        if self.result_is_current() {
+            return effect;
+        }
+        self.message = Some("synthesizing the accepted revisions: written when done".into());
+        self.write_when_ready = Some(effect);
+        Effect::None
     }
 
     /// Shows `text` in the status bar as a word on the result on screen, which the next job
@@ -383,17 +401,12 @@ impl App {
                 self.clear_stale_message();
                 match result {
                     Ok(a) => {
-                        let first = self.analysis.is_none();
                         self.play = None;
                         self.drive = None;
                         self.analysis = Some(*a);
                         self.show_why_of_new_analysis();
                         self.error = None;
                         self.step = 0;
-                        if !first && self.shown_accepted != self.accepted {
-                            self.round += 1;
-                        }
-                        self.shown_accepted = self.accepted.clone();
                         let entries = self.entries();
                         let open = entries.iter().position(Entry::open);
                         self.selected = match open {
@@ -402,6 +415,11 @@ impl App {
                         };
                     }
                     Err(e) => self.error = Some(e),
+                }
+                if self.result_is_current()
+                    && let Some(write) = self.write_when_ready.take()
+                {
+                    return write;
                 }
             }
             Update::Expanded { .. } => {}
@@ -433,10 +451,12 @@ impl App {
         self.generation += 1;
         self.busy = false;
         self.stage = None;
-        if self.accepted != self.shown_accepted {
-            self.accepted = self.shown_accepted.clone();
+        let shown = self.shown_accepted();
+        if self.accepted != shown {
+            self.accepted = shown;
             self.select_open = false;
         }
+        self.write_when_ready = None;
         if let Some(a) = self.analysis.as_mut().filter(|a| a.pending) {
             a.pending = false;
             a.note = Some("cancelled: press r to compute it again".into());
@@ -472,11 +492,10 @@ impl App {
         out
     }
 
-    /// `p` was rejected: it, or a proposal with the same formulas (a later round's).
+    /// `p` was rejected, as the session tells ([`crate::session::refused_by`]): each of its
+    /// formulas belongs to a rejected proposal.
     fn is_rejected(&self, p: &Proposal) -> bool {
-        self.rejected
-            .iter()
-            .any(|r| r == p || r.revisions == p.revisions)
+        crate::session::refused_by(&self.rejected, p)
     }
 
     /// Steps of the execution shown: the counterstrategy's, or the controller's.
@@ -623,7 +642,7 @@ impl App {
             }
             Action::Toggle => return self.toggle(),
             Action::Reject => return self.reject(),
-            Action::Write => return Effect::Write,
+            Action::Write => return self.write(Effect::Write),
             Action::Edit => return self.edit(None),
             Action::Why => self.open_why(),
             Action::Resynthesize => return Effect::Synthesize,

@@ -119,13 +119,13 @@ pub fn map_cell_position(app: &App, area: Rect, row: usize, col: usize) -> Optio
 /// shortened from the left (`…/specs/door.toml`), then the round.
 fn draw_title(frame: &mut Frame<'_>, app: &App, area: Rect) {
     const KEYS: &str = "   ? help  m messages  q quit";
-    let round = format!("round {} of Algorithm 1", app.round);
+    let round = format!("round {} of Algorithm 1", app.round());
     let fixed = " specmend ".chars().count() + 2 + KEYS.chars().count();
     let room = usize::from(area.width).saturating_sub(fixed);
     let (name, round) = if app.name.chars().count() + round.chars().count() <= room {
         (app.name.clone(), round)
     } else {
-        let short_round = format!("round {}", app.round);
+        let short_round = format!("round {}", app.round());
         let room = room.saturating_sub(short_round.chars().count());
         (shorten_left(&app.name, room), short_round)
     };

@@ -30,15 +30,34 @@ pub fn opened_with(source: String, path: PathBuf, theme: &str) -> App {
     let name = path.display().to_string();
     let mut app = App::new(source, path, name, Theme::named(theme).unwrap());
     app.show_times = false;
+    // A new app is a new UI, with a worker of its own.
+    ANALYST.with(|analyst| *analyst.borrow_mut() = Default::default());
     settle(&mut app);
     app
 }
 
-/// Runs the pending job the way the worker does (with the app's node and state budgets).
+thread_local! {
+    /// The test thread's worker state: one analyst kept across jobs, as the worker keeps its
+    /// own (a session of the file's current text, whose rounds it counts).
+    static ANALYST: std::cell::RefCell<specmend::tui::analysis::Analyst> =
+        std::cell::RefCell::new(specmend::tui::analysis::Analyst::default());
+}
+
+/// Runs the pending job the way the worker does (with the app's node and state budgets, in
+/// the analyst the thread keeps across jobs).
 pub fn settle(app: &mut App) {
+    ANALYST.with(|analyst| settle_in(app, &mut analyst.borrow_mut(), true));
+}
+
+/// [`settle`] up to the verdict and revisions: a continuous model's execution, which the
+/// worker computes after them, is left out (it would only add time).
+pub fn settle_verdict(app: &mut App) {
+    ANALYST.with(|analyst| settle_in(app, &mut analyst.borrow_mut(), false));
+}
+
+fn settle_in(app: &mut App, analyst: &mut specmend::tui::analysis::Analyst, with_execution: bool) {
     let job = app.job();
     let limits = specmend::session::Limits::new(job.node_budget, job.state_budget);
-    let mut analyst = specmend::tui::analysis::Analyst::default();
     match analyst.analyse(
         &job.source,
         &job.path,
@@ -50,7 +69,7 @@ pub fn settle(app: &mut App) {
         Ok(analysis) => {
             let pending = analysis.pending;
             app.finished(job.generation, Update::Analysis(Ok(Box::new(analysis))));
-            if pending {
+            if pending && with_execution {
                 let execution = analyst.execution().map_err(|e| e.to_string());
                 app.finished(job.generation, Update::Execution(execution));
             }

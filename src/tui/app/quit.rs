@@ -47,7 +47,7 @@ impl App {
         }
         self.quit_asked = false;
         Some(match key {
-            Key::Char('w') => Effect::WriteAndQuit,
+            Key::Char('w') => self.write(Effect::WriteAndQuit),
             Key::Char('d') => Effect::Quit,
             _ => {
                 self.message = Some("not quitting: the accepted revisions are kept".into());
