@@ -5,6 +5,9 @@
 //! sentence, region, inputs, distance, cells, formulas and their comments) and the map's
 //! deadlock, committed and cut cells, round after round.
 //!
+//! And for the same decisions the two write the same revised file, byte for byte (the UI's
+//! `w` and `revise -o`).
+//!
 //! The UI's user accepts every proposal of a round by keyboard (`space` on each open entry);
 //! only the last of those toggles' jobs runs, as in the UI, where each newer job supersedes
 //! the one before.
@@ -35,15 +38,19 @@ struct Shown {
 }
 
 /// The rounds of `specmend revise --yes --json`.
-fn cli_rounds(path: &Path, state_budget: usize) -> Vec<Shown> {
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_specmend"))
+/// With `written`, the revised spec is written there (`-o`).
+fn cli_rounds(path: &Path, state_budget: usize, written: Option<&Path>) -> Vec<Shown> {
+    let mut command = std::process::Command::new(env!("CARGO_BIN_EXE_specmend"));
+    command
         .args(["revise", "--yes", "--json", "--max-rounds"])
         .arg(MAX_ROUNDS.to_string())
         .arg("--state-budget")
         .arg(state_budget.to_string())
-        .arg(path)
-        .output()
-        .unwrap();
+        .arg(path);
+    if let Some(out) = written {
+        command.arg("-o").arg(out);
+    }
+    let out = command.output().unwrap();
     let doc: Value = serde_json::from_slice(&out.stdout).unwrap_or_else(|e| {
         panic!(
             "{}: {e}\n{}",
@@ -98,8 +105,9 @@ fn cli_rounds(path: &Path, state_budget: usize) -> Vec<Shown> {
         .collect()
 }
 
-/// The rounds the UI shows, accepting every proposal of each round by keyboard.
-fn ui_rounds(source: String, path: PathBuf, state_budget: usize) -> Vec<Shown> {
+/// The rounds the UI shows, accepting every proposal of each round by keyboard, and the app
+/// at the end (its last result on screen).
+fn ui_rounds(source: String, path: PathBuf, state_budget: usize) -> (Vec<Shown>, App) {
     let name = path.display().to_string();
     let mut app = App::new(source, path, name, Theme::named("dark").unwrap());
     app.state_budget = state_budget;
@@ -151,7 +159,7 @@ fn ui_rounds(source: String, path: PathBuf, state_budget: usize) -> Vec<Shown> {
             assert_eq!(app.key(Key::Char(' ')), Effect::Synthesize);
         }
     }
-    rounds
+    (rounds, app)
 }
 
 fn assert_same(what: &str, ui: &[Shown], cli: &[Shown]) {
@@ -176,17 +184,28 @@ fn every_spec_gets_the_same_rounds_in_the_ui_and_from_revise() {
     paths.sort();
     assert!(paths.len() >= 7);
     let budget = specmend::session::DEFAULT_STATE_BUDGET;
-    for path in paths {
-        let source = std::fs::read_to_string(&path).unwrap();
-        let ui = ui_rounds(source, path.clone(), budget);
-        let cli = cli_rounds(&path, budget);
-        assert_same(&path.display().to_string(), &ui, &cli);
+    for spec in paths {
+        // A copy in a folder of its own, for the UI's `w` writes beside the file.
+        let name = spec.file_name().unwrap().to_string_lossy().into_owned();
+        let dir = std::env::temp_dir().join(format!("specmend-same-{}-{name}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join(&name);
+        let source = std::fs::read_to_string(&spec).unwrap();
+        std::fs::write(&path, &source).unwrap();
+        let (ui, mut app) = ui_rounds(source, path.clone(), budget);
+        let cli_file = dir.join("cli.toml");
+        let cli = cli_rounds(&path, budget, Some(&cli_file));
+        assert_same(&name, &ui, &cli);
         let last = ui.last().unwrap();
-        assert!(
-            last.realizable,
-            "{}: debugged to realizable",
-            path.display()
-        );
+        assert!(last.realizable, "{name}: debugged to realizable");
+        // The same decisions, the same file, byte for byte.
+        assert_eq!(app.key(Key::Char('w')), Effect::Write);
+        specmend::tui::write_revised(&mut app);
+        let stem = name.trim_end_matches(".toml");
+        let ui_file = std::fs::read_to_string(dir.join(format!("{stem}.revised.toml")));
+        let cli_file = std::fs::read_to_string(&cli_file);
+        assert_eq!(ui_file.ok(), cli_file.ok(), "{name}: the written files");
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }
 
@@ -197,7 +216,7 @@ fn a_grid_counterstrategy_over_the_state_budget_is_still_revised_in_the_ui() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("specs/factory_grid.toml");
     let source = std::fs::read_to_string(&path).unwrap();
     let budget = 20;
-    let ui = ui_rounds(source, path.clone(), budget);
+    let (ui, _) = ui_rounds(source, path.clone(), budget);
     assert!(
         !ui[0].realizable && !ui[0].proposals.is_empty(),
         "round 1 over the budget proposes: {:?}",
@@ -210,7 +229,7 @@ fn a_grid_counterstrategy_over_the_state_budget_is_still_revised_in_the_ui() {
     assert_same(
         "factory_grid over the state budget",
         &ui,
-        &cli_rounds(&path, budget),
+        &cli_rounds(&path, budget, None),
     );
 }
 
@@ -234,8 +253,8 @@ fn generated_specs_get_the_same_rounds_in_the_ui_and_from_revise() {
         let text = task.to_toml();
         std::fs::write(&path, &text).unwrap();
         let budget = specmend::session::DEFAULT_STATE_BUDGET;
-        let ui = ui_rounds(text, path.clone(), budget);
-        let cli = cli_rounds(&path, budget);
+        let (ui, _) = ui_rounds(text, path.clone(), budget);
+        let cli = cli_rounds(&path, budget, None);
         assert_same(&format!("seed {seed}"), &ui, &cli);
         with_proposals += usize::from(!ui[0].proposals.is_empty());
     }
@@ -243,4 +262,143 @@ fn generated_specs_get_the_same_rounds_in_the_ui_and_from_revise() {
     println!("compared {compared} generated specs, {with_proposals} with proposals in round 1");
     assert_eq!(compared, 200);
     assert!(with_proposals > 0, "some spec is revised at all");
+}
+
+/// The first proposal the user is asked about is rejected, every later one accepted: as
+/// `specmend revise` reads the answers typed at its prompts.
+const REJECT_FIRST: &str = "n";
+
+/// The file the UI's `w` writes after the decisions `answers` (one `y`/`n` per proposal, in
+/// the order the proposals are listed, round after round; every proposal after them is
+/// accepted), made by keyboard: `space` accepts the selected entry, `x` rejects it.
+fn ui_written(source: &str, dir: &Path, answers: &str) -> Option<String> {
+    let file = dir.join("task.toml");
+    std::fs::write(&file, source).unwrap();
+    let mut app = App::new(
+        source.to_string(),
+        file.clone(),
+        "task".into(),
+        Theme::named("dark").unwrap(),
+    );
+    let mut analyst = Analyst::default();
+    let mut answers = answers.chars();
+    let mut run = |app: &mut App| {
+        let job = app.job();
+        let limits = Limits::new(job.node_budget, job.state_budget);
+        let result = analyst
+            .analyse(
+                &job.source,
+                &job.path,
+                &job.accepted,
+                &job.rejected,
+                limits,
+                &|_| {},
+            )
+            .map(Box::new)
+            .map_err(|e| e.to_string());
+        app.finished(job.generation, Update::Analysis(result))
+    };
+    run(&mut app);
+    for _ in 0..MAX_ROUNDS {
+        if app.analysis.as_ref().unwrap().report.realizable {
+            break;
+        }
+        // Every open entry of the round decided, then the one job the last decision asks
+        // for (each newer job supersedes the one before, as in the UI).
+        let mut synthesize = false;
+        while let Some(next) = app.entries().iter().position(|e| e.open()) {
+            while app.selected < next {
+                app.key(Key::Down);
+            }
+            while app.selected > next {
+                app.key(Key::Up);
+            }
+            let key = match answers.next() {
+                Some('n') => Key::Char('x'),
+                _ => Key::Char(' '),
+            };
+            synthesize |= app.key(key) == Effect::Synthesize;
+        }
+        if !synthesize {
+            break;
+        }
+        run(&mut app);
+    }
+    assert_eq!(app.key(Key::Char('w')), Effect::Write);
+    specmend::tui::write_revised(&mut app);
+    std::fs::read_to_string(dir.join("task.revised.toml")).ok()
+}
+
+/// The file `specmend revise` writes with `-o` for the same answers, typed at its prompts in
+/// a terminal that `script` gives it.
+fn cli_written(source: &str, dir: &Path, answers: &str) -> Option<String> {
+    let file = dir.join("task.toml");
+    std::fs::write(&file, source).unwrap();
+    let out = dir.join("cli.toml");
+    let _ = std::fs::remove_file(&out);
+    let bin = env!("CARGO_BIN_EXE_specmend");
+    let typed: String = answers
+        .chars()
+        .map(|c| format!("{c}\n"))
+        .chain(std::iter::repeat_n("y\n".to_string(), 60))
+        .collect();
+    let command = format!("{bin} revise {} -o {}", file.display(), out.display());
+    let mut child = std::process::Command::new("script")
+        .args(["-qec", &command, "/dev/null"])
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .expect("script runs");
+    use std::io::Write;
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(typed.as_bytes())
+        .unwrap();
+    child.wait_with_output().unwrap();
+    std::fs::read_to_string(&out).ok()
+}
+
+/// For the same decisions with a rejection (the first proposal rejected, every later one
+/// accepted), the UI's `w` and `revise -o` write the same bytes, on every grid spec in
+/// `specs/` (accepting everything is compared on every spec above).
+#[test]
+fn the_ui_and_revise_write_the_same_file_after_a_rejection() {
+    let scripted = std::process::Command::new("script")
+        .arg("--version")
+        .output()
+        .is_ok();
+    assert!(
+        scripted || std::env::var_os("CI").is_none(),
+        "script is missing on CI"
+    );
+    let specs = Path::new(env!("CARGO_MANIFEST_DIR")).join("specs");
+    let mut paths: Vec<PathBuf> = std::fs::read_dir(specs)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    paths.sort();
+    if !scripted {
+        eprintln!("script is not installed: skipping the typed answers");
+        return;
+    }
+    let mut compared = 0;
+    for path in paths {
+        let source = std::fs::read_to_string(&path).unwrap();
+        if !source.contains("model = \"grid\"") {
+            continue;
+        }
+        let name = path.file_stem().unwrap().to_string_lossy();
+        let dir =
+            std::env::temp_dir().join(format!("specmend-written-{}-{name}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let cli = cli_written(&source, &dir, REJECT_FIRST);
+        let ui = ui_written(&source, &dir, REJECT_FIRST);
+        assert_eq!(ui, cli, "{name}: the first proposal rejected");
+        compared += usize::from(cli.is_some());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+    assert!(compared >= 3, "only {compared} written files compared");
 }
