@@ -48,6 +48,9 @@ use crate::strategy::controller::{Chooser, ControllerError};
 use std::path::Path;
 use std::sync::Arc;
 
+/// Why a grid task is not simulated: it has no dynamics.
+const GRID_ROBOT: &str = "this task's robot is a grid";
+
 /// Numerical slack at the workspace's edges and obstacle boundaries, metres.
 const TOUCH: f64 = 1e-9;
 
@@ -126,9 +129,7 @@ impl Prepared {
         )?;
         let what = match &session.written().task {
             None => "a slugs file has no dynamics",
-            Some((_, layout)) if matches!(layout.geometry, Geometry::Grid) => {
-                "this task's robot is a grid"
-            }
+            Some((_, layout)) if matches!(layout.geometry, Geometry::Grid) => GRID_ROBOT,
             Some(_) => return Ok(session),
         };
         Err(SimulateError::NotContinuous {
@@ -183,7 +184,7 @@ impl<'a> World<'a> {
     pub fn new(p: &'a Prepared) -> Result<Self, SimulateError> {
         let not_continuous = || SimulateError::NotContinuous {
             path: p.path.clone(),
-            what: "this task's robot is a grid",
+            what: GRID_ROBOT,
         };
         let Some((task, layout)) = &p.loaded.task else {
             return Err(not_continuous());

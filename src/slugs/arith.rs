@@ -10,6 +10,11 @@ use crate::ir::logic::{F, Formula};
 /// The deepest formula a reader builds (nodes on the longest path from the root).
 pub(super) const MAX_DEPTH: u32 = 10_000;
 
+/// What a reader says of a formula deeper than [`MAX_DEPTH`].
+pub(super) fn too_deep() -> String {
+    format!("the formula is nested more than {MAX_DEPTH} operators deep")
+}
+
 /// The widest number expression, in bits, so that one `+` or comparison stays shallow.
 pub(super) const MAX_BITS: usize = 1024;
 

@@ -48,7 +48,7 @@ use super::lines::Section;
 use super::motion::{MAX_COMMAND_BITS, MAX_STATE_BITS, for_each_leaf};
 use crate::ir::logic::{self, F, Formula, Game, Motion, Owner, Part, VarId};
 use crate::slugs::dddmp;
-use names::{Taken, bit_names};
+use names::{Taken, bit_names, bits_read};
 use print::{Printer, Role};
 use std::fmt::Write as _;
 
@@ -427,21 +427,14 @@ fn header(
             motion.free_cells.len()
         )
     };
-    out.comment(&format!(
-        "Cell: {n} bits, least significant first ({} … {}); {free}.",
-        cell_bits[0],
-        cell_bits[n - 1],
-    ));
+    out.comment(&format!("Cell: {}; {free}.", bits_read(cell_bits)));
     let commands = motion
         .no_command
         .unwrap_or(game.variables[motion.command].domain);
     out.comment(&format!(
-        "Command: {} bits, least significant first ({} … {}); codes 0 … {} are the robot's \
-         commands, {commands} is \"no command yet\" (the start) and, like any code above it, \
-         has no moves.",
-        command_bits.len(),
-        command_bits[0],
-        command_bits[command_bits.len() - 1],
+        "Command: {}; codes 0 … {} are the robot's commands, {commands} is \"no command yet\" \
+         (the start) and, like any code above it, has no moves.",
+        bits_read(command_bits),
         commands.saturating_sub(1)
     ));
     for (code, label) in naming.command_labels.iter().enumerate() {

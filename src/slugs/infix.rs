@@ -128,10 +128,7 @@ impl Parser<'_> {
     /// `node`, unless it is deeper than [`MAX_DEPTH`] (`column`: the operator that built it).
     fn shallow(&self, node: Node, column: usize) -> Result<Node, Fault> {
         if node.depth > MAX_DEPTH {
-            return Err(Fault::new(
-                column,
-                format!("the formula is nested more than {MAX_DEPTH} operators deep"),
-            ));
+            return Err(Fault::new(column, arith::too_deep()));
         }
         Ok(node)
     }
@@ -145,10 +142,7 @@ impl Parser<'_> {
             ));
         }
         if bits.iter().any(|bit| bit.depth > MAX_DEPTH) {
-            return Err(Fault::new(
-                column,
-                format!("the formula is nested more than {MAX_DEPTH} operators deep"),
-            ));
+            return Err(Fault::new(column, arith::too_deep()));
         }
         Ok(bits)
     }
@@ -319,13 +313,7 @@ impl Parser<'_> {
                 primed: ticked,
             }) => {
                 if ticked && primed {
-                    return Err(Fault::new(
-                        column,
-                        format!(
-                            "`{}` is primed inside `X`/`next`: next cannot be nested",
-                            self.tokens[self.pos].text
-                        ),
-                    ));
+                    return Err(Fault::new(column, nested_next(&self.tokens[self.pos].text)));
                 }
                 self.pos += 1;
                 let c = self.context;
@@ -452,10 +440,7 @@ impl Parser<'_> {
                 let text = self.tokens[self.pos].text.clone();
                 self.pos += 1;
                 if ticked && primed {
-                    return Err(Fault::new(
-                        column,
-                        format!("`{text}` is primed inside `X`/`next`: next cannot be nested"),
-                    ));
+                    return Err(Fault::new(column, nested_next(&text)));
                 }
                 let c = self.context;
                 let var = &c.ints.vars[index];
@@ -502,4 +487,9 @@ impl Parser<'_> {
             _ => Err(self.expected("a number or an integer variable")),
         }
     }
+}
+
+/// What the reader says of a primed name inside `X`/`next`.
+fn nested_next(name: &str) -> String {
+    format!("`{name}` is primed inside `X`/`next`: next cannot be nested")
 }

@@ -278,11 +278,11 @@ impl MotionDecls {
                 if let Some(&(var, _)) = names.get(token) {
                     return Err(Fault::new(
                         column,
-                        format!(
-                            "the {} `{token}` is not allowed in {}, which may use {}",
+                        super::scope::not_allowed(
                             self.kind(var).describe(),
+                            token,
                             section.header(),
-                            allowed(section)
+                            allowed(section),
                         ),
                     ));
                 }

@@ -162,10 +162,7 @@ pub(super) fn parse(raw: &str, scope: &Scope, section: Section) -> Result<F, Fau
         // Feed the finished value to the operators waiting for it.
         loop {
             if value.1 > MAX_DEPTH {
-                return Err(Fault::new(
-                    column,
-                    format!("the formula is nested more than {MAX_DEPTH} operators deep"),
-                ));
+                return Err(Fault::new(column, super::arith::too_deep()));
             }
             match stack.pop() {
                 None => {

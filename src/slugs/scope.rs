@@ -47,13 +47,19 @@ impl Scope {
                 "output"
             };
             let tick = if primed { "'" } else { "" };
-            return Err(format!(
-                "the {kind} `{}{tick}` is not allowed in {}, which may use {}",
-                v.name,
+            return Err(not_allowed(
+                kind,
+                &format!("{}{tick}", v.name),
                 section.header(),
-                section.allowed()
+                section.allowed(),
             ));
         }
         Ok(self.leaves[var][usize::from(primed)].clone())
     }
+}
+
+/// "the input `a'` is not allowed in [ENV_INIT], which may use …": a variable its section
+/// may not use.
+pub(super) fn not_allowed(kind: &str, name: &str, section: &str, allowed: &str) -> String {
+    format!("the {kind} `{name}` is not allowed in {section}, which may use {allowed}")
 }

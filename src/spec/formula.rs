@@ -7,6 +7,9 @@
 
 use std::ops::Range;
 
+/// Why a next cannot be nested.
+const ONE_STEP_AHEAD: &str = "a formula may look only one step ahead";
+
 use super::ast::{Expr, Span, Symbol};
 use super::report::{Diagnostic, clip};
 use super::value::Origin;
@@ -331,7 +334,7 @@ impl Parser<'_> {
                 span,
                 "nested next: this `(...)'` already contains a primed name",
             )
-            .note("a formula may look only one step ahead")),
+            .note(ONE_STEP_AHEAD)),
             Kind::Group => {
                 let whole = top.range.start..range.end;
                 let inner = std::mem::replace(&mut top.expr, Expr::Const(true, Span::default()));
@@ -345,8 +348,9 @@ impl Parser<'_> {
                 }
                 Ok(())
             }
-            Kind::Primed => Err(Diagnostic::new(span, "nested next: `'` applied twice")
-                .note("a formula may look only one step ahead")),
+            Kind::Primed => {
+                Err(Diagnostic::new(span, "nested next: `'` applied twice").note(ONE_STEP_AHEAD))
+            }
             Kind::Const | Kind::Compound => Err(Diagnostic::new(
                 span,
                 "`'` applies to a name or a parenthesised formula",

@@ -80,10 +80,7 @@ pub(crate) fn input_grid(
                 counts(per_input)
             ),
         )
-        .note(format!(
-            "raise `mu` to about [{}]",
-            raise(MAX_COMMANDS as f64)
-        )));
+        .note(raise_mu(&raise(MAX_COMMANDS as f64))));
     }
     let table = commands * internal;
     if table > MAX_TABLE as f64 {
@@ -96,8 +93,8 @@ pub(crate) fn input_grid(
             ),
         )
         .note(format!(
-            "raise `mu` to about [{}], or raise the heading/velocity entries of `eta`",
-            raise(MAX_TABLE as f64 / internal)
+            "{}, or raise the heading/velocity entries of `eta`",
+            raise_mu(&raise(MAX_TABLE as f64 / internal))
         )));
     }
     Ok(commands)
@@ -155,4 +152,9 @@ fn counts(per_input: &[f64]) -> String {
         .map(|n| format!("{n:.0}"))
         .collect::<Vec<_>>()
         .join(" × ")
+}
+
+/// "raise `mu` to about [0.009, 0.009]".
+fn raise_mu(to: &str) -> String {
+    format!("raise `mu` to about [{to}]")
 }

@@ -216,13 +216,10 @@ pub fn parse(text: &str, origin: &str) -> Result<Theme, String> {
     let mut regions = Vec::new();
     for (key, value) in roles {
         if key == REGIONS {
-            let list = value
-                .as_array()
-                .ok_or_else(|| bad("`regions` must be a list of colours".into()))?;
+            let not_a_list = || bad("`regions` must be a list of colours".into());
+            let list = value.as_array().ok_or_else(not_a_list)?;
             for c in list {
-                let c = c
-                    .as_str()
-                    .ok_or_else(|| bad("`regions` must be a list of colours".into()))?;
+                let c = c.as_str().ok_or_else(not_a_list)?;
                 regions.push(color(c).map_err(&bad)?);
             }
             continue;

@@ -50,6 +50,17 @@ pub(super) fn bit_names(fields: &[(String, u32)], taken: &mut Taken) -> Vec<Stri
         .collect()
 }
 
+/// "5 bits, least significant first (c0 … c4)": how a field's bits are named in the file's
+/// comments (`bits` is not empty).
+pub(super) fn bits_read(bits: &[String]) -> String {
+    format!(
+        "{} bits, least significant first ({} … {})",
+        bits.len(),
+        bits.first().map_or("", String::as_str),
+        bits.last().map_or("", String::as_str)
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -29,6 +29,9 @@ pub const MAX_STEPS: usize = 200;
 pub const POLICY: &str =
     "the environment sets the next of its legal inputs each step (one input: it toggles)";
 
+/// What an execution says where the environment has no legal input.
+pub const ENV_STUCK: &str = "the environment has no legal input here: it is stuck, the robot wins";
+
 /// One position of a controller execution, labelled with the task's names.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ControllerStep {
@@ -269,8 +272,7 @@ impl Controller {
                 .find(|p| self.input_values(p) > now)
                 .or_else(|| legal.first())
             else {
-                break "the environment has no legal input here: it is stuck, the robot wins"
-                    .into();
+                break ENV_STUCK.into();
             };
             let next = self.answer_with(&chooser, at, inputs, None)?;
             if let Some(f) = &next.reached {

@@ -138,7 +138,7 @@ impl App {
                         }
                         drive.path.push(next);
                     }
-                    Err(e) => drive.said = Some(format!("the controller has no answer: {e}")),
+                    Err(e) => drive.said = Some(no_answer(&e)),
                 }
             }
             Key::Char('o') => {
@@ -163,7 +163,7 @@ impl App {
                         drive.choice = drive.choice.min(drive.legal.len().saturating_sub(1));
                         drive.path[n - 1] = other;
                     }
-                    Err(e) => drive.said = Some(format!("the controller has no answer: {e}")),
+                    Err(e) => drive.said = Some(no_answer(&e)),
                 }
             }
             Key::CtrlC => return None,
@@ -174,12 +174,17 @@ impl App {
     }
 }
 
+/// "the controller has no answer: …".
+fn no_answer(e: &dyn std::fmt::Display) -> String {
+    format!("the controller has no answer: {e}")
+}
+
 /// The legal inputs at `at`, and what to say when there are none (or they cannot be had).
 fn legal_at(controller: &Controller, at: &ControllerStep) -> (Vec<Vec<u32>>, Option<String>) {
     match controller.legal_inputs(at) {
         Ok(legal) if legal.is_empty() => (
             legal,
-            Some("the environment has no legal input here: it is stuck, the robot wins".into()),
+            Some(crate::tui::analysis::controller::ENV_STUCK.into()),
         ),
         Ok(legal) => (legal, None),
         Err(e) => (Vec::new(), Some(format!("no legal inputs: {e}"))),

@@ -14,6 +14,9 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Borders, Paragraph, Wrap};
 
+/// The execution panel without an execution.
+const NO_EXECUTION: &str = "no execution to show";
+
 pub fn draw(frame: &mut Frame<'_>, app: &App, area: Rect) {
     let error_height = if app.error.is_some() { 9 } else { 0 };
     let lower = if app.cursor.is_some() {
@@ -158,11 +161,8 @@ fn trace_panel(app: &App) -> Panel<'_> {
                     "computing an execution ({}; c cancels)…",
                     app.stage.as_deref().unwrap_or("the environment's fixpoint")
                 ),
-                Some(a) => a
-                    .note
-                    .clone()
-                    .unwrap_or_else(|| "no execution to show".into()),
-                None => "no execution to show".into(),
+                Some(a) => a.note.clone().unwrap_or_else(|| NO_EXECUTION.into()),
+                None => NO_EXECUTION.into(),
             };
             lines.push(Line::styled(note, t.style(Role::Chrome)));
         }
