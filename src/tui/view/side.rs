@@ -62,9 +62,10 @@ fn draw_revisions(frame: &mut Frame<'_>, app: &App, area: Rect) {
     if entries.is_empty() {
         let text = match &app.analysis {
             Some(a) if a.report.realizable => "The task is realizable: nothing to revise.",
-            Some(a) => a.why_no_revisions.as_deref().unwrap_or(
-                "No revisions found: specmend cannot make this task realizable by revising it.",
-            ),
+            Some(a) => a
+                .why_no_revisions
+                .as_deref()
+                .unwrap_or(crate::session::NONE_FOUND),
             None => "",
         };
         lines.push(Line::styled(text, t.style(Role::Chrome)));
