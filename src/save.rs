@@ -49,6 +49,47 @@ impl SaveError {
     }
 }
 
+/// Where a revised copy of `path` goes when the user names no file: `task.toml` →
+/// `task.revised.toml`, `net.slugsin` → `net.revised.slugsin` (the input's own extension,
+/// so the copy is read in the input's format), `task` → `task.revised`.
+pub fn revised_path(path: &Path) -> PathBuf {
+    let stem = path
+        .file_stem()
+        .map_or_else(|| "task".into(), |s| s.to_string_lossy().into_owned());
+    let name = match path.extension() {
+        Some(ext) => format!("{stem}.revised.{}", ext.to_string_lossy()),
+        None => format!("{stem}.revised"),
+    };
+    path.with_file_name(name)
+}
+
+/// Another name for `target` when it exists: the first of `task.revised-2.toml`,
+/// `task.revised-3.toml`, … that does not exist (`target` itself after 10,000 tries).
+pub fn free_name(target: &Path) -> PathBuf {
+    let stem = target
+        .file_stem()
+        .map_or_else(|| "task".into(), |s| s.to_string_lossy().into_owned());
+    let ext = target
+        .extension()
+        .map(|e| format!(".{}", e.to_string_lossy()))
+        .unwrap_or_default();
+    (2..10_000)
+        .map(|k| target.with_file_name(format!("{stem}-{k}{ext}")))
+        .find(|p| !p.exists())
+        .unwrap_or_else(|| target.to_path_buf())
+}
+
+/// [`revised_path`] of `path` if no file is there, else [`free_name`] of it: a name that
+/// replaces nothing (a write with [`Expect::Absent`] still refuses if one appeared since).
+pub fn free_revised_path(path: &Path) -> PathBuf {
+    let target = revised_path(path);
+    if target.exists() {
+        free_name(&target)
+    } else {
+        target
+    }
+}
+
 /// Writes `text` to `path` atomically, if what is there matches `expect`.
 ///
 /// # Errors
@@ -229,6 +270,27 @@ mod tests {
         let _ = std::fs::remove_dir_all(&dir);
         std::fs::create_dir_all(&dir).unwrap();
         dir
+    }
+
+    #[test]
+    fn a_revised_copy_takes_the_first_free_name_with_the_inputs_extension() {
+        let dir = folder("names");
+        let slugs = dir.join("net.slugsin");
+        assert_eq!(revised_path(&slugs), dir.join("net.revised.slugsin"));
+        assert_eq!(free_revised_path(&slugs), dir.join("net.revised.slugsin"));
+        std::fs::write(dir.join("net.revised.slugsin"), "mine").unwrap();
+        assert_eq!(free_revised_path(&slugs), dir.join("net.revised-2.slugsin"));
+        std::fs::write(dir.join("net.revised-2.slugsin"), "mine too").unwrap();
+        assert_eq!(free_revised_path(&slugs), dir.join("net.revised-3.slugsin"));
+        assert_eq!(
+            revised_path(Path::new("task")),
+            PathBuf::from("task.revised")
+        );
+        assert_eq!(
+            revised_path(Path::new("specs/a.toml")),
+            PathBuf::from("specs/a.revised.toml")
+        );
+        let _ = std::fs::remove_dir_all(&dir);
     }
 
     #[test]

@@ -176,23 +176,24 @@ fn trace_json_of_a_livelock_has_a_cycle() {
     assert_ne!(text, without_stay, "door_grid.toml no longer has `stay`");
     std::fs::write(&file, without_stay).unwrap();
     let revised = file.with_file_name("door_deadlock_free.toml");
-    // Two rounds: the paper's deadlock and livelock revisions (a third round would mine
-    // an assumption that makes it realizable).
+    // One round: the paper's deadlock revisions (the next round would mine an assumption
+    // that makes it realizable).
     let rev = specmend(&[
         "revise",
         "--yes",
         "--max-rounds",
-        "2",
+        "1",
         file.to_str().unwrap(),
         "-o",
         revised.to_str().unwrap(),
     ]);
     let said = String::from_utf8_lossy(&rev.stdout);
     assert_eq!(rev.status.code(), Some(1), "{said}");
-    // The paper's liveness form would be vacuous (the robot can stay away from x14); the
-    // waiting form is offered instead and does not suffice.
+    assert!(said.contains("Deadlock revisions found."), "{said}");
+    // The paper's liveness form would be vacuous (the robot can stay away from x14), and
+    // the waiting form changes nothing (the robot cannot wait at x14): neither is offered.
     assert!(
-        said.contains("If the robot keeps waiting to enter B from x14, door_open must be on"),
+        !said.contains("keeps waiting to enter B from x14"),
         "{said}"
     );
     let out = specmend(&["trace", "--json", revised.to_str().unwrap()]);
@@ -324,7 +325,13 @@ fn revise_without_a_terminal_or_yes_stops_with_a_message() {
 
 #[test]
 fn revise_json_reports_every_round() {
-    let out = specmend(&["revise", "--yes", "--json", "specs/paper_example1.toml"]);
+    let out = specmend(&[
+        "revise",
+        "--yes",
+        "--json",
+        "--dry-run",
+        "specs/paper_example1.toml",
+    ]);
     assert_eq!(out.status.code(), Some(0));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let rounds = v["rounds"].as_array().unwrap();
@@ -340,7 +347,7 @@ fn revise_json_reports_every_round() {
 
 #[test]
 fn revise_takes_the_factory_grid_through_deadlock_and_livelock_to_realizable() {
-    let out = specmend(&["revise", "--yes", "specs/factory_grid.toml"]);
+    let out = specmend(&["revise", "--yes", "--dry-run", "specs/factory_grid.toml"]);
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert_eq!(out.status.code(), Some(0), "{stdout}");
     assert!(
@@ -368,7 +375,7 @@ fn revise_takes_the_factory_grid_through_deadlock_and_livelock_to_realizable() {
 
 #[test]
 fn revise_finds_the_doors_deadlock_revision() {
-    let out = specmend(&["revise", "--yes", "specs/door_grid.toml"]);
+    let out = specmend(&["revise", "--yes", "--dry-run", "specs/door_grid.toml"]);
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(
         stdout.contains(
@@ -410,7 +417,7 @@ fn a_binary_file_is_exit_2_naming_the_file() {
 fn a_closed_stdout_is_not_a_panic() {
     use std::io::Read;
     let mut child = Command::new(env!("CARGO_BIN_EXE_specmend"))
-        .args(["revise", "--yes", "specs/factory_grid.toml"])
+        .args(["revise", "--yes", "--dry-run", "specs/factory_grid.toml"])
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .stdout(std::process::Stdio::piped())
         .stderr(std::process::Stdio::piped())
@@ -471,6 +478,7 @@ fn json_counts_are_integers() {
             "revise",
             "--yes",
             "--json",
+            "--dry-run",
             "specs/door_double_integrator.toml",
         ],
     ];
@@ -553,7 +561,13 @@ fn a_full_stdout_is_an_error_not_a_panic() {
         vec!["check", "--json", "specs/paper_example1.toml"],
         vec!["trace", "specs/paper_example1.toml"],
         vec!["why", "specs/paper_example1.toml"],
-        vec!["revise", "--yes", "--json", "specs/paper_example1.toml"],
+        vec![
+            "revise",
+            "--yes",
+            "--json",
+            "--dry-run",
+            "specs/paper_example1.toml",
+        ],
     ] {
         let out = Command::new(env!("CARGO_BIN_EXE_specmend"))
             .args(&args)

@@ -37,7 +37,7 @@ struct Shown {
 /// The rounds of `specmend revise --yes --json`.
 fn cli_rounds(path: &Path, state_budget: usize) -> Vec<Shown> {
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_specmend"))
-        .args(["revise", "--yes", "--json", "--max-rounds"])
+        .args(["revise", "--yes", "--json", "--dry-run", "--max-rounds"])
         .arg(MAX_ROUNDS.to_string())
         .arg("--state-budget")
         .arg(state_budget.to_string())

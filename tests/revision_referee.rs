@@ -4,9 +4,14 @@
 //!
 //! Loop (the paper's Algorithm 1 with a user who accepts every proposal, through the library's
 //! `Session` as `specmend revise --yes` runs it): check; if realizable, stop; else accept every
-//! proposal of the round (deadlock proposals, or else the livelock proposal); give up when
-//! nothing is proposed or after [`MAX_ROUNDS`] rounds. The revised text is written out and
-//! read by the referee from scratch. The counts of each outcome are printed.
+//! proposal of the round (deadlock proposals, or else the livelock proposal, or else a mined
+//! assumption); give up when nothing is proposed or after [`MAX_ROUNDS`] rounds. The revised
+//! text is written out and read by the referee from scratch. The counts of each outcome are
+//! printed, and the seeds of the environment-blamed specs not fixed.
+//!
+//! The success rate is measured where the referee's cooperative game blames the environment
+//! (a helping environment would let the robot win): at least [`WANT_ENVIRONMENT`] such specs,
+//! of which at least 85% must end realizable and not vacuous.
 
 #[allow(dead_code)]
 mod referee;
@@ -23,8 +28,12 @@ use specmend::session::{Findings, Limits, Session};
 
 /// Unrealizable generated specs to revise (at least).
 const WANT: usize = 200;
+/// Of them, specs the referee's cooperative game blames on the environment (at least): the
+/// sample the success rate is measured on. Past the first [`WANT`] unrealizable specs only
+/// these are revised.
+const WANT_ENVIRONMENT: usize = 150;
 /// Seeds tried at most to find them.
-const MAX_SEEDS: u64 = 3000;
+const MAX_SEEDS: u64 = 20_000;
 const MAX_ROUNDS: usize = 8;
 const STATE_BUDGET: usize = 200_000;
 
@@ -113,13 +122,12 @@ fn revise_all(text: &str) -> Result<(Outcome, String), String> {
             return Ok((outcome, revised));
         }
         for p in &r.proposals {
-            if p.cause != Cause::Mined {
-                assert_eq!(
-                    p.cause == Cause::Deadlock,
-                    deadlocks,
-                    "deadlock proposals exactly when there are deadlocks"
-                );
-            }
+            // Deadlock proposals only where there are deadlocks (without one that helps, the
+            // round goes on to the livelock step).
+            assert!(
+                p.cause != Cause::Deadlock || deadlocks,
+                "a deadlock proposal without deadlocks"
+            );
             session.accept(p);
         }
     }
@@ -134,17 +142,26 @@ fn accepting_every_revision_is_confirmed_by_the_referee() {
     let mut errors = Vec::new();
     let mut unrealizable = 0;
     let mut blamed_on_environment: BTreeMap<&'static str, usize> = BTreeMap::new();
+    let mut environment_blamed = 0;
+    // The environment-blamed specs the loop did not fix, to look into.
+    let mut unfixed = Vec::new();
+    let mut seeds = 0;
     for seed in 0..MAX_SEEDS {
-        if unrealizable >= WANT {
+        if unrealizable >= WANT && environment_blamed >= WANT_ENVIRONMENT {
             break;
         }
+        seeds = seed + 1;
         let task = random_task(seed);
         let verdict = referee::solver::solve(&task);
         if verdict.realizable || verdict.initial == 0 {
             continue;
         }
-        unrealizable += 1;
         let environment_to_blame = referee::solver::together_wins(&task);
+        if unrealizable >= WANT && !environment_to_blame {
+            continue;
+        }
+        unrealizable += 1;
+        environment_blamed += usize::from(environment_to_blame);
         let (outcome, revised) = match revise_all(&task.to_toml()) {
             Ok(r) => r,
             Err(e) => {
@@ -155,6 +172,9 @@ fn accepting_every_revision_is_confirmed_by_the_referee() {
         *counts.entry(outcome.label()).or_default() += 1;
         if environment_to_blame {
             *blamed_on_environment.entry(outcome.label()).or_default() += 1;
+            if !matches!(outcome, Outcome::Succeeded { .. }) {
+                unfixed.push(format!("seed {seed}: {}", outcome.label()));
+            }
         }
         if let Outcome::Succeeded { rounds: r } = outcome {
             *rounds.entry(r).or_default() += 1;
@@ -171,7 +191,7 @@ fn accepting_every_revision_is_confirmed_by_the_referee() {
             }
         }
     }
-    println!("unrealizable generated specs revised: {unrealizable}");
+    println!("unrealizable generated specs revised: {unrealizable} (of {seeds} seeds)");
     for (label, n) in &counts {
         println!("  {label}: {n}");
     }
@@ -182,9 +202,10 @@ fn accepting_every_revision_is_confirmed_by_the_referee() {
     for (label, n) in &blamed_on_environment {
         println!("  {label}: {n}");
     }
+    println!("  not fixed: {}", unfixed.join("; "));
     assert!(
-        unrealizable >= WANT,
-        "only {unrealizable} unrealizable specs"
+        unrealizable >= WANT && environment >= WANT_ENVIRONMENT,
+        "only {unrealizable} unrealizable specs, {environment} blamed on the environment"
     );
     assert!(errors.is_empty(), "{}", errors.join("\n"));
     assert!(disagreements.is_empty(), "{}", disagreements.join("\n\n"));
@@ -192,10 +213,10 @@ fn accepting_every_revision_is_confirmed_by_the_referee() {
         counts.get("succeeded").copied().unwrap_or(0) > 0,
         "the loop never succeeded"
     );
-    // Issue 10: where a cooperating environment would let the robot win, revising makes at
-    // least 80% realizable and not vacuous (each success confirmed by the referee above).
+    // Issue 21: where a cooperating environment would let the robot win, revising makes at
+    // least 85% realizable and not vacuous (each success confirmed by the referee above).
     assert!(
-        succeeded * 5 >= environment * 4,
+        succeeded * 100 >= environment * 85,
         "only {succeeded} of {environment} specs blamed on the environment were fixed"
     );
 }

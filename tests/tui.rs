@@ -1513,10 +1513,7 @@ safety = ["x15 & E -> door_open'", "x16 & E -> door_open'"]"#,
         "{shown}"
     );
     let panel = why_panel_text(&buffer);
-    assert!(
-        panel.starts_with("The paper's revisions found nothing to propose."),
-        "{panel}"
-    );
+    assert!(panel.starts_with(specmend::session::NONE_FOUND), "{panel}");
     says_everything(&panel, &why.diagnosis);
     assert!(!why.diagnosis.core.is_empty());
     for line in &why.diagnosis.core {

@@ -3,12 +3,15 @@
 //! revisions (or, without deadlocks, a livelock revision), asks about each proposal exactly
 //! as the paper's Section 7 shows, and re-synthesizes with the accepted ones. When every
 //! proposal of a round is rejected, the round goes on to its next candidates (the livelock
-//! step, then mined assumptions); a rejected proposal is never proposed again.
+//! step, then mined assumptions); a rejected proposal is never proposed again. Every
+//! sentence it prints comes from the session ([`crate::session::words`], the round's
+//! heading); the revised text is the session's ([`Session::written_out`]), written to `-o`,
+//! back into the file with `--in-place`, or else beside it as `FILE.revised.EXT`.
 
 use crate::check::DEFAULT_NODE_BUDGET;
 use crate::diagnosis::Blame;
-use crate::revision::{Cause, Proposal, Revision};
-use crate::session::{DEFAULT_STATE_BUDGET, Findings, Limits, NONE_FOUND, Round, Session};
+use crate::revision::{Proposal, Revision};
+use crate::session::{DEFAULT_STATE_BUDGET, Findings, Limits, Round, Session, words};
 use serde_json::{Value, json};
 use std::io::{BufRead, IsTerminal, Write};
 use std::path::{Path, PathBuf};
@@ -26,8 +29,13 @@ pub struct ReviseArgs {
     pub json: bool,
     /// Write the revised spec here (the input file is never touched without --in-place). An
     /// existing OUT is not replaced without --force; OUT naming FILE itself is --in-place.
+    /// Without -o, --in-place or --dry-run it goes beside FILE as FILE.revised.EXT (the
+    /// first free FILE.revised-K.EXT when that exists).
     #[arg(short = 'o', long = "output", value_name = "OUT")]
     pub output: Option<PathBuf>,
+    /// Run the rounds and say what they find, but write no file.
+    #[arg(long, conflicts_with_all = ["output", "in_place"])]
+    pub dry_run: bool,
     /// Let -o replace an existing file (never through a symbolic link).
     #[arg(long, requires = "output")]
     pub force: bool,
@@ -102,7 +110,12 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
     let mut accepted_more = false;
     loop {
         if accepted_more && session.rounds() >= args.max_rounds {
-            gave_up = true;
+            // No further round, but the last answers may have fixed the task: the verdict
+            // is the solve's, never assumed.
+            let solved = session.solve()?;
+            realizable = solved.report.realizable;
+            vacuous = solved.report.vacuous;
+            gave_up = !realizable;
             break;
         }
         let round = session.round(&|_| {})?;
@@ -120,7 +133,7 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
             break;
         }
         if round.proposals.is_empty() {
-            say(round.why_none.as_deref().unwrap_or(NONE_FOUND));
+            say(round.why_none.as_deref().unwrap_or(words::NONE_FOUND));
             if let Some(d) = &round.diagnosis
                 && !args.json
             {
@@ -142,11 +155,9 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
             }
             break;
         }
-        say(match round.proposals[0].cause {
-            Cause::Deadlock => "Deadlock revisions found.",
-            Cause::Livelock => "Livelock revisions found.",
-            Cause::Mined => "Assumptions mined where the paper's revisions found none.",
-        });
+        if let Some(heading) = round.heading {
+            say(heading.sentence());
+        }
         let mut any = false;
         let mut shown = Vec::new();
         for p in &round.proposals {
@@ -176,43 +187,37 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
         rounds.push(record);
         accepted_more = any;
         if !any {
-            say("No revision accepted: looking for the next candidates of this round.");
+            say(words::NOTHING_ACCEPTED);
         }
     }
     let already = realizable && rounds.len() == 1;
-    if already {
-        say(if vacuous {
-            "The specification is already realizable, but VACUOUSLY: the robot can make the environment break its assumptions. Nothing to revise."
-        } else {
-            "The specification is already realizable: nothing to revise."
-        });
+    if gave_up {
+        say(&words::gave_up(args.max_rounds));
     } else if realizable {
-        say(if vacuous {
-            "The specification is now realizable, but VACUOUSLY: the robot can make the environment break its assumptions."
-        } else {
-            "The specification is now realizable."
-        });
-    } else if gave_up {
-        say(&format!(
-            "Gave up after {} rounds: the specification is still unrealizable.",
-            args.max_rounds
-        ));
+        say(words::outcome(realizable, vacuous, already));
     }
-    let text = session.revised_text()?;
-    // A "revised" copy equal to the input is not a revision: nothing is written.
-    let written = if text == original {
-        if args.output.is_some() || args.in_place {
-            say("Nothing was revised, so no file was written.");
+    let revised = session.written_out()?;
+    if let Some(sentence) = revised.left_out_sentence() {
+        say(&sentence);
+    }
+    let asked_for_a_file = args.output.is_some() || args.in_place;
+    // A "revised" copy equal to the input is not a revision, and a weakened task that is
+    // still unrealizable is not worth writing: nothing is written.
+    let written = if revised.text == original {
+        if asked_for_a_file {
+            say(words::NOTHING_WRITTEN);
         }
         None
+    } else if !session.weakened().is_empty() && !realizable {
+        say(words::WEAKENED_STILL_UNREALIZABLE);
+        None
+    } else if args.dry_run {
+        None
     } else {
-        write_out(args, &original, &text)?
+        Some(write_out(args, &path_of(args), &original, &revised.text)?)
     };
     if let Some(out) = &written {
-        say(&format!(
-            "Revised specification written to {}.",
-            out.display()
-        ));
+        say(&words::written_to(out));
     }
     if args.json {
         let doc = json!({
@@ -221,6 +226,7 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
             "vacuous": vacuous,
             "rounds": rounds,
             "written": written.map(|p| p.display().to_string()),
+            "left_out": revised.left_out.iter().map(|r| r.formula.clone()).collect::<Vec<_>>(),
         });
         outln!("{}", serde_json::to_string_pretty(&doc).unwrap_or_default());
     }
@@ -228,8 +234,8 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
 }
 
 /// When the robot is to blame: with `--weaken`, proposes dropping a line of the core (asking
-/// unless `--yes`) and writes it out of the session's text (the caller re-opens the
-/// session on it); without, says how to ask for it. Whether a line was dropped.
+/// unless `--yes`) and drops it in the session; without, says how to ask for it. Whether a
+/// line was dropped.
 fn weaken(
     args: &ReviseArgs,
     answers: &Answers,
@@ -239,51 +245,25 @@ fn weaken(
     say: &dyn Fn(&str),
 ) -> Result<bool, crate::Error> {
     if !args.weaken {
-        say(
-            "Pass --weaken to have revise drop a guarantee of the core (this changes what the robot promises).",
-        );
+        say(words::WEAKEN_HINT);
         return Ok(false);
     }
-    let solved = session.solve()?;
-    let Some(line) = crate::diagnosis::weakening(&solved.game, d)? else {
-        say("No single guarantee of the core can be dropped to fix the task.");
+    let Some(weakening) = session.weakening(d)? else {
+        say(words::NO_WEAKENING);
         return Ok(false);
     };
-    say(&format!(
-        "Weakening (this changes what the robot promises): drop line {} ({} #{}) `{}`.",
-        line.line,
-        line.section,
-        line.index + 1,
-        line.formula
-    ));
+    say(&weakening.sentence());
     let yes = match answers {
         Answers::All => true,
         Answers::Ask => ask("Drop it? (y/n)", args.json)?,
     };
-    record["weakening"] = json!({
-        "section": line.section,
-        "index": line.index,
-        "line": line.line,
-        "formula": line.formula,
-        "accepted": yes,
-    });
-    if !yes {
-        return Ok(false);
+    let mut shown = serde_json::to_value(&weakening).unwrap_or_default();
+    shown["accepted"] = json!(yes);
+    record["weakening"] = shown;
+    if yes {
+        session.weaken(&weakening);
     }
-    let written = session.written();
-    let text = crate::revision::apply::without_formulas(
-        &session.revised_text()?,
-        &written.game.origins,
-        &[line.part],
-        written.task.is_some(),
-    )?;
-    *session = Session::open(
-        text,
-        session.path().to_path_buf(),
-        session.limits().clone(),
-        &mut |_, _| {},
-    )?;
-    Ok(true)
+    Ok(yes)
 }
 
 /// A count of positions as JSON: an integer while exact ([`crate::game::count`]).
@@ -317,6 +297,7 @@ pub fn round_record(round: &Round) -> Value {
             record["over_state_budget"] = json!(budget);
         }
         Findings::NoCounterstrategy { why } => record["no_counterstrategy"] = json!(why),
+        Findings::OnDemand => record["counterstrategy_on_demand"] = json!(true),
     }
     record["stages_ms"] = round
         .stages_ms
@@ -328,6 +309,10 @@ pub fn round_record(round: &Round) -> Value {
         record["committed_cells"] = json!(round.committed_cells);
         record["cut_cells"] = json!(round.cut_cells);
         record["rejected_not_proposed"] = json!(round.refused);
+        record["unhelpful_not_proposed"] = json!(round.unhelpful);
+        if let Some(heading) = round.heading {
+            record["heading"] = json!(heading.sentence());
+        }
         if let Some(why) = &round.why_none {
             record["why_none"] = json!(why);
         }
@@ -394,15 +379,25 @@ fn ask(question: &str, to_stderr: bool) -> Result<bool, crate::Error> {
     }
 }
 
-/// Writes the revised text to `-o OUT` or, with `--in-place`, back to the input file if it
-/// still holds what was read ([`crate::save`]: temporary file, sync, rename; never through
-/// a symbolic link). `-o` naming the input itself is `--in-place`; an existing OUT is replaced
-/// only with `--force`.
+/// The file revise reads: FILE, or the embedded example's name in the current folder.
+fn path_of(args: &ReviseArgs) -> PathBuf {
+    args.file
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("paper_example1.toml"))
+}
+
+/// Writes the revised text to `-o OUT`, with `--in-place` back to the input file if it
+/// still holds what was read, or else to a new file beside `input`
+/// ([`crate::save::free_revised_path`]: `FILE.revised.EXT`, never replacing a file). Each
+/// write is [`crate::save`]'s: temporary file, sync, rename; never through a symbolic link.
+/// `-o` naming the input itself is `--in-place`; an existing OUT is replaced only with
+/// `--force`. Where it was written.
 fn write_out(
     args: &ReviseArgs,
+    input: &Path,
     original: &str,
     text: &str,
-) -> Result<Option<PathBuf>, crate::Error> {
+) -> Result<PathBuf, crate::Error> {
     use crate::save::{Expect, save};
     let failed = |path: &Path, e: crate::save::SaveError| crate::Error::Io {
         path: path.display().to_string(),
@@ -419,7 +414,7 @@ fn write_out(
             _ => Expect::Absent,
         };
         save(out, text, expect).map_err(|e| failed(out, e))?;
-        return Ok(Some(out.clone()));
+        return Ok(out.clone());
     }
     if args.in_place {
         let Some(file) = &args.file else {
@@ -431,7 +426,9 @@ fn write_out(
             });
         };
         save(file, text, Expect::Holding(original)).map_err(|e| failed(file, e))?;
-        return Ok(Some(file.clone()));
+        return Ok(file.clone());
     }
-    Ok(None)
+    let out = crate::save::free_revised_path(input);
+    save(&out, text, Expect::Absent).map_err(|e| failed(&out, e))?;
+    Ok(out)
 }

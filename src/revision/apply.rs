@@ -71,8 +71,10 @@ pub fn with_verdict(
     Ok(replace_verdict(&text, verdict))
 }
 
-/// The header's verdict comment of `text` replaced by `verdict` (dropped for `None`).
-fn replace_verdict(text: &str, verdict: Option<Verdict>) -> String {
+/// The header's verdict comment of `text` replaced by `verdict` (dropped for `None`): the
+/// `# specmend check: …` line among the comment lines before the first line of the spec,
+/// with the lines that continue its parenthesis. A text without one is returned as it is.
+pub fn replace_verdict(text: &str, verdict: Option<Verdict>) -> String {
     let lines: Vec<&str> = text.split('\n').collect();
     let header = lines
         .iter()
@@ -245,11 +247,7 @@ mod tests {
     const EXAMPLE: &str = include_str!("../../specs/paper_example1.toml");
 
     fn rev(kind: RevisionKind, formula: &str) -> Revision {
-        Revision {
-            kind,
-            formula: formula.into(),
-            comment: format!("because {formula}"),
-        }
+        Revision::new(kind, formula, format!("because {formula}"))
     }
 
     #[test]

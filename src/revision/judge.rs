@@ -42,18 +42,18 @@ impl<'a> Judge<'a> {
     }
 }
 
-/// `revisions` as formulas over the game of `loaded` (a TOML task), section by section.
+/// `revisions` as formulas over the game of `loaded`, section by section.
 ///
 /// # Errors
 /// A formula that does not parse (the proposals write formulas over the task's own names,
-/// so this is a bug), or a slugs file, which has no task to revise.
+/// so this is a bug), or a slugs file's revision that does not carry its formula.
 pub(crate) fn extension(
     loaded: &Loaded,
     revisions: &[Revision],
 ) -> Result<Extension, crate::Error> {
     let mut extension = Extension::default();
     for r in revisions {
-        let (_, f) = lowered(loaded, r)?;
+        let f = lowered(loaded, r)?;
         match r.kind {
             RevisionKind::EnvSafety => extension.env_safety.push(f),
             RevisionKind::SysSafety => extension.sys_safety.push(f),
@@ -63,18 +63,29 @@ pub(crate) fn extension(
     Ok(extension)
 }
 
-/// One revision's formula, resolved against the task and lowered to the game.
+/// One revision's formula over the game: the one it carries (a slugs file's), or its text
+/// resolved against the task and lowered.
 ///
 /// # Errors
 /// As [`extension`].
-pub(crate) fn lowered(
-    loaded: &Loaded,
-    revision: &Revision,
-) -> Result<(crate::spec::Located, F), crate::Error> {
+pub(crate) fn lowered(loaded: &Loaded, revision: &Revision) -> Result<F, crate::Error> {
+    if let Some(f) = &revision.lowered {
+        return Ok(f.clone());
+    }
     let Some((task, layout)) = &loaded.task else {
         return Err(crate::Error::NotATask);
     };
-    let located = crate::spec::formula_of(task, &revision.formula)?;
-    let f = crate::ir::lower::lower(task, layout, &located);
-    Ok((located, f))
+    let located = located(task, revision)?;
+    Ok(crate::ir::lower::lower(task, layout, &located))
+}
+
+/// A TOML task's revision as a formula of the task (names resolved, span in its own text).
+///
+/// # Errors
+/// A formula that does not parse over the task's names (a bug of the proposal).
+pub(crate) fn located(
+    task: &crate::spec::Task,
+    revision: &Revision,
+) -> Result<crate::spec::Located, crate::Error> {
+    Ok(crate::spec::formula_of(task, &revision.formula)?)
 }

@@ -12,6 +12,7 @@
 //! formulas) is never vacuous for this reason.
 
 use super::deadlock::{self, Psi1};
+use super::effect::Targeted;
 use super::judge::Judge;
 use super::livelock::{self, LivenessForm};
 use super::{Cause, Proposal, Revision, RevisionKind, redundant};
@@ -105,20 +106,20 @@ pub fn deadlock_proposals(
                 .iter()
                 .chain(&revisions)
                 .cloned()
-                .chain(formulas.iter().map(|(kind, f)| Revision {
-                    kind: *kind,
-                    formula: f.clone(),
-                    comment: String::new(),
-                }))
+                .chain(
+                    formulas
+                        .iter()
+                        .map(|(kind, f)| Revision::new(*kind, f.clone(), "")),
+                )
                 .collect();
             if !judge.keeps_force(&trial)? {
                 continue;
             }
-            revisions.extend(formulas.iter().map(|(kind, f)| Revision {
-                kind: *kind,
-                formula: f.clone(),
-                comment: String::new(),
-            }));
+            revisions.extend(
+                formulas
+                    .iter()
+                    .map(|(kind, f)| Revision::new(*kind, f.clone(), "")),
+            );
             kept.push((psi1, states, formulas));
         }
         if kept.is_empty() {
@@ -143,14 +144,13 @@ pub fn deadlock_proposals(
                     psi1.command.map(|c| c.name()),
                     &forbidden,
                 );
-                formulas.iter().map(move |(kind, f)| Revision {
-                    kind: *kind,
-                    formula: f.clone(),
+                formulas.iter().map(move |(kind, f)| {
                     // The robot's guarantee gets its own sentence first.
-                    comment: match kind {
+                    let comment = match kind {
                         RevisionKind::SysSafety => format!("{robot}\n{comment}"),
                         _ => comment.clone(),
-                    },
+                    };
+                    Revision::new(*kind, f.clone(), comment)
                 })
             })
             .collect();
@@ -175,6 +175,7 @@ pub fn deadlock_proposals(
             revisions,
             covers: Vec::new(),
             round_committed: Vec::new(),
+            targeted: Targeted::deadlocks(cs, &group.deadlocks),
         });
     }
     Ok(proposals)
@@ -205,7 +206,41 @@ pub fn livelock_proposal(
     if cs.states.iter().any(|s| s.deadlock) {
         return Ok(None);
     }
-    livelock_of(loaded, game, cs, cuts, previous_commit, &BTreeSet::new())
+    livelock_of(
+        loaded,
+        game,
+        cs,
+        cuts,
+        previous_commit,
+        &BTreeSet::new(),
+        &mut |_| Ok(true),
+    )
+}
+
+/// Algorithm 1's step 3 as a session runs it: the livelock proposal of
+/// [`livelock_proposal`] (with `despite_deadlocks`, of
+/// [`livelock_despite_deadlocks`]), skipping the formulas of `refused` and every candidate
+/// `accept` turns down (it is asked about each candidate proposal, in order: the paper's
+/// form on `P_cut`, the waiting form, then the same on all of `Q_cut`), so the next one is
+/// tried.
+///
+/// # Errors
+/// As [`livelock_proposal`], and `accept`'s.
+#[allow(clippy::too_many_arguments)]
+pub fn livelock_accepted(
+    loaded: &Loaded,
+    game: &SymbolicGame,
+    cs: &CounterStrategy,
+    cuts: &[Cut],
+    commit: &[u32],
+    refused: &BTreeSet<String>,
+    despite_deadlocks: bool,
+    accept: &mut dyn FnMut(&Proposal) -> Result<bool, crate::Error>,
+) -> Result<Option<Proposal>, crate::Error> {
+    if !despite_deadlocks && cs.states.iter().any(|s| s.deadlock) {
+        return Ok(None);
+    }
+    livelock_of(loaded, game, cs, cuts, commit, refused, accept)
 }
 
 /// Algorithm 1's step 3 in a round whose deadlock revisions the user all rejected: the
@@ -224,10 +259,11 @@ pub fn livelock_despite_deadlocks(
     commit: &[u32],
     refused: &BTreeSet<String>,
 ) -> Result<Option<Proposal>, crate::Error> {
-    livelock_of(loaded, game, cs, cuts, commit, refused)
+    livelock_of(loaded, game, cs, cuts, commit, refused, &mut |_| Ok(true))
 }
 
-/// [`livelock_proposal`] without its deadlock test, skipping the formulas of `refused`.
+/// [`livelock_proposal`] without its deadlock test, skipping the formulas of `refused` and
+/// the candidates `accept` turns down.
 fn livelock_of(
     loaded: &Loaded,
     game: &SymbolicGame,
@@ -235,6 +271,7 @@ fn livelock_of(
     cuts: &[Cut],
     previous_commit: &[u32],
     refused: &BTreeSet<String>,
+    accept: &mut dyn FnMut(&Proposal) -> Result<bool, crate::Error>,
 ) -> Result<Option<Proposal>, crate::Error> {
     let Some((task, layout)) = &loaded.task else {
         return Ok(None);
@@ -264,27 +301,6 @@ fn livelock_of(
         let configurations: Vec<String> = parts.iter().map(|p| p.0.text()).collect();
         let paper = livelock::liveness_formula(&texts);
         let waiting = livelock::waiting_formula(&texts, &configurations);
-        let mut chosen = None;
-        for (form, formula) in [
-            (LivenessForm::Paper, paper),
-            (LivenessForm::Waiting, waiting),
-        ] {
-            if existing.contains(formula.as_str()) {
-                continue;
-            }
-            let probe = Revision {
-                kind: RevisionKind::EnvLiveness,
-                formula: formula.clone(),
-                comment: String::new(),
-            };
-            if judge.keeps_force(std::slice::from_ref(&probe))? {
-                chosen = Some((form, formula));
-                break;
-            }
-        }
-        let Some((form, formula)) = chosen else {
-            continue;
-        };
         let mut cells: Vec<u32> = parts.iter().map(|p| p.0.cell).collect();
         cells.sort_unstable();
         cells.dedup();
@@ -303,38 +319,51 @@ fn livelock_of(
         } else {
             Vec::new()
         };
-        let explanation = match form {
-            LivenessForm::Paper => {
-                explain::livelock_sentence(&cell_names, region.as_deref(), &required)
-            }
-            LivenessForm::Waiting => {
-                explain::waiting_sentence(&cell_names, region.as_deref(), &required)
-            }
-        };
         let at: Vec<String> = parts
             .iter()
             .map(|p| format!("{} ({})", p.0.describe(), regions_of(task, p.0.cell)))
             .collect();
-        let comment = format!(
-            "{explanation}\nCut positions (the environment keeps the robot from {}): the robot at {}.",
-            region.as_deref().unwrap_or("its goal"),
-            explain::list(&at, "and"),
-        );
-        return Ok(Some(Proposal {
-            cause: Cause::Livelock,
-            explanation,
-            region,
-            inputs: required,
-            distance_m: None,
-            cells: cell_names,
-            revisions: vec![Revision {
-                kind: RevisionKind::EnvLiveness,
-                formula,
-                comment,
-            }],
-            covers: Vec::new(),
-            round_committed: Vec::new(),
-        }));
+        let cut_states: Vec<usize> = parts.iter().map(|p| p.3).collect();
+        for (form, formula) in [
+            (LivenessForm::Paper, paper),
+            (LivenessForm::Waiting, waiting),
+        ] {
+            if existing.contains(formula.as_str()) {
+                continue;
+            }
+            let probe = Revision::new(RevisionKind::EnvLiveness, formula.clone(), "");
+            if !judge.keeps_force(std::slice::from_ref(&probe))? {
+                continue;
+            }
+            let explanation = match form {
+                LivenessForm::Paper => {
+                    explain::livelock_sentence(&cell_names, region.as_deref(), &required)
+                }
+                LivenessForm::Waiting => {
+                    explain::waiting_sentence(&cell_names, region.as_deref(), &required)
+                }
+            };
+            let comment = format!(
+                "{explanation}\nCut positions (the environment keeps the robot from {}): the robot at {}.",
+                region.as_deref().unwrap_or("its goal"),
+                explain::list(&at, "and"),
+            );
+            let proposal = Proposal {
+                cause: Cause::Livelock,
+                explanation,
+                region: region.clone(),
+                inputs: required.clone(),
+                distance_m: None,
+                cells: cell_names.clone(),
+                revisions: vec![Revision::new(RevisionKind::EnvLiveness, formula, comment)],
+                covers: Vec::new(),
+                round_committed: Vec::new(),
+                targeted: Targeted::cuts(cs, &cut_states),
+            };
+            if accept(&proposal)? {
+                return Ok(Some(proposal));
+            }
+        }
     }
     Ok(None)
 }

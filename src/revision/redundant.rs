@@ -57,7 +57,7 @@ pub fn covering(
     let domain = ops.and(&game.valid, &game.enc.prime(&game.valid))?;
     let mut bdds = Vec::with_capacity(revisions.len());
     for r in revisions {
-        let (_, f) = judge::lowered(loaded, r)?;
+        let f = judge::lowered(loaded, r)?;
         bdds.push(ops.and(&fc.compile(&f)?, &domain)?);
     }
     let n = revisions.len();
@@ -105,7 +105,7 @@ pub fn covered_by(
     let mut fc = FormulaCompiler::new(&game.enc, ops.clone());
     let domain = ops.and(&game.valid, &game.enc.prime(&game.valid))?;
     let mut compile = |r: &Revision| -> Result<_, crate::Error> {
-        let (_, f) = judge::lowered(loaded, r)?;
+        let f = judge::lowered(loaded, r)?;
         Ok(ops.and(&fc.compile(&f)?, &domain)?)
     };
     let strong: Vec<_> = by

@@ -129,14 +129,14 @@ pub fn zone_proposals(
         }
         let explanation =
             crate::explain::zone_sentence(region_name, metres, &[(name.clone(), value)]);
-        let revision = Revision {
-            kind: RevisionKind::EnvSafety,
+        let revision = Revision::new(
+            RevisionKind::EnvSafety,
             formula,
-            comment: format!(
+            format!(
                 "{explanation}\nFrom {} deadlock-committed cells of the abstraction.",
                 cells.len()
             ),
-        };
+        );
         let mut trial = accepted_so_far.clone();
         trial.push(revision.clone());
         if !judge.keeps_force(&trial)? {
@@ -157,6 +157,7 @@ pub fn zone_proposals(
             revisions: vec![revision],
             covers: Vec::new(),
             round_committed: Vec::new(),
+            targeted: Vec::new(),
         });
     }
     Ok((proposals, stats))

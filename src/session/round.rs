@@ -2,11 +2,14 @@
 //! execution shown beside it ([`Session::execution`], [`Session::trace`]).
 
 use super::Session;
+use super::words::{self, Heading};
 use crate::check::{CheckReport, Loaded};
 use crate::diagnosis::{self, Blame, Diagnosis, Options};
-use crate::game::SymbolicGame;
 use crate::game::counter_solve::EnvSolution;
-use crate::revision::{Cause, Proposal, mine, propose, redundant, zone};
+use crate::game::{Solution, SymbolicGame};
+use crate::revision::effect::{self, Effect};
+use crate::revision::slugs_text::Syntax;
+use crate::revision::{Cause, Proposal, Revision, mine, propose, redundant, zone};
 use crate::strategy::counter::{CounterError, Explorer};
 use crate::strategy::cuts;
 use crate::strategy::trace::{self, Trace};
@@ -31,6 +34,9 @@ pub enum Findings {
     OverStateBudget { budget: usize },
     /// The environment wins, but there is no play to counter (no initial position).
     NoCounterstrategy { why: String },
+    /// A slugs file: the paper's revisions (about a map) do not apply, so its
+    /// counterstrategy is not listed; an execution is walked on demand.
+    OnDemand,
 }
 
 /// One round of Algorithm 1, as plain data.
@@ -43,7 +49,10 @@ pub struct Round {
     pub report: CheckReport,
     pub findings: Findings,
     /// The round's proposals, with their sentences and formulas (empty when realizable).
+    /// Each changes the game it targets ([`effect`]): none would be accepted for nothing.
     pub proposals: Vec<Proposal>,
+    /// What to print above the proposals (`None` without proposals).
+    pub heading: Option<Heading>,
     /// Cells of the counterstrategy's deadlock states (grids).
     pub deadlock_cells: Vec<u32>,
     /// Deadlock-committed cells (Algorithm 2): a grid's, or the map squares of a continuous
@@ -55,6 +64,10 @@ pub struct Round {
     pub why_none: Option<String>,
     /// Candidates found again that the user rejected already (never proposed again).
     pub refused: usize,
+    /// Candidates of the paper's revisions not offered because accepting them would change
+    /// nothing, leave the task realizable only vacuously, or leave it beyond any assumption
+    /// ([`Effect`]).
+    pub unhelpful: usize,
     /// Why the task fails, when the paper's revisions do not apply (the robot is to blame)
     /// or found nothing: who is to blame and the lines at fault ([`crate::diagnosis`]).
     pub diagnosis: Option<Diagnosis>,
@@ -102,21 +115,6 @@ pub(super) struct Kept {
     note: Option<String>,
 }
 
-/// What a round says when no revision is found.
-pub const NONE_FOUND: &str = "The paper's revisions found nothing to propose.";
-
-/// What a round says when every candidate it found was rejected already.
-pub const ALL_REJECTED: &str = "Every revision found for this round was rejected, and there is \
-     no other candidate to propose.";
-
-/// What a round says when no position satisfies the init sections.
-pub const NO_START: &str = "No position satisfies the init sections, so there is nothing to win \
-     from and nothing to revise: change `init` so that some start is allowed.";
-
-/// What a round says when the robot is to blame (its diagnosis says why).
-pub const ROBOT_TO_BLAME: &str = "No revision of the environment can fix this: even if the \
-     environment helps, the robot cannot win, so what the robot promises must change.";
-
 impl Session {
     /// One round of Algorithm 1 on the task with the accepted revisions: the verdict and,
     /// when unrealizable, the counterstrategy's deadlocks and the states committed to them
@@ -134,26 +132,28 @@ impl Session {
         self.kept = None;
         stage("solving the game");
         let super::Solved {
-            revisions: solved_with,
+            decided,
             loaded,
             game,
             report,
             solution,
         } = self.solve()?;
-        if self.last_round.as_ref() != Some(&solved_with) {
+        if self.last_round.as_ref() != Some(&decided) {
             self.rounds += 1;
-            self.last_round = Some(solved_with);
+            self.last_round = Some(decided);
         }
         let mut round = Round {
             number: self.rounds,
             report,
             findings: Findings::Realizable,
             proposals: Vec::new(),
+            heading: None,
             deadlock_cells: Vec::new(),
             committed_cells: Vec::new(),
             cut_cells: Vec::new(),
             why_none: None,
             refused: 0,
+            unhelpful: 0,
             diagnosis: None,
             round_ms: 0.0,
             stages_ms: Vec::new(),
@@ -174,19 +174,28 @@ impl Session {
         };
         if let Some(blame) = blame {
             stage("finding revisions");
-            if loaded.is_continuous() {
+            let slugs = loaded.task.is_none();
+            // Whether candidates of the paper's kind were rejected by the user before.
+            let mut paper_refused = false;
+            if slugs {
+                self.slugs_round(&mut round, loaded, &game, &solution, blame, &mut lap)?;
+            } else if loaded.is_continuous() {
                 let (proposals, stats) = zone::zone_proposals(&loaded, &game, &solution)?;
                 if proposals.is_empty() && stats.input_zones == 0 {
                     round.why_none = Some(zone::LIVELOCK_ONLY.to_string());
                 }
                 let proposals = self.unrefused(&mut round, proposals);
+                paper_refused = round.refused > 0;
                 round.set_zone_proposals(proposals);
                 round.findings = Findings::Zones(stats);
                 round.lap("deadlock zones and their revisions", &mut lap);
                 if round.proposals.is_empty() && blame == Blame::Environment {
                     let places = mine::regions(&loaded);
                     let refused = self.refused_formulas();
-                    let mined = mine::mined_proposal(&loaded, &game, &places, false, &refused)?;
+                    let budget = mine::Budget::after(&solution);
+                    let mined = mine::mined_proposal(
+                        &loaded, &game, &solution, &places, false, &refused, budget,
+                    )?;
                     round.proposals = self.unrefused(&mut round, mined.into_iter().collect());
                     round.lap("mined assumptions (vacuity guard)", &mut lap);
                 }
@@ -196,7 +205,8 @@ impl Session {
                     note: None,
                 });
             } else {
-                self.grid_round(&mut round, loaded, game, &solution, blame, &mut lap)?;
+                paper_refused =
+                    self.grid_round(&mut round, loaded, game, &solution, blame, &mut lap)?;
             }
             if blame == Blame::Robot {
                 // No assumption about the environment can fix it (the counterstrategy
@@ -205,45 +215,112 @@ impl Session {
                 round.why_none = None;
             }
             if no_start {
-                round.why_none = Some(NO_START.to_string());
+                round.why_none = Some(words::NO_START.to_string());
             } else if round.proposals.is_empty() && round.refused > 0 && blame == Blame::Environment
             {
-                round.why_none = Some(ALL_REJECTED.to_string());
+                round.why_none = Some(words::ALL_REJECTED.to_string());
             }
             self.tell_apart(&mut round.proposals);
             let accepted = self.accepted_revisions();
             if !accepted.is_empty() {
+                let (written, base) = self.restricted()?;
                 for p in &mut round.proposals {
-                    p.covers = redundant::covered_by(
-                        &self.written,
-                        &self.encoded,
-                        &p.revisions,
-                        &accepted,
-                    )?;
+                    p.covers = redundant::covered_by(&written, &base, &p.revisions, &accepted)?;
                 }
             }
+            round.heading = round
+                .proposals
+                .first()
+                .map(|p| Heading::of(p.cause, slugs, paper_refused, round.unhelpful > 0));
             if round.proposals.is_empty() {
                 stage("finding the lines at fault");
                 let solved = self.solve()?;
-                let d = diagnosis::diagnose_solved(
+                let mut d = diagnosis::diagnose_solved(
                     &solved.loaded,
                     &solved.game,
                     &solved.solution,
                     together.as_ref(),
                     Options::default(),
                 )?;
+                super::weaken::renumbered(&mut d, &self.weakened_parts());
                 round.lap("unrealizable core", &mut lap);
                 if round.why_none.is_none() {
-                    round.why_none = Some(match blame {
-                        Blame::Robot => ROBOT_TO_BLAME.to_string(),
-                        Blame::Environment => NONE_FOUND.to_string(),
-                    });
+                    round.why_none = Some(
+                        match (blame, slugs) {
+                            (Blame::Robot, _) => words::ROBOT_TO_BLAME,
+                            (Blame::Environment, true) => words::NONE_FOUND_SLUGS,
+                            (Blame::Environment, false) => words::NONE_FOUND,
+                        }
+                        .to_string(),
+                    );
                 }
                 round.diagnosis = Some(d);
             }
         }
         round.round_ms = started.elapsed().as_secs_f64() * 1000.0;
         Ok(round)
+    }
+
+    /// A slugs file's round: no map, so no deadlock or livelock revision of the paper's
+    /// kind; when the environment is to blame, an assumption mined from its inputs
+    /// ([`mine::mined_slugs_proposal`]). The counterstrategy is walked on demand
+    /// ([`Self::execution`]).
+    fn slugs_round(
+        &mut self,
+        round: &mut Round,
+        loaded: Arc<Loaded>,
+        game: &SymbolicGame,
+        solution: &Solution,
+        blame: Blame,
+        lap: &mut Instant,
+    ) -> Result<(), crate::Error> {
+        round.findings = Findings::OnDemand;
+        if blame == Blame::Environment && round.report.initial_positions > 0.0 {
+            let syntax = self.slugs_syntax().unwrap_or(Syntax::Prefix);
+            let refused = self.refused_formulas();
+            let budget = mine::Budget::after(solution);
+            let mined =
+                mine::mined_slugs_proposal(&loaded, game, solution, syntax, &refused, budget)?;
+            round.proposals = self.unrefused(round, mined.into_iter().collect());
+            round.lap("mined assumptions (vacuity guard)", lap);
+        }
+        self.kept = Some(Kept {
+            loaded,
+            explorer: None,
+            note: None,
+        });
+        Ok(())
+    }
+
+    /// Whether to offer `proposal` of this round (on `game`, solved as `solution`), with the
+    /// revisions already kept for the round `before` it: it must change the game it targets
+    /// ([`effect::effect`]), and with the others still not leave the task vacuous or beyond
+    /// any assumption.
+    fn helps(
+        &self,
+        loaded: &Loaded,
+        game: &SymbolicGame,
+        solution: &Solution,
+        before: &[Revision],
+        proposal: &Proposal,
+    ) -> Result<bool, crate::Error> {
+        let budget = self.limits.state_budget;
+        let alone = effect::effect(
+            loaded,
+            game,
+            solution,
+            &proposal.revisions,
+            &proposal.targeted,
+            budget,
+        )?;
+        let mut helps = alone.offered();
+        if helps && !before.is_empty() {
+            let mut all = before.to_vec();
+            all.extend(proposal.revisions.iter().cloned());
+            let together = effect::effect(loaded, game, solution, &all, &[], budget)?;
+            helps = !matches!(together, Effect::Vacuous | Effect::Blocks);
+        }
+        Ok(helps)
     }
 
     /// `candidates` without the ones the user rejected already (counted in `round.refused`).
@@ -282,18 +359,21 @@ impl Session {
     }
 
     /// A grid task's counterstrategy, extracted whole: its deadlock, committed and cut cells
-    /// and the round's proposals. Over the state budget, the deadlocks are read from the
-    /// symbolic deadlock region of `solution`, as a continuous model's are, and one execution
-    /// is walked on demand.
+    /// and the round's proposals, each checked to help ([`Self::helps`]); when no deadlock
+    /// proposal is left (none found, all rejected, none helping), the livelock step; when
+    /// nothing is left, mined assumptions. Over the state budget, the deadlocks are read from
+    /// the symbolic deadlock region of `solution`, as a continuous model's are, and one
+    /// execution is walked on demand. Whether the user had rejected candidates of the
+    /// paper's kind.
     fn grid_round(
         &mut self,
         round: &mut Round,
         loaded: Arc<Loaded>,
         game: Arc<SymbolicGame>,
-        solution: &crate::game::Solution,
+        solution: &Solution,
         blame: Blame,
         lap: &mut Instant,
-    ) -> Result<(), crate::Error> {
+    ) -> Result<bool, crate::Error> {
         let env = Arc::new(game.solve_env()?);
         round.lap("environment fixpoint", lap);
         let mut explorer = match Explorer::new(game.clone(), env.clone(), self.limits.state_budget)
@@ -308,7 +388,7 @@ impl Session {
                     explorer: None,
                     note: Some(why),
                 });
-                return Ok(());
+                return Ok(false);
             }
         };
         let expanded = explorer.expand_all();
@@ -320,7 +400,18 @@ impl Session {
                 let (proposals, stats) = zone::zone_proposals(&loaded, &game, solution)?;
                 round.lap("deadlock zones and their revisions", lap);
                 let proposals = self.unrefused(round, proposals);
+                let refused = round.refused > 0;
                 round.set_zone_proposals(proposals);
+                if round.proposals.is_empty() && blame == Blame::Environment {
+                    let places = mine::regions(&loaded);
+                    let formulas = self.refused_formulas();
+                    let budget = mine::Budget::after(solution);
+                    let mined = mine::mined_proposal(
+                        &loaded, &game, solution, &places, true, &formulas, budget,
+                    )?;
+                    round.proposals = self.unrefused(round, mined.into_iter().collect());
+                    round.lap("mined assumptions (vacuity guard)", lap);
+                }
                 if round.proposals.is_empty() {
                     round.why_none = Some(format!(
                         "The counterstrategy has more than {n} states, so its deadlocks were read symbolically{}; livelock revisions need it whole: raise --state-budget.",
@@ -339,7 +430,7 @@ impl Session {
                         "the counterstrategy has more than {n} states: one execution is walked on demand"
                     )),
                 });
-                return Ok(());
+                return Ok(refused);
             }
             Err(e) => return Err(e.into()),
         }
@@ -349,10 +440,26 @@ impl Session {
             deadlock_states: cs.states.iter().filter(|s| s.deadlock).count(),
         };
         let found = propose::deadlock_proposals(&loaded, &game, cs)?;
-        // Every deadlock candidate rejected: Algorithm 1 goes on to its livelock step.
-        let rejected_deadlocks = !found.is_empty();
-        let deadlocks = self.unrefused(round, found);
-        let rejected_deadlocks = rejected_deadlocks && deadlocks.is_empty();
+        let deadlocks_found = !found.is_empty();
+        let unrefused = self.unrefused(round, found);
+        let mut refused = round.refused > 0;
+        let mut deadlocks: Vec<Proposal> = Vec::new();
+        let mut kept_revisions: Vec<Revision> = Vec::new();
+        if blame == Blame::Environment {
+            for p in unrefused {
+                if self.helps(&loaded, &game, solution, &kept_revisions, &p)? {
+                    kept_revisions.extend(p.revisions.iter().cloned());
+                    deadlocks.push(p);
+                } else {
+                    round.unhelpful += 1;
+                }
+            }
+        } else {
+            deadlocks = unrefused;
+        }
+        // No deadlock candidate left (all rejected, or none helps): Algorithm 1 goes on to
+        // its livelock step.
+        let skipped_deadlocks = deadlocks_found && deadlocks.is_empty();
         let committed = propose::committed_cells(&loaded, cs);
         round.lap("deadlock revisions (Algorithm 2, vacuity guard)", lap);
         if let Some((_, layout)) = &loaded.task {
@@ -378,17 +485,41 @@ impl Session {
                 round.cut_cells = cells.into_iter().collect();
             }
             let mut commit = self.previous_commit();
-            let refused = self.refused_formulas();
-            let livelock = if rejected_deadlocks {
+            let formulas = self.refused_formulas();
+            if skipped_deadlocks {
                 // The paper's P_cut is chosen next to this round's Q_commit, whose deadlock
-                // revisions the user turned down.
+                // revisions the user turned down (or that would not help).
                 commit.extend(&committed);
-                propose::livelock_despite_deadlocks(&loaded, &game, cs, &cuts, &commit, &refused)?
-            } else {
-                propose::livelock_proposal(&loaded, &game, cs, &cuts, &commit)?
-            };
+            }
+            let this = &*self;
+            let mut livelock_refused = 0;
+            let mut unhelpful = 0;
+            let livelock = propose::livelock_accepted(
+                &loaded,
+                &game,
+                cs,
+                &cuts,
+                &commit,
+                &formulas,
+                skipped_deadlocks,
+                &mut |p| {
+                    if this.refuses(p) {
+                        livelock_refused += 1;
+                        return Ok(false);
+                    }
+                    if blame == Blame::Robot {
+                        return Ok(true);
+                    }
+                    let helps = this.helps(&loaded, &game, solution, &[], p)?;
+                    unhelpful += usize::from(!helps);
+                    Ok(helps)
+                },
+            )?;
+            round.refused += livelock_refused;
+            round.unhelpful += unhelpful;
+            refused |= livelock_refused > 0;
             round.lap("livelock revision (vacuity guard)", lap);
-            self.unrefused(round, livelock.into_iter().collect())
+            livelock.into_iter().collect()
         } else {
             deadlocks
                 .into_iter()
@@ -402,8 +533,10 @@ impl Session {
         // robot win.
         if round.proposals.is_empty() && blame == Blame::Environment {
             let places = mine::counterstrategy_cells(&loaded, cs);
-            let refused = self.refused_formulas();
-            let mined = mine::mined_proposal(&loaded, &game, &places, true, &refused)?;
+            let formulas = self.refused_formulas();
+            let budget = mine::Budget::after(solution);
+            let mined =
+                mine::mined_proposal(&loaded, &game, solution, &places, true, &formulas, budget)?;
             round.proposals = self.unrefused(round, mined.into_iter().collect());
             round.lap("mined assumptions (vacuity guard)", lap);
         }
@@ -412,7 +545,7 @@ impl Session {
             explorer: Some(explorer),
             note: None,
         });
-        Ok(())
+        Ok(refused)
     }
 
     /// The execution to show beside the last round: a grid task's shortest path to a
@@ -533,13 +666,10 @@ mod tests {
             inputs: vec![("door_closed".into(), true)],
             distance_m: Some(1.0),
             cells: cells.iter().map(ToString::to_string).collect(),
-            revisions: vec![Revision {
-                kind: RevisionKind::EnvSafety,
-                formula: formula.into(),
-                comment: String::new(),
-            }],
+            revisions: vec![Revision::new(RevisionKind::EnvSafety, formula, "")],
             covers: Vec::new(),
             round_committed: Vec::new(),
+            targeted: Vec::new(),
         }
     }
 
