@@ -29,11 +29,14 @@
 //! solved game and environment fixpoint. One [`Limits`] (the user's node and state budgets
 //! and the job's cancellation token) governs every BDD the session builds.
 
+mod execution;
+mod proposals;
 mod round;
 mod weaken;
 pub mod words;
 
-pub use round::{Execution, Findings, Round};
+pub use execution::Execution;
+pub use round::{Findings, Round};
 pub use weaken::Weakening;
 pub use words::{ALL_REJECTED, Heading, NO_START, NONE_FOUND, NONE_FOUND_SLUGS, ROBOT_TO_BLAME};
 
@@ -121,7 +124,7 @@ pub struct Session {
     last_round: Option<Decided>,
     solved: Option<Solved>,
     /// The last round's counterstrategy, for its execution.
-    kept: Option<round::Kept>,
+    kept: Option<execution::Kept>,
 }
 
 impl Session {

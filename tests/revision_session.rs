@@ -403,3 +403,65 @@ fn formulas_the_final_task_does_not_need_are_left_out() {
     assert!(!round.report.realizable);
     assert!(t.written_out().unwrap().left_out.is_empty());
 }
+
+/// On every spec of `specs/`, what `revise --yes -o` writes is byte for byte the session's
+/// text after the same decisions (every proposal accepted, round after round, up to the same
+/// round limit), and a file it calls realizable is so when solved from disk.
+#[test]
+fn revise_writes_the_sessions_text_on_every_spec() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let dir = scratch("every-spec");
+    let mut specs: Vec<PathBuf> = std::fs::read_dir(root.join("specs"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    specs.sort();
+    assert!(specs.len() >= 5);
+    let mut revised = 0;
+    for spec in &specs {
+        let out = dir.join(spec.file_name().unwrap());
+        let run = specmend(
+            &[
+                "revise",
+                "--yes",
+                spec.to_str().unwrap(),
+                "-o",
+                out.to_str().unwrap(),
+            ],
+            root,
+        );
+        let said = String::from_utf8_lossy(&run.stdout);
+        let source = std::fs::read_to_string(spec).unwrap();
+        let mut s = open(&source, spec.to_str().unwrap());
+        let mut accepted_more = false;
+        loop {
+            if accepted_more && s.rounds() >= 10 {
+                break;
+            }
+            let round = s.round(&|_| {}).unwrap();
+            if round.report.realizable || round.proposals.is_empty() {
+                break;
+            }
+            for p in &round.proposals {
+                s.accept(p);
+            }
+            accepted_more = true;
+        }
+        s.solve().unwrap();
+        let text = s.revised_text().unwrap();
+        if text == source {
+            assert!(!out.exists(), "{}: {said}", spec.display());
+            continue;
+        }
+        revised += 1;
+        let written = std::fs::read_to_string(&out)
+            .unwrap_or_else(|e| panic!("{}: {e}\n{said}", spec.display()));
+        assert_eq!(written, text, "{}", spec.display());
+        if said.contains(words::outcome(true, false, false)) {
+            assert_eq!(solved_from_disk(&out), (true, false), "{}", spec.display());
+        }
+    }
+    assert!(revised >= 3, "only {revised} specs revised");
+    let _ = std::fs::remove_dir_all(&dir);
+}

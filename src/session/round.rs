@@ -1,20 +1,11 @@
-//! One round of the paper's Algorithm 1 ([`Session::round`]) and the counterstrategy
-//! execution shown beside it ([`Session::execution`], [`Session::trace`]).
+//! One round of the paper's Algorithm 1 ([`Session::round`]) as plain data ([`Round`]).
 
 use super::Session;
 use super::words::{self, Heading};
-use crate::check::{CheckReport, Loaded};
+use crate::check::CheckReport;
 use crate::diagnosis::{self, Blame, Diagnosis, Options};
-use crate::game::counter_solve::EnvSolution;
-use crate::game::{Solution, SymbolicGame};
-use crate::revision::effect::{self, Effect};
-use crate::revision::slugs_text::Syntax;
-use crate::revision::{Cause, Proposal, Revision, mine, propose, redundant, zone};
-use crate::strategy::counter::{CounterError, Explorer};
-use crate::strategy::cuts;
-use crate::strategy::trace::{self, Trace};
+use crate::revision::{Proposal, redundant, zone};
 use std::collections::BTreeSet;
-use std::sync::Arc;
 use std::time::Instant;
 
 /// What a round's counterstrategy analysis looked at.
@@ -80,7 +71,7 @@ pub struct Round {
 impl Round {
     /// The proposals read from the symbolic deadlock region, with the map squares of their
     /// deadlock-committed cells.
-    fn set_zone_proposals(&mut self, proposals: Vec<Proposal>) {
+    pub(super) fn set_zone_proposals(&mut self, proposals: Vec<Proposal>) {
         let squares: BTreeSet<u32> = proposals
             .iter()
             .flat_map(|p| p.cells.iter().filter_map(|c| square_of_name(c)))
@@ -90,29 +81,11 @@ impl Round {
     }
 
     /// Closes the stage that began at `since` (now the start of the next).
-    fn lap(&mut self, what: &'static str, since: &mut Instant) {
+    pub(super) fn lap(&mut self, what: &'static str, since: &mut Instant) {
         self.stages_ms
             .push((what, since.elapsed().as_secs_f64() * 1000.0));
         *since = Instant::now();
     }
-}
-
-/// A counterstrategy execution, with the explorer it was walked on (the UI's play mode goes
-/// on from it).
-pub struct Execution {
-    pub trace: Option<Trace>,
-    /// The task the explorer's states belong to (with the accepted revisions).
-    pub loaded: Arc<Loaded>,
-    pub explorer: Option<Explorer>,
-    /// Why there is no trace, when there is none.
-    pub note: Option<String>,
-}
-
-/// The counterstrategy of the last round, kept for its execution.
-pub(super) struct Kept {
-    loaded: Arc<Loaded>,
-    explorer: Option<Explorer>,
-    note: Option<String>,
 }
 
 impl Session {
@@ -180,30 +153,8 @@ impl Session {
             if slugs {
                 self.slugs_round(&mut round, loaded, &game, &solution, blame, &mut lap)?;
             } else if loaded.is_continuous() {
-                let (proposals, stats) = zone::zone_proposals(&loaded, &game, &solution)?;
-                if proposals.is_empty() && stats.input_zones == 0 {
-                    round.why_none = Some(zone::LIVELOCK_ONLY.to_string());
-                }
-                let proposals = self.unrefused(&mut round, proposals);
-                paper_refused = round.refused > 0;
-                round.set_zone_proposals(proposals);
-                round.findings = Findings::Zones(stats);
-                round.lap("deadlock zones and their revisions", &mut lap);
-                if round.proposals.is_empty() && blame == Blame::Environment {
-                    let places = mine::regions(&loaded);
-                    let refused = self.refused_formulas();
-                    let budget = mine::Budget::after(&solution);
-                    let mined = mine::mined_proposal(
-                        &loaded, &game, &solution, &places, false, &refused, budget,
-                    )?;
-                    round.proposals = self.unrefused(&mut round, mined.into_iter().collect());
-                    round.lap("mined assumptions (vacuity guard)", &mut lap);
-                }
-                self.kept = Some(Kept {
-                    loaded,
-                    explorer: None,
-                    note: None,
-                });
+                paper_refused =
+                    self.continuous_round(&mut round, loaded, &game, &solution, blame, &mut lap)?;
             } else {
                 paper_refused =
                     self.grid_round(&mut round, loaded, game, &solution, blame, &mut lap)?;
@@ -260,392 +211,6 @@ impl Session {
         round.round_ms = started.elapsed().as_secs_f64() * 1000.0;
         Ok(round)
     }
-
-    /// A slugs file's round: no map, so no deadlock or livelock revision of the paper's
-    /// kind; when the environment is to blame, an assumption mined from its inputs
-    /// ([`mine::mined_slugs_proposal`]). The counterstrategy is walked on demand
-    /// ([`Self::execution`]).
-    fn slugs_round(
-        &mut self,
-        round: &mut Round,
-        loaded: Arc<Loaded>,
-        game: &SymbolicGame,
-        solution: &Solution,
-        blame: Blame,
-        lap: &mut Instant,
-    ) -> Result<(), crate::Error> {
-        round.findings = Findings::OnDemand;
-        if blame == Blame::Environment && round.report.initial_positions > 0.0 {
-            let syntax = self.slugs_syntax().unwrap_or(Syntax::Prefix);
-            let refused = self.refused_formulas();
-            let budget = mine::Budget::after(solution);
-            let mined =
-                mine::mined_slugs_proposal(&loaded, game, solution, syntax, &refused, budget)?;
-            round.proposals = self.unrefused(round, mined.into_iter().collect());
-            round.lap("mined assumptions (vacuity guard)", lap);
-        }
-        self.kept = Some(Kept {
-            loaded,
-            explorer: None,
-            note: None,
-        });
-        Ok(())
-    }
-
-    /// Whether to offer `proposal` of this round (on `game`, solved as `solution`), with the
-    /// revisions already kept for the round `before` it: it must change the game it targets
-    /// ([`effect::effect`]), and with the others still not leave the task vacuous or beyond
-    /// any assumption.
-    fn helps(
-        &self,
-        loaded: &Loaded,
-        game: &SymbolicGame,
-        solution: &Solution,
-        before: &[Revision],
-        proposal: &Proposal,
-    ) -> Result<bool, crate::Error> {
-        let budget = self.limits.state_budget;
-        let alone = effect::effect(
-            loaded,
-            game,
-            solution,
-            &proposal.revisions,
-            &proposal.targeted,
-            budget,
-        )?;
-        let mut helps = alone.offered();
-        if helps && !before.is_empty() {
-            let mut all = before.to_vec();
-            all.extend(proposal.revisions.iter().cloned());
-            let together = effect::effect(loaded, game, solution, &all, &[], budget)?;
-            helps = !matches!(together, Effect::Vacuous | Effect::Blocks);
-        }
-        Ok(helps)
-    }
-
-    /// `candidates` without the ones the user rejected already (counted in `round.refused`).
-    fn unrefused(&self, round: &mut Round, candidates: Vec<Proposal>) -> Vec<Proposal> {
-        let before = candidates.len();
-        let kept: Vec<Proposal> = candidates
-            .into_iter()
-            .filter(|p| !self.refuses(p))
-            .collect();
-        round.refused += before - kept.len();
-        kept
-    }
-
-    /// The formulas of the rejected proposals: a search for further candidates skips them.
-    fn refused_formulas(&self) -> BTreeSet<String> {
-        self.rejected()
-            .iter()
-            .flat_map(|p| p.revisions.iter().map(|r| r.formula.clone()))
-            .collect()
-    }
-
-    /// Proposals whose sentences read the same (among themselves or beside an accepted one)
-    /// say what tells them apart ([`propose::tell_apart`]).
-    fn tell_apart(&self, proposals: &mut [Proposal]) {
-        propose::tell_apart(proposals, self.accepted());
-    }
-
-    /// The committed cells of the rounds whose deadlock revisions were accepted (the paper's
-    /// `Q_commit` of earlier rounds, from which `P_cut` is chosen).
-    fn previous_commit(&self) -> Vec<u32> {
-        self.accepted
-            .iter()
-            .filter(|p| p.cause == Cause::Deadlock)
-            .flat_map(|p| p.round_committed.iter().copied())
-            .collect()
-    }
-
-    /// A grid task's counterstrategy, extracted whole: its deadlock, committed and cut cells
-    /// and the round's proposals, each checked to help ([`Self::helps`]); when no deadlock
-    /// proposal is left (none found, all rejected, none helping), the livelock step; when
-    /// nothing is left, mined assumptions. Over the state budget, the deadlocks are read from
-    /// the symbolic deadlock region of `solution`, as a continuous model's are, and one
-    /// execution is walked on demand. Whether the user had rejected candidates of the
-    /// paper's kind.
-    fn grid_round(
-        &mut self,
-        round: &mut Round,
-        loaded: Arc<Loaded>,
-        game: Arc<SymbolicGame>,
-        solution: &Solution,
-        blame: Blame,
-        lap: &mut Instant,
-    ) -> Result<bool, crate::Error> {
-        let env = Arc::new(game.solve_env()?);
-        round.lap("environment fixpoint", lap);
-        let mut explorer = match Explorer::new(game.clone(), env.clone(), self.limits.state_budget)
-        {
-            Ok(e) => e,
-            Err(CounterError::Game(g)) => return Err(g.into()),
-            Err(e) => {
-                let why = format!("no counterstrategy: {e}");
-                round.findings = Findings::NoCounterstrategy { why: why.clone() };
-                self.kept = Some(Kept {
-                    loaded,
-                    explorer: None,
-                    note: Some(why),
-                });
-                return Ok(false);
-            }
-        };
-        let expanded = explorer.expand_all();
-        round.lap("counterstrategy extraction", lap);
-        match expanded {
-            Ok(()) => {}
-            Err(CounterError::StateBudget(n)) => {
-                round.findings = Findings::OverStateBudget { budget: n };
-                let (proposals, stats) = zone::zone_proposals(&loaded, &game, solution)?;
-                round.lap("deadlock zones and their revisions", lap);
-                let proposals = self.unrefused(round, proposals);
-                let refused = round.refused > 0;
-                round.set_zone_proposals(proposals);
-                if round.proposals.is_empty() && blame == Blame::Environment {
-                    let places = mine::regions(&loaded);
-                    let formulas = self.refused_formulas();
-                    let budget = mine::Budget::after(solution);
-                    let mined = mine::mined_proposal(
-                        &loaded, &game, solution, &places, true, &formulas, budget,
-                    )?;
-                    round.proposals = self.unrefused(round, mined.into_iter().collect());
-                    round.lap("mined assumptions (vacuity guard)", lap);
-                }
-                if round.proposals.is_empty() {
-                    round.why_none = Some(format!(
-                        "The counterstrategy has more than {n} states, so its deadlocks were read symbolically{}; livelock revisions need it whole: raise --state-budget.",
-                        if stats.input_zones == 0 {
-                            " and none is the environment's doing"
-                        } else {
-                            ", and every candidate was dropped"
-                        }
-                    ));
-                }
-                explorer.set_state_budget(usize::MAX);
-                self.kept = Some(Kept {
-                    loaded,
-                    explorer: Some(explorer),
-                    note: Some(format!(
-                        "the counterstrategy has more than {n} states: one execution is walked on demand"
-                    )),
-                });
-                return Ok(refused);
-            }
-            Err(e) => return Err(e.into()),
-        }
-        let cs = explorer.strategy();
-        round.findings = Findings::Counterstrategy {
-            states: cs.states.len(),
-            deadlock_states: cs.states.iter().filter(|s| s.deadlock).count(),
-        };
-        let found = propose::deadlock_proposals(&loaded, &game, cs)?;
-        let deadlocks_found = !found.is_empty();
-        let unrefused = self.unrefused(round, found);
-        let mut refused = round.refused > 0;
-        let mut deadlocks: Vec<Proposal> = Vec::new();
-        let mut kept_revisions: Vec<Revision> = Vec::new();
-        if blame == Blame::Environment {
-            for p in unrefused {
-                if self.helps(&loaded, &game, solution, &kept_revisions, &p)? {
-                    kept_revisions.extend(p.revisions.iter().cloned());
-                    deadlocks.push(p);
-                } else {
-                    round.unhelpful += 1;
-                }
-            }
-        } else {
-            deadlocks = unrefused;
-        }
-        // No deadlock candidate left (all rejected, or none helps): Algorithm 1 goes on to
-        // its livelock step.
-        let skipped_deadlocks = deadlocks_found && deadlocks.is_empty();
-        let committed = propose::committed_cells(&loaded, cs);
-        round.lap("deadlock revisions (Algorithm 2, vacuity guard)", lap);
-        if let Some((_, layout)) = &loaded.task {
-            let dead: BTreeSet<u32> = cs
-                .states
-                .iter()
-                .filter(|s| s.deadlock)
-                .map(|s| s.values[layout.cell])
-                .collect();
-            round.deadlock_cells = dead.into_iter().collect();
-        }
-        round.committed_cells.clone_from(&committed);
-        round.committed_cells.sort_unstable();
-        round.committed_cells.dedup();
-        round.proposals = if deadlocks.is_empty() {
-            let cuts = cuts::paper_cuts(&loaded, &game, &env, cs)?;
-            round.lap("cut states", lap);
-            if let Some((_, layout)) = &loaded.task {
-                let cells: BTreeSet<u32> = cuts::cut_states(&cuts)
-                    .into_iter()
-                    .map(|q| cs.states[q].values[layout.cell])
-                    .collect();
-                round.cut_cells = cells.into_iter().collect();
-            }
-            let mut commit = self.previous_commit();
-            let formulas = self.refused_formulas();
-            if skipped_deadlocks {
-                // The paper's P_cut is chosen next to this round's Q_commit, whose deadlock
-                // revisions the user turned down (or that would not help).
-                commit.extend(&committed);
-            }
-            let this = &*self;
-            let mut livelock_refused = 0;
-            let mut unhelpful = 0;
-            let livelock = propose::livelock_accepted(
-                &loaded,
-                &game,
-                cs,
-                &cuts,
-                &commit,
-                &formulas,
-                skipped_deadlocks,
-                &mut |p| {
-                    if this.refuses(p) {
-                        livelock_refused += 1;
-                        return Ok(false);
-                    }
-                    if blame == Blame::Robot {
-                        return Ok(true);
-                    }
-                    let helps = this.helps(&loaded, &game, solution, &[], p)?;
-                    unhelpful += usize::from(!helps);
-                    Ok(helps)
-                },
-            )?;
-            round.refused += livelock_refused;
-            round.unhelpful += unhelpful;
-            refused |= livelock_refused > 0;
-            round.lap("livelock revision (vacuity guard)", lap);
-            livelock.into_iter().collect()
-        } else {
-            deadlocks
-                .into_iter()
-                .map(|mut p| {
-                    p.round_committed.clone_from(&committed);
-                    p
-                })
-                .collect()
-        };
-        // Mined assumptions can only help when a cooperating environment would let the
-        // robot win.
-        if round.proposals.is_empty() && blame == Blame::Environment {
-            let places = mine::counterstrategy_cells(&loaded, cs);
-            let formulas = self.refused_formulas();
-            let budget = mine::Budget::after(solution);
-            let mined =
-                mine::mined_proposal(&loaded, &game, solution, &places, true, &formulas, budget)?;
-            round.proposals = self.unrefused(round, mined.into_iter().collect());
-            round.lap("mined assumptions (vacuity guard)", lap);
-        }
-        self.kept = Some(Kept {
-            loaded,
-            explorer: Some(explorer),
-            note: None,
-        });
-        Ok(refused)
-    }
-
-    /// The execution to show beside the last round: a grid task's shortest path to a
-    /// deadlock (or a lasso around a livelock) in its extracted counterstrategy; for a
-    /// continuous model, or a counterstrategy over the state budget, one execution walked
-    /// on demand after the environment's fixpoint. `None` after a realizable round.
-    ///
-    /// # Errors
-    /// The node budget, or cancellation.
-    pub fn execution(&mut self) -> Result<Option<Execution>, crate::Error> {
-        let Some(kept) = self.kept.take() else {
-            return Ok(None);
-        };
-        let Kept {
-            loaded,
-            explorer,
-            note,
-        } = kept;
-        if let Some(mut explorer) = explorer {
-            let complete = note.is_none();
-            let trace = if complete {
-                trace::trace(&loaded, &mut explorer)?
-            } else {
-                trace::explored_trace(&loaded, &mut explorer)?
-            };
-            return Ok(Some(Execution {
-                trace,
-                loaded,
-                explorer: Some(explorer),
-                note,
-            }));
-        }
-        if note.is_some() {
-            return Ok(Some(Execution {
-                trace: None,
-                loaded,
-                explorer: None,
-                note,
-            }));
-        }
-        let game = self.solve()?.game;
-        let env = Arc::new(game.solve_env()?);
-        Ok(Some(walked(loaded, game, env)?))
-    }
-
-    /// One counterstrategy execution of the task with the accepted revisions, without solving
-    /// the GR(1) game first (the environment's fixpoint decides the verdict too: the game is
-    /// determined). `None` when realizable. A grid counterstrategy within the state budget is
-    /// extracted whole; a larger one, or a continuous model's, is walked on demand.
-    ///
-    /// # Errors
-    /// The node budget, cancellation, or a game without initial positions.
-    pub fn trace(&mut self) -> Result<Option<Trace>, crate::Error> {
-        let (loaded, game) = self.revised(&self.accepted_revisions())?;
-        let env = Arc::new(game.solve_env()?);
-        let mut explorer = match Explorer::new(game, env, self.limits.state_budget) {
-            Ok(e) => e,
-            Err(CounterError::Realizable) => return Ok(None),
-            Err(e) => return Err(e.into()),
-        };
-        if !loaded.is_continuous() {
-            match explorer.expand_all() {
-                Ok(()) => return trace::trace(&loaded, &mut explorer),
-                Err(CounterError::StateBudget(_)) => {}
-                Err(e) => return Err(e.into()),
-            }
-        }
-        explorer.set_state_budget(usize::MAX);
-        trace::explored_trace(&loaded, &mut explorer)
-    }
-}
-
-/// One execution walked on demand ([`trace::explored_trace`]).
-fn walked(
-    loaded: Arc<Loaded>,
-    game: Arc<SymbolicGame>,
-    env: Arc<EnvSolution>,
-) -> Result<Execution, crate::Error> {
-    let mut explorer = match Explorer::new(game, env, usize::MAX) {
-        Ok(e) => e,
-        Err(CounterError::Game(g)) => return Err(g.into()),
-        Err(e) => {
-            return Ok(Execution {
-                trace: None,
-                loaded,
-                explorer: None,
-                note: Some(format!("no counterstrategy: {e}")),
-            });
-        }
-    };
-    let trace = trace::explored_trace(&loaded, &mut explorer)?;
-    let note = trace
-        .is_none()
-        .then(|| "no execution found within the walk's limit".to_string());
-    Ok(Execution {
-        trace,
-        loaded,
-        explorer: Some(explorer),
-        note,
-    })
 }
 
 /// `x12` → square 11.
@@ -656,7 +221,7 @@ fn square_of_name(name: &str) -> Option<u32> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::revision::{Revision, RevisionKind};
+    use crate::revision::{Cause, Revision, RevisionKind};
 
     fn proposal(cells: &[&str], formula: &str) -> Proposal {
         Proposal {
