@@ -38,7 +38,10 @@ pub mod words;
 pub use execution::Execution;
 pub use round::{Findings, Round};
 pub use weaken::Weakening;
-pub use words::{ALL_REJECTED, Heading, NO_START, NONE_FOUND, NONE_FOUND_SLUGS, ROBOT_TO_BLAME};
+pub use words::{
+    ALL_REJECTED, Heading, NO_START, NONE_FOUND, NONE_FOUND_SLUGS, REJECTED_OR_UNHELPFUL,
+    ROBOT_TO_BLAME,
+};
 
 use crate::check::{self, CheckReport, Loaded};
 use crate::diagnosis::{self, Diagnosis};
@@ -305,12 +308,12 @@ impl Session {
     /// What the session writes for the decisions so far ([`Revised`]): the spec's text with
     /// the accepted revisions written in (comments and layout kept; for a slugs file in its
     /// own syntax, [`slugs_text`]) and the weakened guarantees taken out. A formula implied
-    /// by another accepted one of its section is left out (the other covers it:
-    /// [`redundant::covering`]); once the task is realizable and not vacuous, so is every
-    /// accepted formula it does not need ([`prune::needed`]). The header's
-    /// `# specmend check:` verdict is brought up to date when this session has solved the
-    /// decisions, dropped otherwise ([`apply::with_verdict`]). Without decisions, the text as
-    /// read.
+    /// by another accepted one of its section is left out (the other covers it, and its
+    /// comment says so: [`redundant::covering`]); then, once the task is realizable and not
+    /// vacuous, so is every accepted formula it does not need ([`prune::needed`]). The header's
+    /// `# specmend check:` verdict, if the file has one, is brought up to date
+    /// ([`apply::with_verdict`]; the decisions are solved for it unless this session has
+    /// solved them already). Without decisions, the text as read.
     ///
     /// # Errors
     /// The spec text is not TOML any more (it was, when read), a formula key of another
@@ -323,25 +326,41 @@ impl Session {
                 left_out: Vec::new(),
             });
         }
-        let solved = self.solved.as_ref().filter(|s| s.decided == decided);
-        let verdict = solved.map(|s| apply::Verdict::of(s.report.realizable, s.report.vacuous));
+        let verdict = match self.solved.as_ref().filter(|s| s.decided == decided) {
+            Some(s) => apply::Verdict::of(s.report.realizable, s.report.vacuous),
+            None => {
+                let (loaded, game) = self.revised(&decided.revisions)?;
+                let (report, _) = check::solve(&loaded.game, &game)?;
+                apply::Verdict::of(report.realizable, report.vacuous)
+            }
+        };
         let (loaded, base) = self.restricted()?;
+        // Covered formulas go first (the covering one says so), then those not needed.
+        let covering = redundant::covering(&loaded, &base, &decided.revisions)?;
+        let uncovered: Vec<&Revision> = covering.iter().map(|c| &c.revision).collect();
         let groups: Vec<Vec<Revision>> = self
             .accepted
             .iter()
-            .map(|p| p.revisions.clone())
+            .map(|p| {
+                p.revisions
+                    .iter()
+                    .filter(|r| uncovered.contains(r))
+                    .cloned()
+                    .collect::<Vec<_>>()
+            })
             .filter(|g| !g.is_empty())
             .collect();
-        let pruned = if verdict == Some(apply::Verdict::Realizable) {
+        let pruned = if verdict == apply::Verdict::Realizable {
             prune::needed(&loaded, &base, &groups)?
         } else {
             prune::Pruned {
-                kept: decided.revisions.clone(),
+                kept: groups.concat(),
                 left_out: Vec::new(),
             }
         };
-        let kept: Vec<Revision> = redundant::covering(&loaded, &base, &pruned.kept)?
+        let kept: Vec<Revision> = covering
             .into_iter()
+            .filter(|c| pruned.kept.contains(&c.revision))
             .map(redundant::Covering::annotated)
             .collect();
         let toml = self.written.task.is_some();
@@ -359,11 +378,11 @@ impl Session {
             };
         }
         text = if kept.is_empty() {
-            apply::replace_verdict(&text, verdict)
+            apply::replace_verdict(&text, Some(verdict))
         } else if toml {
-            apply::with_verdict(&text, &kept, verdict)?
+            apply::with_verdict(&text, &kept, Some(verdict))?
         } else {
-            slugs_text::with_revisions(&text, &kept, verdict)
+            slugs_text::with_revisions(&text, &kept, Some(verdict))
         };
         Ok(Revised {
             text,

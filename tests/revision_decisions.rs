@@ -90,10 +90,16 @@ fn a_rejected_proposal_is_not_proposed_again() {
         "a new accepted set: a new round"
     );
     assert!(!second.report.realizable);
-    assert!(
-        !second.proposals.is_empty(),
-        "the round has other candidates"
-    );
+    // The rejected one is refused; the others of the round would not change the game while
+    // station_1's deadlock remains (its livelock step), so they are not offered either, and
+    // the round says both.
+    assert!(second.refused >= 1, "{second:?}");
+    if second.proposals.is_empty() {
+        assert_eq!(
+            second.why_none.as_deref(),
+            Some(specmend::session::REJECTED_OR_UNHELPFUL)
+        );
+    }
     for p in &second.proposals {
         assert!(
             !formulas(p).iter().all(|f| formulas(one).contains(f)),
@@ -102,8 +108,11 @@ fn a_rejected_proposal_is_not_proposed_again() {
     }
 }
 
-/// Example 1: rejecting the round's only deadlock revision leads to Algorithm 1's livelock
-/// step in the same round, not to the same proposal again; rejecting that too goes on.
+/// Example 1: rejecting the round's only deadlock revision goes on to Algorithm 1's livelock
+/// step in the same round, not to the same proposal again. Its livelock candidate (waiting at
+/// x5 for `!sen`) would change nothing while the deadlock stays — the counterstrategy still
+/// reaches its cut states, keeping the robot from the same goal — so it is not offered, and
+/// no mined assumption helps: the round says so rather than offer a revision for nothing.
 #[test]
 fn rejecting_every_deadlock_revision_goes_on_to_the_livelock_step() {
     let mut s = session("paper_example1.toml");
@@ -116,24 +125,24 @@ fn rejecting_every_deadlock_revision_goes_on_to_the_livelock_step() {
         next.number, first.number,
         "no revision accepted: the same round goes on"
     );
-    assert!(
-        !next.proposals.is_empty(),
-        "the next candidates: {:?}",
-        next.why_none
-    );
     assert!(next.proposals.iter().all(|p| p.cause != Cause::Deadlock));
-    assert_eq!(next.proposals[0].cause, Cause::Livelock);
-    for p in &next.proposals {
-        s.reject(p);
-    }
-    let after = s.round(&|_| {}).unwrap();
-    assert_eq!(after.number, first.number);
-    for p in &after.proposals {
-        assert!(!next.proposals.contains(p) && p != &first.proposals[0]);
-    }
-    if after.proposals.is_empty() {
-        assert!(after.why_none.unwrap().contains("rejected"));
-    }
+    assert_eq!(next.refused, 1, "the deadlock revision is refused");
+    assert!(next.unhelpful >= 1, "the livelock candidate was judged");
+    assert!(next.proposals.is_empty(), "{:?}", next.proposals);
+    assert_eq!(
+        next.why_none.as_deref(),
+        Some(specmend::session::REJECTED_OR_UNHELPFUL)
+    );
+    // With the deadlock revision accepted instead, the livelock revision does change the
+    // game: it is offered, and it makes the task realizable.
+    let mut s = session("paper_example1.toml");
+    let first = s.round(&|_| {}).unwrap();
+    s.accept(&first.proposals[0]);
+    let second = s.round(&|_| {}).unwrap();
+    assert_eq!(second.proposals.len(), 1, "{:?}", second.why_none);
+    assert_eq!(second.proposals[0].cause, Cause::Livelock);
+    s.accept(&second.proposals[0]);
+    assert!(s.round(&|_| {}).unwrap().report.realizable);
 }
 
 /// No formula of a proposal is implied by another of its section (decided here with BDDs,
@@ -250,7 +259,14 @@ fn revise_answering_n_goes_on() {
         return;
     };
     assert!(shown.contains("Deadlock revisions found."), "{shown}");
-    assert!(shown.contains("Livelock revisions found."), "{shown}");
+    assert!(
+        shown.contains(specmend::session::words::NOTHING_ACCEPTED),
+        "{shown}"
+    );
+    assert!(
+        shown.contains(specmend::session::REJECTED_OR_UNHELPFUL),
+        "{shown}"
+    );
     assert!(!shown.contains("stays unrealizable"), "{shown}");
     assert!(!shown.contains("written to"), "{shown}");
     assert!(
@@ -290,9 +306,18 @@ fn revise_json_without_yes_asks_and_records_the_decisions() {
         "{help}"
     );
     let json = scratch("json").join("rounds.json");
+    let decisions = |v: &serde_json::Value| -> Vec<bool> {
+        v["rounds"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .flat_map(|r| r["proposals"].as_array().cloned().unwrap_or_default())
+            .map(|p| p["accepted"].as_bool().unwrap())
+            .collect()
+    };
     let Some(shown) = in_terminal(
         &format!(
-            "revise --json specs/paper_example1.toml > {}",
+            "revise --json --dry-run specs/factory_grid.toml > {}",
             json.display()
         ),
         "n\ny\nn\nn\nn\n",
@@ -302,14 +327,18 @@ fn revise_json_without_yes_asks_and_records_the_decisions() {
     assert!(shown.contains("Accept? (y/n)"), "{shown}");
     let v: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
-    let decisions: Vec<bool> = v["rounds"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .flat_map(|r| r["proposals"].as_array().cloned().unwrap_or_default())
-        .map(|p| p["accepted"].as_bool().unwrap())
-        .collect();
-    assert_eq!(decisions[..2], [false, true], "{v}");
+    assert_eq!(decisions(&v)[..2], [false, true], "{v}");
+    // Every proposal of a round rejected: the next result continues the same round.
+    in_terminal(
+        &format!(
+            "revise --json --dry-run specs/paper_example1.toml > {}",
+            json.display()
+        ),
+        "n\nn\nn\n",
+    );
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(decisions(&v)[..1], [false], "{v}");
     assert_eq!(v["rounds"][1]["continues_round"], true, "{v}");
 }
 

@@ -169,7 +169,14 @@ impl Session {
                 round.why_none = Some(words::NO_START.to_string());
             } else if round.proposals.is_empty() && round.refused > 0 && blame == Blame::Environment
             {
-                round.why_none = Some(words::ALL_REJECTED.to_string());
+                round.why_none = Some(
+                    if round.unhelpful > 0 {
+                        words::REJECTED_OR_UNHELPFUL
+                    } else {
+                        words::ALL_REJECTED
+                    }
+                    .to_string(),
+                );
             }
             self.tell_apart(&mut round.proposals);
             let accepted = self.accepted_revisions();

@@ -85,6 +85,11 @@ pub const NONE_FOUND_SLUGS: &str = "No assumption mined from the environment's i
 pub const ALL_REJECTED: &str = "Every revision found for this round was rejected, and there is \
      no other candidate to propose.";
 
+/// What a round says when every candidate it found was rejected already or would not help
+/// (change nothing, or leave the task vacuous or beyond any assumption).
+pub const REJECTED_OR_UNHELPFUL: &str = "Every revision found for this round was rejected or \
+     would not change the game, and no mined assumption helps.";
+
 /// What a round says when no position satisfies the init sections.
 pub const NO_START: &str = "No position satisfies the init sections, so there is nothing to win \
      from and nothing to revise: change `init` so that some start is allowed.";
