@@ -51,7 +51,7 @@ fn opened(name: &str) -> App {
     let (analysis, deferred) = analyse(
         &job.source,
         &job.path,
-        &job.accepted,
+        &job.decisions.accepted,
         job.node_budget,
         &|_| {},
     )

@@ -482,7 +482,7 @@ fn write_file(app: &mut App, target: PathBuf, armed: bool) {
         Ok(()) => {
             app.written = Some(target.clone());
             app.written_text = Some(text);
-            app.written_accepted = Some(app.accepted.clone());
+            app.written_decisions = Some((app.accepted.clone(), app.weakened.clone()));
             format!("written to {}", target.display())
         }
         Err(e) => format!("not written to {}: {e}", target.display()),

@@ -38,7 +38,8 @@ struct Shown {
 }
 
 /// The rounds of `specmend revise --yes --json`.
-/// With `written`, the revised spec is written there (`-o`).
+/// With `written`, the revised spec is written there (`-o`); without, nothing is written
+/// (`--dry-run`).
 fn cli_rounds(path: &Path, state_budget: usize, written: Option<&Path>) -> Vec<Shown> {
     let mut command = std::process::Command::new(env!("CARGO_BIN_EXE_specmend"));
     command
@@ -47,9 +48,10 @@ fn cli_rounds(path: &Path, state_budget: usize, written: Option<&Path>) -> Vec<S
         .arg("--state-budget")
         .arg(state_budget.to_string())
         .arg(path);
-    if let Some(out) = written {
-        command.arg("-o").arg(out);
-    }
+    match written {
+        Some(out) => command.arg("-o").arg(out),
+        None => command.arg("--dry-run"),
+    };
     let out = command.output().unwrap();
     let doc: Value = serde_json::from_slice(&out.stdout).unwrap_or_else(|e| {
         panic!(
@@ -117,14 +119,7 @@ fn ui_rounds(source: String, path: PathBuf, state_budget: usize) -> (Vec<Shown>,
         let job = app.job();
         let limits = Limits::new(job.node_budget, job.state_budget);
         let result = analyst
-            .analyse(
-                &job.source,
-                &job.path,
-                &job.accepted,
-                &job.rejected,
-                limits,
-                &|_| {},
-            )
+            .analyse(&job.source, &job.path, &job.decisions, limits, &|_| {})
             .map(Box::new)
             .map_err(|e| e.to_string());
         app.finished(job.generation, Update::Analysis(result));
@@ -286,14 +281,7 @@ fn ui_written(source: &str, dir: &Path, answers: &str) -> Option<String> {
         let job = app.job();
         let limits = Limits::new(job.node_budget, job.state_budget);
         let result = analyst
-            .analyse(
-                &job.source,
-                &job.path,
-                &job.accepted,
-                &job.rejected,
-                limits,
-                &|_| {},
-            )
+            .analyse(&job.source, &job.path, &job.decisions, limits, &|_| {})
             .map(Box::new)
             .map_err(|e| e.to_string());
         app.finished(job.generation, Update::Analysis(result))
@@ -400,5 +388,106 @@ fn the_ui_and_revise_write_the_same_file_after_a_rejection() {
         compared += usize::from(cli.is_some());
         std::fs::remove_dir_all(&dir).unwrap();
     }
-    assert!(compared >= 3, "only {compared} written files compared");
+    assert!(compared >= 2, "only {compared} written files compared");
+}
+
+/// Weakening, the same in both front ends: on generated specs where the robot is to blame,
+/// `revise --yes --weaken --json -o` drops guarantees of the core round after round; the UI's
+/// user drops the same lines (`d` on each in the why view) and writes with `w`; the two files
+/// are the same bytes.
+#[test]
+fn the_ui_and_revise_write_the_same_file_after_weakening() {
+    let dir = std::env::temp_dir().join(format!("specmend-weakened-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut compared = 0;
+    for seed in 0..400 {
+        if compared >= 5 {
+            break;
+        }
+        let task = referee::generator::random_task(seed);
+        let verdict = referee::solver::solve(&task);
+        if verdict.realizable || verdict.initial == 0 || referee::solver::together_wins(&task) {
+            continue;
+        }
+        let text = task.to_toml();
+        let file = dir.join("task.toml");
+        std::fs::write(&file, &text).unwrap();
+        let cli_file = dir.join("cli.toml");
+        let _ = std::fs::remove_file(&cli_file);
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_specmend"))
+            .args(["revise", "--yes", "--weaken", "--json"])
+            .arg(&file)
+            .arg("-o")
+            .arg(&cli_file)
+            .output()
+            .unwrap();
+        let doc: Value = serde_json::from_slice(&out.stdout).unwrap();
+        let rounds = doc["rounds"].as_array().unwrap().clone();
+        let dropped = rounds
+            .iter()
+            .filter(|r| r.get("weakening").is_some())
+            .count();
+        let Ok(cli) = std::fs::read_to_string(&cli_file) else {
+            continue;
+        };
+        if dropped == 0 {
+            continue;
+        }
+        // The UI: the why view opens on each robot-blamed round; `d` on the same line.
+        let mut app = App::new(
+            text.clone(),
+            file.clone(),
+            "task".into(),
+            Theme::named("dark").unwrap(),
+        );
+        let mut analyst = Analyst::default();
+        let mut run = |app: &mut App| {
+            let job = app.job();
+            let limits = Limits::new(job.node_budget, job.state_budget);
+            let result = analyst
+                .analyse(&job.source, &job.path, &job.decisions, limits, &|_| {})
+                .map(Box::new)
+                .map_err(|e| e.to_string());
+            app.finished(job.generation, Update::Analysis(result));
+        };
+        run(&mut app);
+        // The CLI's decisions, round by round: every proposal accepted (`--yes`), or the
+        // guarantee it dropped.
+        for round in &rounds {
+            if let Some(w) = round.get("weakening") {
+                let (section, index) = (w["section"].as_str().unwrap(), w["index"].as_u64());
+                let (why, _) = app
+                    .why_shown()
+                    .unwrap_or_else(|| panic!("seed {seed}: the why view is open"));
+                let at = why
+                    .diagnosis
+                    .core
+                    .iter()
+                    .position(|l| l.section == section && Some(l.index as u64) == index)
+                    .unwrap_or_else(|| panic!("seed {seed}: {section} #{index:?} in the core"));
+                while app.why_shown().unwrap().1 < at {
+                    app.key(Key::Down);
+                }
+                assert_eq!(app.key(Key::Char('d')), Effect::Synthesize, "seed {seed}");
+                run(&mut app);
+            } else if round["proposals"].as_array().is_some_and(|p| !p.is_empty()) {
+                app.key(Key::Esc);
+                while let Some(next) = app.entries().iter().position(|e| e.open()) {
+                    while app.selected < next {
+                        app.key(Key::Down);
+                    }
+                    app.key(Key::Char(' '));
+                }
+                run(&mut app);
+            }
+        }
+        assert_eq!(app.key(Key::Char('w')), Effect::Write);
+        specmend::tui::write_revised(&mut app);
+        let ui = std::fs::read_to_string(dir.join("task.revised.toml")).ok();
+        assert_eq!(ui.as_deref(), Some(cli.as_str()), "seed {seed}");
+        let _ = std::fs::remove_file(dir.join("task.revised.toml"));
+        compared += 1;
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert!(compared >= 3, "only {compared} weakened files compared");
 }

@@ -939,8 +939,7 @@ fn worker_job(generation: u64, name: &str) -> specmend::tui::worker::Job {
         generation,
         source: source.into(),
         path,
-        accepted: Vec::new(),
-        rejected: Vec::new(),
+        decisions: Default::default(),
         node_budget: specmend::check::DEFAULT_NODE_BUDGET,
         state_budget: specmend::session::DEFAULT_STATE_BUDGET,
     }
@@ -1497,10 +1496,7 @@ safety = ["x15 & E -> door_open'", "x16 & E -> door_open'"]"#,
         "{shown}"
     );
     let panel = why_panel_text(&buffer);
-    assert!(
-        panel.starts_with("The paper's revisions found nothing to propose."),
-        "{panel}"
-    );
+    assert!(panel.starts_with(specmend::session::NONE_FOUND), "{panel}");
     says_everything(&panel, &why.diagnosis);
     assert!(!why.diagnosis.core.is_empty());
     for line in &why.diagnosis.core {

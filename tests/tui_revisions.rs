@@ -56,6 +56,11 @@ fn x_rejects_the_selected_proposal_and_the_list_shows_each_decision() {
         .collect();
     assert_eq!(again.len(), 1, "station_1's revision is listed once");
     assert!(again[0].rejected, "and as rejected, not open");
+    // Nothing else helps while station_1's deadlock stays: the why view opens; esc shows
+    // the list again.
+    if app.why_shown().is_some() {
+        press(&mut app, Key::Esc);
+    }
     let shown = text(&frame(&app, 120, 36));
     assert!(
         shown.contains("[x] deadlock: When within 0.5 m of station_2"),
@@ -76,7 +81,10 @@ fn x_rejects_the_selected_proposal_and_the_list_shows_each_decision() {
     assert!(help.contains("reject the selected revision"), "{help}");
 }
 
-/// Rejecting the last open proposal of a round asks for the round's next candidates.
+/// Rejecting the last open proposal of a round asks for the round's next candidates. In
+/// Example 1 the paper's livelock step has none that changes the game while the deadlock
+/// stays (each would leave the environment its deadlock), and no mined assumption helps: the
+/// why view says so, and the deadlock revision is listed once, as rejected.
 #[test]
 fn rejecting_the_last_open_proposal_resynthesizes() {
     let mut app = opened("paper_example1.toml");
@@ -84,23 +92,23 @@ fn rejecting_the_last_open_proposal_resynthesizes() {
     let rejected = app.entries()[0].proposal.clone();
     assert_eq!(press(&mut app, Key::Char('x')), Effect::Synthesize);
     assert_eq!(app.round(), 1, "a rejection is not a new round");
-    // The worker's job carries the rejection: the round goes on to the livelock step, as
-    // Algorithm 1 does when no deadlock revision is taken, and the deadlock revision is
-    // listed as rejected, not proposed again.
     let entries = app.entries();
-    assert!(
-        entries
-            .iter()
-            .any(|e| e.open() && e.proposal.cause == specmend::revision::Cause::Livelock),
-        "{:?}",
-        entries
-            .iter()
-            .map(|e| &e.proposal.explanation)
-            .collect::<Vec<_>>()
-    );
+    assert!(!entries.iter().any(|e| e.open()), "nothing helps");
     let shown: Vec<_> = entries.iter().filter(|e| e.proposal == rejected).collect();
     assert_eq!(shown.len(), 1);
     assert!(shown[0].rejected);
+    let why = app
+        .why_shown()
+        .expect("the why view says why nothing is proposed");
+    assert_eq!(
+        why.0.diagnosis.blame,
+        Some(specmend::diagnosis::Blame::Environment)
+    );
+    let frame_text = text(&frame(&app, 120, 36));
+    assert!(
+        frame_text.contains("was rejected or would not change the game"),
+        "{frame_text}"
+    );
 }
 
 /// Example 1: accepting the deadlock revision selects the livelock revision of round 2.

@@ -1,17 +1,11 @@
-//! One round of the paper's Algorithm 1 ([`Session::round`]) and the counterstrategy
-//! execution shown beside it ([`Session::execution`], [`Session::trace`]).
+//! One round of the paper's Algorithm 1 ([`Session::round`]) as plain data ([`Round`]).
 
 use super::Session;
-use crate::check::{CheckReport, Loaded};
+use super::words::{self, Heading};
+use crate::check::CheckReport;
 use crate::diagnosis::{self, Blame, Diagnosis, Options};
-use crate::game::SymbolicGame;
-use crate::game::counter_solve::EnvSolution;
-use crate::revision::{Cause, Proposal, mine, propose, redundant, zone};
-use crate::strategy::counter::{CounterError, Explorer};
-use crate::strategy::cuts;
-use crate::strategy::trace::{self, Trace};
+use crate::revision::{Proposal, redundant, zone};
 use std::collections::BTreeSet;
-use std::sync::Arc;
 use std::time::Instant;
 
 /// What a round's counterstrategy analysis looked at.
@@ -31,6 +25,9 @@ pub enum Findings {
     OverStateBudget { budget: usize },
     /// The environment wins, but there is no play to counter (no initial position).
     NoCounterstrategy { why: String },
+    /// A slugs file: the paper's revisions (about a map) do not apply, so its
+    /// counterstrategy is not listed; an execution is walked on demand.
+    OnDemand,
 }
 
 /// One round of Algorithm 1, as plain data.
@@ -43,7 +40,10 @@ pub struct Round {
     pub report: CheckReport,
     pub findings: Findings,
     /// The round's proposals, with their sentences and formulas (empty when realizable).
+    /// Each changes the game it targets ([`effect`]): none would be accepted for nothing.
     pub proposals: Vec<Proposal>,
+    /// What to print above the proposals (`None` without proposals).
+    pub heading: Option<Heading>,
     /// Cells of the counterstrategy's deadlock states (grids).
     pub deadlock_cells: Vec<u32>,
     /// Deadlock-committed cells (Algorithm 2): a grid's, or the map squares of a continuous
@@ -55,6 +55,10 @@ pub struct Round {
     pub why_none: Option<String>,
     /// Candidates found again that the user rejected already (never proposed again).
     pub refused: usize,
+    /// Candidates of the paper's revisions not offered because accepting them would change
+    /// nothing, leave the task realizable only vacuously, or leave it beyond any assumption
+    /// ([`Effect`]).
+    pub unhelpful: usize,
     /// Why the task fails, when the paper's revisions do not apply (the robot is to blame)
     /// or found nothing: who is to blame and the lines at fault ([`crate::diagnosis`]).
     pub diagnosis: Option<Diagnosis>,
@@ -67,7 +71,7 @@ pub struct Round {
 impl Round {
     /// The proposals read from the symbolic deadlock region, with the map squares of their
     /// deadlock-committed cells.
-    fn set_zone_proposals(&mut self, proposals: Vec<Proposal>) {
+    pub(super) fn set_zone_proposals(&mut self, proposals: Vec<Proposal>) {
         let squares: BTreeSet<u32> = proposals
             .iter()
             .flat_map(|p| p.cells.iter().filter_map(|c| square_of_name(c)))
@@ -77,45 +81,12 @@ impl Round {
     }
 
     /// Closes the stage that began at `since` (now the start of the next).
-    fn lap(&mut self, what: &'static str, since: &mut Instant) {
+    pub(super) fn lap(&mut self, what: &'static str, since: &mut Instant) {
         self.stages_ms
             .push((what, since.elapsed().as_secs_f64() * 1000.0));
         *since = Instant::now();
     }
 }
-
-/// A counterstrategy execution, with the explorer it was walked on (the UI's play mode goes
-/// on from it).
-pub struct Execution {
-    pub trace: Option<Trace>,
-    /// The task the explorer's states belong to (with the accepted revisions).
-    pub loaded: Arc<Loaded>,
-    pub explorer: Option<Explorer>,
-    /// Why there is no trace, when there is none.
-    pub note: Option<String>,
-}
-
-/// The counterstrategy of the last round, kept for its execution.
-pub(super) struct Kept {
-    loaded: Arc<Loaded>,
-    explorer: Option<Explorer>,
-    note: Option<String>,
-}
-
-/// What a round says when no revision is found.
-pub const NONE_FOUND: &str = "The paper's revisions found nothing to propose.";
-
-/// What a round says when every candidate it found was rejected already.
-pub const ALL_REJECTED: &str = "Every revision found for this round was rejected, and there is \
-     no other candidate to propose.";
-
-/// What a round says when no position satisfies the init sections.
-pub const NO_START: &str = "No position satisfies the init sections, so there is nothing to win \
-     from and nothing to revise: change `init` so that some start is allowed.";
-
-/// What a round says when the robot is to blame (its diagnosis says why).
-pub const ROBOT_TO_BLAME: &str = "No revision of the environment can fix this: even if the \
-     environment helps, the robot cannot win, so what the robot promises must change.";
 
 impl Session {
     /// One round of Algorithm 1 on the task with the accepted revisions: the verdict and,
@@ -134,26 +105,28 @@ impl Session {
         self.kept = None;
         stage("solving the game");
         let super::Solved {
-            revisions: solved_with,
+            decided,
             loaded,
             game,
             report,
             solution,
         } = self.solve()?;
-        if self.last_round.as_ref() != Some(&solved_with) {
+        if self.last_round.as_ref() != Some(&decided) {
             self.rounds += 1;
-            self.last_round = Some(solved_with);
+            self.last_round = Some(decided);
         }
         let mut round = Round {
             number: self.rounds,
             report,
             findings: Findings::Realizable,
             proposals: Vec::new(),
+            heading: None,
             deadlock_cells: Vec::new(),
             committed_cells: Vec::new(),
             cut_cells: Vec::new(),
             why_none: None,
             refused: 0,
+            unhelpful: 0,
             diagnosis: None,
             round_ms: 0.0,
             stages_ms: Vec::new(),
@@ -174,29 +147,17 @@ impl Session {
         };
         if let Some(blame) = blame {
             stage("finding revisions");
-            if loaded.is_continuous() {
-                let (proposals, stats) = zone::zone_proposals(&loaded, &game, &solution)?;
-                if proposals.is_empty() && stats.input_zones == 0 {
-                    round.why_none = Some(zone::LIVELOCK_ONLY.to_string());
-                }
-                let proposals = self.unrefused(&mut round, proposals);
-                round.set_zone_proposals(proposals);
-                round.findings = Findings::Zones(stats);
-                round.lap("deadlock zones and their revisions", &mut lap);
-                if round.proposals.is_empty() && blame == Blame::Environment {
-                    let places = mine::regions(&loaded);
-                    let refused = self.refused_formulas();
-                    let mined = mine::mined_proposal(&loaded, &game, &places, false, &refused)?;
-                    round.proposals = self.unrefused(&mut round, mined.into_iter().collect());
-                    round.lap("mined assumptions (vacuity guard)", &mut lap);
-                }
-                self.kept = Some(Kept {
-                    loaded,
-                    explorer: None,
-                    note: None,
-                });
+            let slugs = loaded.task.is_none();
+            // Whether candidates of the paper's kind were rejected by the user before.
+            let mut paper_refused = false;
+            if slugs {
+                self.slugs_round(&mut round, loaded, &game, &solution, blame, &mut lap)?;
+            } else if loaded.is_continuous() {
+                paper_refused =
+                    self.continuous_round(&mut round, loaded, &game, &solution, blame, &mut lap)?;
             } else {
-                self.grid_round(&mut round, loaded, game, &solution, blame, &mut lap)?;
+                paper_refused =
+                    self.grid_round(&mut round, loaded, game, &solution, blame, &mut lap)?;
             }
             if blame == Blame::Robot {
                 // No assumption about the environment can fix it (the counterstrategy
@@ -205,39 +166,51 @@ impl Session {
                 round.why_none = None;
             }
             if no_start {
-                round.why_none = Some(NO_START.to_string());
+                round.why_none = Some(words::NO_START.to_string());
             } else if round.proposals.is_empty() && round.refused > 0 && blame == Blame::Environment
             {
-                round.why_none = Some(ALL_REJECTED.to_string());
+                round.why_none = Some(
+                    if round.unhelpful > 0 {
+                        words::REJECTED_OR_UNHELPFUL
+                    } else {
+                        words::ALL_REJECTED
+                    }
+                    .to_string(),
+                );
             }
             self.tell_apart(&mut round.proposals);
             let accepted = self.accepted_revisions();
             if !accepted.is_empty() {
+                let (written, base) = self.restricted()?;
                 for p in &mut round.proposals {
-                    p.covers = redundant::covered_by(
-                        &self.written,
-                        &self.encoded,
-                        &p.revisions,
-                        &accepted,
-                    )?;
+                    p.covers = redundant::covered_by(&written, &base, &p.revisions, &accepted)?;
                 }
             }
+            round.heading = round
+                .proposals
+                .first()
+                .map(|p| Heading::of(p.cause, slugs, paper_refused, round.unhelpful > 0));
             if round.proposals.is_empty() {
                 stage("finding the lines at fault");
                 let solved = self.solve()?;
-                let d = diagnosis::diagnose_solved(
+                let mut d = diagnosis::diagnose_solved(
                     &solved.loaded,
                     &solved.game,
                     &solved.solution,
                     together.as_ref(),
                     Options::default(),
                 )?;
+                super::weaken::renumbered(&mut d, &self.weakened_parts());
                 round.lap("unrealizable core", &mut lap);
                 if round.why_none.is_none() {
-                    round.why_none = Some(match blame {
-                        Blame::Robot => ROBOT_TO_BLAME.to_string(),
-                        Blame::Environment => NONE_FOUND.to_string(),
-                    });
+                    round.why_none = Some(
+                        match (blame, slugs) {
+                            (Blame::Robot, _) => words::ROBOT_TO_BLAME,
+                            (Blame::Environment, true) => words::NONE_FOUND_SLUGS,
+                            (Blame::Environment, false) => words::NONE_FOUND,
+                        }
+                        .to_string(),
+                    );
                 }
                 round.diagnosis = Some(d);
             }
@@ -245,274 +218,6 @@ impl Session {
         round.round_ms = started.elapsed().as_secs_f64() * 1000.0;
         Ok(round)
     }
-
-    /// `candidates` without the ones the user rejected already (counted in `round.refused`).
-    fn unrefused(&self, round: &mut Round, candidates: Vec<Proposal>) -> Vec<Proposal> {
-        let before = candidates.len();
-        let kept: Vec<Proposal> = candidates
-            .into_iter()
-            .filter(|p| !self.refuses(p))
-            .collect();
-        round.refused += before - kept.len();
-        kept
-    }
-
-    /// The formulas of the rejected proposals: a search for further candidates skips them.
-    fn refused_formulas(&self) -> BTreeSet<String> {
-        self.rejected()
-            .iter()
-            .flat_map(|p| p.revisions.iter().map(|r| r.formula.clone()))
-            .collect()
-    }
-
-    /// Proposals whose sentences read the same (among themselves or beside an accepted one)
-    /// say what tells them apart ([`propose::tell_apart`]).
-    fn tell_apart(&self, proposals: &mut [Proposal]) {
-        propose::tell_apart(proposals, self.accepted());
-    }
-
-    /// The committed cells of the rounds whose deadlock revisions were accepted (the paper's
-    /// `Q_commit` of earlier rounds, from which `P_cut` is chosen).
-    fn previous_commit(&self) -> Vec<u32> {
-        self.accepted
-            .iter()
-            .filter(|p| p.cause == Cause::Deadlock)
-            .flat_map(|p| p.round_committed.iter().copied())
-            .collect()
-    }
-
-    /// A grid task's counterstrategy, extracted whole: its deadlock, committed and cut cells
-    /// and the round's proposals. Over the state budget, the deadlocks are read from the
-    /// symbolic deadlock region of `solution`, as a continuous model's are, and one execution
-    /// is walked on demand.
-    fn grid_round(
-        &mut self,
-        round: &mut Round,
-        loaded: Arc<Loaded>,
-        game: Arc<SymbolicGame>,
-        solution: &crate::game::Solution,
-        blame: Blame,
-        lap: &mut Instant,
-    ) -> Result<(), crate::Error> {
-        let env = Arc::new(game.solve_env()?);
-        round.lap("environment fixpoint", lap);
-        let mut explorer = match Explorer::new(game.clone(), env.clone(), self.limits.state_budget)
-        {
-            Ok(e) => e,
-            Err(CounterError::Game(g)) => return Err(g.into()),
-            Err(e) => {
-                let why = format!("no counterstrategy: {e}");
-                round.findings = Findings::NoCounterstrategy { why: why.clone() };
-                self.kept = Some(Kept {
-                    loaded,
-                    explorer: None,
-                    note: Some(why),
-                });
-                return Ok(());
-            }
-        };
-        let expanded = explorer.expand_all();
-        round.lap("counterstrategy extraction", lap);
-        match expanded {
-            Ok(()) => {}
-            Err(CounterError::StateBudget(n)) => {
-                round.findings = Findings::OverStateBudget { budget: n };
-                let (proposals, stats) = zone::zone_proposals(&loaded, &game, solution)?;
-                round.lap("deadlock zones and their revisions", lap);
-                let proposals = self.unrefused(round, proposals);
-                round.set_zone_proposals(proposals);
-                if round.proposals.is_empty() {
-                    round.why_none = Some(format!(
-                        "The counterstrategy has more than {n} states, so its deadlocks were read symbolically{}; livelock revisions need it whole: raise --state-budget.",
-                        if stats.input_zones == 0 {
-                            " and none is the environment's doing"
-                        } else {
-                            ", and every candidate was dropped"
-                        }
-                    ));
-                }
-                explorer.set_state_budget(usize::MAX);
-                self.kept = Some(Kept {
-                    loaded,
-                    explorer: Some(explorer),
-                    note: Some(format!(
-                        "the counterstrategy has more than {n} states: one execution is walked on demand"
-                    )),
-                });
-                return Ok(());
-            }
-            Err(e) => return Err(e.into()),
-        }
-        let cs = explorer.strategy();
-        round.findings = Findings::Counterstrategy {
-            states: cs.states.len(),
-            deadlock_states: cs.states.iter().filter(|s| s.deadlock).count(),
-        };
-        let found = propose::deadlock_proposals(&loaded, &game, cs)?;
-        // Every deadlock candidate rejected: Algorithm 1 goes on to its livelock step.
-        let rejected_deadlocks = !found.is_empty();
-        let deadlocks = self.unrefused(round, found);
-        let rejected_deadlocks = rejected_deadlocks && deadlocks.is_empty();
-        let committed = propose::committed_cells(&loaded, cs);
-        round.lap("deadlock revisions (Algorithm 2, vacuity guard)", lap);
-        if let Some((_, layout)) = &loaded.task {
-            let dead: BTreeSet<u32> = cs
-                .states
-                .iter()
-                .filter(|s| s.deadlock)
-                .map(|s| s.values[layout.cell])
-                .collect();
-            round.deadlock_cells = dead.into_iter().collect();
-        }
-        round.committed_cells.clone_from(&committed);
-        round.committed_cells.sort_unstable();
-        round.committed_cells.dedup();
-        round.proposals = if deadlocks.is_empty() {
-            let cuts = cuts::paper_cuts(&loaded, &game, &env, cs)?;
-            round.lap("cut states", lap);
-            if let Some((_, layout)) = &loaded.task {
-                let cells: BTreeSet<u32> = cuts::cut_states(&cuts)
-                    .into_iter()
-                    .map(|q| cs.states[q].values[layout.cell])
-                    .collect();
-                round.cut_cells = cells.into_iter().collect();
-            }
-            let mut commit = self.previous_commit();
-            let refused = self.refused_formulas();
-            let livelock = if rejected_deadlocks {
-                // The paper's P_cut is chosen next to this round's Q_commit, whose deadlock
-                // revisions the user turned down.
-                commit.extend(&committed);
-                propose::livelock_despite_deadlocks(&loaded, &game, cs, &cuts, &commit, &refused)?
-            } else {
-                propose::livelock_proposal(&loaded, &game, cs, &cuts, &commit)?
-            };
-            round.lap("livelock revision (vacuity guard)", lap);
-            self.unrefused(round, livelock.into_iter().collect())
-        } else {
-            deadlocks
-                .into_iter()
-                .map(|mut p| {
-                    p.round_committed.clone_from(&committed);
-                    p
-                })
-                .collect()
-        };
-        // Mined assumptions can only help when a cooperating environment would let the
-        // robot win.
-        if round.proposals.is_empty() && blame == Blame::Environment {
-            let places = mine::counterstrategy_cells(&loaded, cs);
-            let refused = self.refused_formulas();
-            let mined = mine::mined_proposal(&loaded, &game, &places, true, &refused)?;
-            round.proposals = self.unrefused(round, mined.into_iter().collect());
-            round.lap("mined assumptions (vacuity guard)", lap);
-        }
-        self.kept = Some(Kept {
-            loaded,
-            explorer: Some(explorer),
-            note: None,
-        });
-        Ok(())
-    }
-
-    /// The execution to show beside the last round: a grid task's shortest path to a
-    /// deadlock (or a lasso around a livelock) in its extracted counterstrategy; for a
-    /// continuous model, or a counterstrategy over the state budget, one execution walked
-    /// on demand after the environment's fixpoint. `None` after a realizable round.
-    ///
-    /// # Errors
-    /// The node budget, or cancellation.
-    pub fn execution(&mut self) -> Result<Option<Execution>, crate::Error> {
-        let Some(kept) = self.kept.take() else {
-            return Ok(None);
-        };
-        let Kept {
-            loaded,
-            explorer,
-            note,
-        } = kept;
-        if let Some(mut explorer) = explorer {
-            let complete = note.is_none();
-            let trace = if complete {
-                trace::trace(&loaded, &mut explorer)?
-            } else {
-                trace::explored_trace(&loaded, &mut explorer)?
-            };
-            return Ok(Some(Execution {
-                trace,
-                loaded,
-                explorer: Some(explorer),
-                note,
-            }));
-        }
-        if note.is_some() {
-            return Ok(Some(Execution {
-                trace: None,
-                loaded,
-                explorer: None,
-                note,
-            }));
-        }
-        let game = self.solve()?.game;
-        let env = Arc::new(game.solve_env()?);
-        Ok(Some(walked(loaded, game, env)?))
-    }
-
-    /// One counterstrategy execution of the task with the accepted revisions, without solving
-    /// the GR(1) game first (the environment's fixpoint decides the verdict too: the game is
-    /// determined). `None` when realizable. A grid counterstrategy within the state budget is
-    /// extracted whole; a larger one, or a continuous model's, is walked on demand.
-    ///
-    /// # Errors
-    /// The node budget, cancellation, or a game without initial positions.
-    pub fn trace(&mut self) -> Result<Option<Trace>, crate::Error> {
-        let (loaded, game) = self.revised(&self.accepted_revisions())?;
-        let env = Arc::new(game.solve_env()?);
-        let mut explorer = match Explorer::new(game, env, self.limits.state_budget) {
-            Ok(e) => e,
-            Err(CounterError::Realizable) => return Ok(None),
-            Err(e) => return Err(e.into()),
-        };
-        if !loaded.is_continuous() {
-            match explorer.expand_all() {
-                Ok(()) => return trace::trace(&loaded, &mut explorer),
-                Err(CounterError::StateBudget(_)) => {}
-                Err(e) => return Err(e.into()),
-            }
-        }
-        explorer.set_state_budget(usize::MAX);
-        trace::explored_trace(&loaded, &mut explorer)
-    }
-}
-
-/// One execution walked on demand ([`trace::explored_trace`]).
-fn walked(
-    loaded: Arc<Loaded>,
-    game: Arc<SymbolicGame>,
-    env: Arc<EnvSolution>,
-) -> Result<Execution, crate::Error> {
-    let mut explorer = match Explorer::new(game, env, usize::MAX) {
-        Ok(e) => e,
-        Err(CounterError::Game(g)) => return Err(g.into()),
-        Err(e) => {
-            return Ok(Execution {
-                trace: None,
-                loaded,
-                explorer: None,
-                note: Some(format!("no counterstrategy: {e}")),
-            });
-        }
-    };
-    let trace = trace::explored_trace(&loaded, &mut explorer)?;
-    let note = trace
-        .is_none()
-        .then(|| "no execution found within the walk's limit".to_string());
-    Ok(Execution {
-        trace,
-        loaded,
-        explorer: Some(explorer),
-        note,
-    })
 }
 
 /// `x12` → square 11.
@@ -523,7 +228,7 @@ fn square_of_name(name: &str) -> Option<u32> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::revision::{Revision, RevisionKind};
+    use crate::revision::{Cause, Revision, RevisionKind};
 
     fn proposal(cells: &[&str], formula: &str) -> Proposal {
         Proposal {
@@ -533,13 +238,10 @@ mod tests {
             inputs: vec![("door_closed".into(), true)],
             distance_m: Some(1.0),
             cells: cells.iter().map(ToString::to_string).collect(),
-            revisions: vec![Revision {
-                kind: RevisionKind::EnvSafety,
-                formula: formula.into(),
-                comment: String::new(),
-            }],
+            revisions: vec![Revision::new(RevisionKind::EnvSafety, formula, "")],
             covers: Vec::new(),
             round_committed: Vec::new(),
+            targeted: Vec::new(),
         }
     }
 

@@ -14,7 +14,7 @@
 use crate::check::{CheckReport, Loaded};
 use crate::ir::lower::Geometry;
 use crate::revision::Proposal;
-use crate::session::{Limits, Round, Session};
+use crate::session::{Limits, Round, Session, Weakening};
 use crate::strategy::counter::Explorer;
 use crate::strategy::trace::{self, Trace};
 use crate::tui::why::Why;
@@ -137,13 +137,23 @@ pub struct Analysis {
     pub why: Option<Why>,
     /// Which round of Algorithm 1 this is, as the session counts them ([`Round::number`]).
     pub round: usize,
-    /// The accepted proposals it was computed with, as the session holds them.
-    pub accepted: Vec<Proposal>,
+    /// The decisions it was computed with, as the session holds them.
+    pub decisions: Decisions,
     /// The spec's text with those revisions written in, as `specmend revise -o` writes it
     /// ([`Session::revised_text`], computed on the worker): what `w` writes. The error as the
     /// user should read it, when the revisions cannot be written into the text.
     pub revised_text: Result<Arc<str>, String>,
     pub elapsed_ms: f64,
+}
+
+/// The user's decisions a job carries, which the session is given before its round: the
+/// proposals accepted (in order) and rejected, and the guarantees dropped (weakening, when
+/// the robot is to blame).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Decisions {
+    pub accepted: Vec<Proposal>,
+    pub rejected: Vec<Proposal>,
+    pub weakened: Vec<Weakening>,
 }
 
 /// What the worker keeps between jobs: the [`Session`] of the file's current text, so a
@@ -169,8 +179,8 @@ pub struct Execution {
 }
 
 impl Analyst {
-    /// One round of the session for `source` with `accepted` revisions (and `rejected` ones,
-    /// never proposed again), opening a new session
+    /// One round of the session for `source` with the user's `decisions` (accepted revisions,
+    /// rejected ones never proposed again, dropped guarantees), opening a new session
     /// when the text, the path or the budget changed. `control` cancels the job. A grid task's
     /// execution comes with it; a continuous model's is [`Self::execution`].
     ///
@@ -180,8 +190,7 @@ impl Analyst {
         &mut self,
         source: &str,
         path: &Path,
-        accepted: &[Proposal],
-        rejected: &[Proposal],
+        decisions: &Decisions,
         limits: Limits,
         stage: &dyn Fn(String),
     ) -> Result<Analysis, crate::Error> {
@@ -206,10 +215,15 @@ impl Analyst {
             }
         }
         let session = self.session.as_mut().ok_or(crate::Error::NotATask)?;
-        session.set_decisions(accepted.to_vec(), rejected.to_vec());
+        session.set_decisions(decisions.accepted.clone(), decisions.rejected.clone());
+        session.set_weakened(decisions.weakened.clone());
         let round = session.round(&|what| stage(what.to_string()))?;
         let mut analysis = of_round(session.written(), round);
-        analysis.accepted = session.accepted().to_vec();
+        analysis.decisions = Decisions {
+            accepted: session.accepted().to_vec(),
+            rejected: session.rejected().to_vec(),
+            weakened: session.weakened().to_vec(),
+        };
         analysis.revised_text = session
             .revised_text()
             .map(Arc::from)
@@ -259,7 +273,11 @@ pub fn analyse(
 ) -> Result<(Analysis, Option<Deferred>), crate::Error> {
     let mut analyst = Analyst::default();
     let limits = Limits::new(node_budget, crate::session::DEFAULT_STATE_BUDGET);
-    let analysis = analyst.analyse(source, path, accepted, &[], limits, stage)?;
+    let decisions = Decisions {
+        accepted: accepted.to_vec(),
+        ..Decisions::default()
+    };
+    let analysis = analyst.analyse(source, path, &decisions, limits, stage)?;
     let deferred = if analysis.pending {
         analyst.session.map(|session| Deferred { session })
     } else {
@@ -299,7 +317,7 @@ fn of_round(written: &crate::check::Loaded, round: Round) -> Analysis {
             .diagnosis
             .map(|d| Why::new(d, written.task.as_ref().map(|(task, _)| task))),
         round: number,
-        accepted: Vec::new(),
+        decisions: Decisions::default(),
         revised_text: Err("not computed".into()),
         elapsed_ms: 0.0,
     }

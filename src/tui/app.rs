@@ -12,9 +12,11 @@ pub use drive::{Drive, inputs_label};
 pub use play::{Play, command_label};
 
 use super::analysis::Analysis;
+use super::analysis::Decisions;
 use super::theme::Theme;
 use super::worker::{Done, Job, Update};
 use crate::revision::Proposal;
+use crate::session::Weakening;
 use std::path::PathBuf;
 use std::sync::Arc;
 
@@ -98,6 +100,9 @@ pub struct App {
     pub accepted: Vec<Proposal>,
     /// Rejected proposals, in the order they were rejected: never proposed again.
     pub rejected: Vec<Proposal>,
+    /// Guarantees dropped from the why view (weakening, when the robot is to blame), in the
+    /// order they were dropped.
+    pub weakened: Vec<Weakening>,
     /// The next result moves the selection to its first open proposal (after an accept).
     select_open: bool,
     pub selected: usize,
@@ -150,8 +155,9 @@ pub struct App {
     pub overwrite_armed: bool,
     /// A free name beside the file, offered when the revised copy's name is taken.
     pub alternative: Option<PathBuf>,
-    /// The accepted revisions as of the last successful write (`None`: never written).
-    pub written_accepted: Option<Vec<Proposal>>,
+    /// The accepted revisions and dropped guarantees as of the last successful write
+    /// (`None`: never written).
+    pub written_decisions: Option<(Vec<Proposal>, Vec<Weakening>)>,
     /// `q` asked whether to write the unwritten revisions first.
     pub quit_asked: bool,
     /// Every status message of the session, oldest first ([`Self::log_message`]).
@@ -175,6 +181,7 @@ impl App {
             error: None,
             accepted: Vec::new(),
             rejected: Vec::new(),
+            weakened: Vec::new(),
             select_open: false,
             selected: 0,
             expanded: false,
@@ -204,7 +211,7 @@ impl App {
             written_text: None,
             overwrite_armed: false,
             alternative: None,
-            written_accepted: None,
+            written_decisions: None,
             quit_asked: false,
             log: Vec::new(),
             log_open: false,
@@ -302,21 +309,13 @@ impl App {
         self.analysis.as_ref().map_or(1, |a| a.round)
     }
 
-    /// The accepted proposals of the result on screen (a cancel goes back to them).
-    fn shown_accepted(&self) -> Vec<Proposal> {
-        self.analysis
-            .as_ref()
-            .map_or_else(Vec::new, |a| a.accepted.clone())
-    }
-
     /// Whether the result on screen was computed with the decisions the user has made (no
     /// toggle is still being synthesized): its revised text is theirs.
     pub fn result_is_current(&self) -> bool {
         !self.busy
-            && self
-                .analysis
-                .as_ref()
-                .is_some_and(|a| a.accepted == self.accepted)
+            && self.analysis.as_ref().is_some_and(|a| {
+                a.decisions.accepted == self.accepted && a.decisions.weakened == self.weakened
+            })
     }
 
     /// `w`: the write of the result on screen's revised text, or, while the result for the
@@ -359,8 +358,11 @@ impl App {
             generation: self.generation,
             source: self.source.clone(),
             path: self.path.clone(),
-            accepted: self.accepted.clone(),
-            rejected: self.rejected.clone(),
+            decisions: Decisions {
+                accepted: self.accepted.clone(),
+                rejected: self.rejected.clone(),
+                weakened: self.weakened.clone(),
+            },
             node_budget: self.node_budget,
             state_budget: self.state_budget,
         }
@@ -451,9 +453,11 @@ impl App {
         self.generation += 1;
         self.busy = false;
         self.stage = None;
-        let shown = self.shown_accepted();
-        if self.accepted != shown {
-            self.accepted = shown;
+        if let Some(shown) = self.analysis.as_ref().map(|a| a.decisions.clone())
+            && (shown.accepted != self.accepted || shown.weakened != self.weakened)
+        {
+            self.accepted = shown.accepted;
+            self.weakened = shown.weakened;
             self.select_open = false;
         }
         self.write_when_ready = None;

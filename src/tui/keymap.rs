@@ -49,7 +49,7 @@ impl Binding {
 
 /// Every binding of the main view: the key dispatch reads it ([`action_of`]) and the help
 /// overlay lists it, so the two cannot disagree.
-pub const KEYMAP: [Binding; 25] = [
+pub const KEYMAP: [Binding; 26] = [
     Binding {
         keys: &[Key::Char('q'), Key::CtrlC],
         action: Some(Action::Quit),
@@ -175,6 +175,12 @@ pub const KEYMAP: [Binding; 25] = [
         action: Some(Action::Play),
         label: "p",
         what: "play the robot (the environment if realizable): ← → enter",
+    },
+    Binding {
+        keys: &[],
+        action: None,
+        label: "d, u",
+        what: "in why: drop the selected guarantee / put it back",
     },
     Binding {
         keys: &[],

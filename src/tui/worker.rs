@@ -11,9 +11,8 @@
 //! The worker keeps one [`Analyst`] (the library's session of the file's current text)
 //! across jobs: toggling a revision re-solves the game extended in place.
 
-use super::analysis::{Analysis, Analyst, Counter, Execution};
+use super::analysis::{Analysis, Analyst, Counter, Decisions, Execution};
 use crate::game::ops::Control;
-use crate::revision::Proposal;
 use crate::session::Limits;
 use std::path::PathBuf;
 use std::sync::mpsc::{Receiver, Sender, channel};
@@ -25,10 +24,8 @@ pub struct Job {
     pub generation: u64,
     pub source: std::sync::Arc<str>,
     pub path: PathBuf,
-    /// The accepted proposals, in the order they were accepted.
-    pub accepted: Vec<Proposal>,
-    /// The rejected proposals: a round does not propose them again.
-    pub rejected: Vec<Proposal>,
+    /// The user's decisions: accepted and rejected proposals, dropped guarantees.
+    pub decisions: Decisions,
     /// Largest BDD the synthesis may build.
     pub node_budget: usize,
     /// Largest counterstrategy extracted whole.
@@ -260,14 +257,7 @@ fn run_stages(
     let analysis = guarded(analyst, |analyst| {
         injected_fault();
         analyst
-            .analyse(
-                &job.source,
-                &job.path,
-                &job.accepted,
-                &job.rejected,
-                limits,
-                stage,
-            )
+            .analyse(&job.source, &job.path, &job.decisions, limits, stage)
             .map(Box::new)
             .map_err(|e| e.to_string())
     });

@@ -58,14 +58,7 @@ pub fn settle_verdict(app: &mut App) {
 fn settle_in(app: &mut App, analyst: &mut specmend::tui::analysis::Analyst, with_execution: bool) {
     let job = app.job();
     let limits = specmend::session::Limits::new(job.node_budget, job.state_budget);
-    match analyst.analyse(
-        &job.source,
-        &job.path,
-        &job.accepted,
-        &job.rejected,
-        limits,
-        &|_| {},
-    ) {
+    match analyst.analyse(&job.source, &job.path, &job.decisions, limits, &|_| {}) {
         Ok(analysis) => {
             let pending = analysis.pending;
             app.finished(job.generation, Update::Analysis(Ok(Box::new(analysis))));

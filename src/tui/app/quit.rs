@@ -5,21 +5,27 @@
 use super::{App, Effect, Key};
 
 impl App {
-    /// How many accepted revisions the last successful write does not hold (0: quitting
-    /// loses nothing).
+    /// How many decisions (accepted revisions, dropped guarantees) the last successful write
+    /// does not hold (0: quitting loses nothing).
     pub fn unwritten(&self) -> usize {
-        if self.written_accepted.as_ref() == Some(&self.accepted) {
+        let now = (self.accepted.clone(), self.weakened.clone());
+        if self.written_decisions.as_ref() == Some(&now) {
             0
         } else {
-            self.accepted.len()
+            self.accepted.len() + self.weakened.len()
         }
     }
 
     /// "2 accepted revisions are not written." (the quit question's first line).
     pub fn unwritten_sentence(&self) -> String {
+        let what = match (self.accepted.is_empty(), self.weakened.is_empty()) {
+            (_, true) => "accepted revision",
+            (true, false) => "dropped guarantee",
+            (false, false) => "decision",
+        };
         match self.unwritten() {
-            1 => "1 accepted revision is not written.".to_string(),
-            n => format!("{n} accepted revisions are not written."),
+            1 => format!("1 {what} is not written."),
+            n => format!("{n} {what}s are not written."),
         }
     }
 

@@ -4,6 +4,8 @@
 //! diagnosis, and with `y`.
 
 use super::{App, Effect};
+use crate::diagnosis::Blame;
+use crate::session::Weakening;
 use crate::tui::keymap::Key;
 use crate::tui::why::Why;
 
@@ -47,7 +49,8 @@ impl App {
     }
 
     /// Why view keys: `↑ ↓` (`k j`) select a line of the core, `e` opens the editor at it,
-    /// `esc`, `q` or `y` close the view. `?`, `t` and Ctrl-C keep it open and do what they do
+    /// `d` drops it (weakening: only a guarantee, only when the robot is to blame), `u` puts
+    /// the last dropped line back, `esc`, `q` or `y` close the view. `?`, `t` and Ctrl-C keep it open and do what they do
     /// in the main view; any other key closes it, then does what it does in the main view.
     pub(super) fn why_key(&mut self, key: Key) -> Option<Effect> {
         let (why, line) = self.why_shown()?;
@@ -62,6 +65,8 @@ impl App {
             Key::Up | Key::Char('k') => self.why = Some(line.saturating_sub(1)),
             Key::Down | Key::Char('j') => self.why = Some((line + 1).min(last)),
             Key::Char('e') => return Some(self.edit(file_line)),
+            Key::Char('d') => return Some(self.weaken(line)),
+            Key::Char('u') => return Some(self.unweaken()),
             Key::Esc | Key::Char('y') | Key::Char('q') => self.why = None,
             Key::Char('?' | 't') | Key::CtrlC => return None,
             _ => {
@@ -70,5 +75,50 @@ impl App {
             }
         }
         Some(Effect::None)
+    }
+
+    /// `d` in the why view: drops line `line` of the core (the session's weakening; the
+    /// revised text leaves it out), when it is a guarantee and the robot is to blame: no
+    /// assumption about the environment can fix the task then, so what the robot promises
+    /// must change.
+    fn weaken(&mut self, line: usize) -> Effect {
+        let Some((why, _)) = self.why_shown() else {
+            return Effect::None;
+        };
+        let d = &why.diagnosis;
+        let Some(core_line) = d.core.get(line) else {
+            return Effect::None;
+        };
+        let refusal = if d.blame != Some(Blame::Robot) {
+            Some(
+                "only when the robot is to blame is a guarantee dropped: here assumptions about the environment can fix the task",
+            )
+        } else if !core_line.part.section.is_guarantee() {
+            Some("only a guarantee (what the robot promises) can be dropped")
+        } else {
+            None
+        };
+        if let Some(why_not) = refusal {
+            self.say_of_result(why_not);
+            return Effect::None;
+        }
+        let weakening = Weakening::of_core_line(core_line, &self.weakened);
+        self.message = Some(weakening.sentence());
+        self.weakened.push(weakening);
+        Effect::Synthesize
+    }
+
+    /// `u` in the why view: the last dropped guarantee is put back.
+    fn unweaken(&mut self) -> Effect {
+        match self.weakened.pop() {
+            Some(w) => {
+                self.message = Some(format!("line {} is back: `{}`", w.line, w.formula));
+                Effect::Synthesize
+            }
+            None => {
+                self.say_of_result("no dropped guarantee to put back");
+                Effect::None
+            }
+        }
     }
 }

@@ -59,9 +59,26 @@ fn draw_revisions(frame: &mut Frame<'_>, app: &App, area: Rect) {
     let t = &app.theme;
     let mut lines: Vec<Line<'_>> = Vec::new();
     let entries = app.entries();
+    // Guarantees dropped in the why view: what the robot no longer promises.
+    for w in &app.weakened {
+        lines.push(Line::styled(
+            format!(
+                "[d] dropped line {} ({} #{}): {}",
+                w.line,
+                w.section,
+                w.index + 1,
+                w.formula
+            ),
+            t.style(Role::Selected),
+        ));
+    }
     if entries.is_empty() {
         let text = match &app.analysis {
-            Some(a) if a.report.realizable => "The task is realizable: nothing to revise.",
+            Some(a) if a.report.realizable => crate::session::words::outcome(
+                true,
+                a.report.vacuous,
+                app.accepted.is_empty() && app.weakened.is_empty(),
+            ),
             Some(a) => a
                 .why_no_revisions
                 .as_deref()

@@ -79,10 +79,15 @@ fn explanation<'a>(app: &'a App, d: &'a Diagnosis) -> Vec<Line<'a>> {
     }
     lines.push(Line::styled(
         format!(
-            "core, {} (↑ ↓, e edits, esc closes):",
+            "core, {} (↑ ↓, e edits, {}esc closes):",
             match d.core.len() {
                 1 => "1 line".to_string(),
                 n => format!("{n} lines"),
+            },
+            if d.blame == Some(Blame::Robot) {
+                "d drops it, "
+            } else {
+                ""
             }
         ),
         t.style(Role::Title),
