@@ -22,7 +22,7 @@ use app::{App, Effect, Key, Msg};
 use crossterm::event::{
     self, Event, KeyCode, KeyEventKind, KeyModifiers, MouseButton, MouseEventKind,
 };
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::Duration;
 
 /// Runs the UI on the terminal; the exit code is 0, or 2 when the terminal fails.
@@ -461,7 +461,7 @@ fn write_file(app: &mut App, target: PathBuf, armed: bool) {
         && *existing != text
         && !(ours || armed)
     {
-        let alternative = free_name(&target);
+        let alternative = crate::save::free_name(&target);
         app.overwrite_armed = true;
         app.message = Some(format!(
             "{} exists and was not written by this session: w replaces it, n writes {} instead",
@@ -487,16 +487,4 @@ fn write_file(app: &mut App, target: PathBuf, armed: bool) {
         }
         Err(e) => format!("not written to {}: {e}", target.display()),
     });
-}
-
-/// `task.revised.toml` → the first of `task.revised-2.toml`, `task.revised-3.toml`, … that
-/// does not exist.
-fn free_name(target: &Path) -> PathBuf {
-    let stem = target
-        .file_stem()
-        .map_or_else(|| "task".into(), |s| s.to_string_lossy().into_owned());
-    (2..10_000)
-        .map(|k| target.with_file_name(format!("{stem}-{k}.toml")))
-        .find(|p| !p.exists())
-        .unwrap_or_else(|| target.to_path_buf())
 }

@@ -725,11 +725,7 @@ impl App {
 
     /// The revised file's path: `FILE.revised.toml`.
     pub fn revised_path(&self) -> PathBuf {
-        let stem = self
-            .path
-            .file_stem()
-            .map_or_else(|| "task".into(), |s| s.to_string_lossy().into_owned());
-        self.path.with_file_name(format!("{stem}.revised.toml"))
+        crate::save::revised_path(&self.path)
     }
 }
 
