@@ -35,6 +35,7 @@ pub mod partition;
 mod relprod;
 mod restrict;
 pub mod solve;
+pub mod starts;
 pub mod symbolic;
 
 pub use solve::{InitialVerdict, Solution};

@@ -52,6 +52,35 @@ impl SymbolicGame {
         Ok(!stopped && self.initial_verdict(&solution.win)?.realizable)
     }
 
+    /// [`Self::decide`], with the solution when realizable (`None` when not), `Z` started at
+    /// `upper` instead of at every position, and each `μY` at `lower` instead of empty. A
+    /// diagnosis's trials start where solved games left off instead of at the top and the
+    /// bottom; only the winning region of the solution is meaningful then (its rings are
+    /// those above `lower`).
+    ///
+    /// `upper` must contain this game's `Win` and be mapped into itself by its operator, as
+    /// the winning region of a game with the same encoding, fewer guarantees and more
+    /// assumptions is (this game's operator is pointwise smaller than that game's, whose
+    /// fixpoint `upper` is): the iterates then shrink from `upper` to `Win`, and the
+    /// recycling of `X` sets stays sound. `lower` must lie in every goal's `μY` at every `Z`
+    /// iterate, as the winning region `W` of a game with more guarantees and fewer
+    /// assumptions does: `W ⊆ Y'_i(W) ⊆ Y_i(W) ⊆ Y_i(Z)` for every `Z ⊇ Win ⊇ W` (that game's
+    /// `μY` at its own fixpoint holds its `Win`, this game's operator is pointwise larger,
+    /// and `μY` grows with `Z`). Starting below the least fixpoint and growing, each `μY`
+    /// still ends at it.
+    ///
+    /// # Errors
+    /// The node budget, or cancellation.
+    pub fn decide_within(
+        &self,
+        upper: Option<&Bdd>,
+        lower: Option<&Bdd>,
+    ) -> Result<Option<Solution>, GameError> {
+        let bounds = Bounds { upper, lower };
+        let (solution, stopped) = self.chained_fixpoint(&self.objective(), bounds)?;
+        Ok((!stopped && self.initial_verdict(&solution.win)?.realizable).then_some(solution))
+    }
+
     /// `νZ. ∧i μY. ∨j νX. Pre((G_i ∧ Z') ∨ Y' ∨ (¬A_j ∧ X'))` for `objective`'s goals `G`,
     /// assumptions `A` and predecessor (eq. (5) for [`Self::solve`]; the cooperative game of
     /// [`Self::cooperative_win`]). With `early`, it stops (returning `true`) at the first `Z`
@@ -81,7 +110,7 @@ impl SymbolicGame {
             // Within a pass every goal's `μY` reads the same `Z`: they are independent and run
             // on the machine's cores (the BDDs are plain data; each thread builds its own).
             let passes = parallel_map(objective.goals.len(), |i| {
-                self.goal_pass(objective, i, &z, &z_next, previous[i].as_ref())
+                self.goal_pass(objective, i, &z, &z_next, previous[i].as_ref(), None)
             });
             let mut new_z = self.valid.clone();
             let mut all_rings = Vec::with_capacity(objective.goals.len());
@@ -108,6 +137,65 @@ impl SymbolicGame {
         }
     }
 
+    /// The fixpoint of [`Self::decide_within`]: the goals' `μY` one after another, each
+    /// against the `Z` the goals before it already shrank, stopping (returning `true`) as
+    /// soon as the initial rule fails on that `Z`. A chaotic iteration of the same monotone
+    /// operator from above: every iterate contains `Win`, and a `Z` that no goal shrinks is a
+    /// post-fixpoint, so it is `Win`. Fewer goal passes than [`Self::fixpoint`] (which runs
+    /// a pass's goals side by side on the machine's cores), and an unrealizable trial stops
+    /// at the first goal that loses a start. Only the winning region is returned (no rings).
+    fn chained_fixpoint(
+        &self,
+        objective: &Objective,
+        bounds: Bounds<'_>,
+    ) -> Result<(Solution, bool), GameError> {
+        let ops = &self.ops;
+        let goals = objective.goals.len();
+        let mut z = match bounds.upper {
+            Some(u) => ops.and(u, &self.valid)?,
+            None => self.valid.clone(),
+        };
+        let mut previous: Vec<Option<RecycledXs>> = vec![None; goals];
+        let mut cpre_calls = 0;
+        let mut unchanged = 0;
+        let mut stopped = false;
+        for i in (0..goals).cycle() {
+            if unchanged == goals {
+                break;
+            }
+            let z_next = self.enc.prime(&z);
+            let pass = self.goal_pass(
+                objective,
+                i,
+                &z,
+                &z_next,
+                previous[i].as_ref(),
+                bounds.lower,
+            )?;
+            cpre_calls += pass.cpre_calls;
+            previous[i] = Some((pass.xs_of_steps, pass.last_xs));
+            let new_z = ops.and(&z, &pass.y)?;
+            if new_z == z {
+                unchanged += 1;
+                continue;
+            }
+            // The goal shrank `Z`; its own `μY` at the smaller `Z` may shrink it again.
+            unchanged = 0;
+            z = new_z;
+            if !self.initial_verdict(&z)?.realizable {
+                stopped = true;
+                break;
+            }
+        }
+        let solution = Solution {
+            win: z,
+            rings: Vec::new(),
+            xs: Vec::new(),
+            cpre_calls,
+        };
+        Ok((solution, stopped))
+    }
+
     /// One goal's `μY. ∨j νX. CPre((Js_i ∧ Z') ∨ Y' ∨ (¬Je_j ∧ X'))` for the current `Z`.
     ///
     /// Chained (Gauss–Seidel) rather than all `j` at once: sub-step `s` solves the `νX` of
@@ -125,13 +213,17 @@ impl SymbolicGame {
         z: &Bdd,
         z_next: &Bdd,
         previous: Option<&RecycledXs>,
+        lower: Option<&Bdd>,
     ) -> Result<GoalPass, GameError> {
         let ops = &self.ops;
         let not_je = &objective.not_fair;
         let mut cpre_calls = 0;
         let goal = ops.and(&objective.goals[i], z_next)?;
         let empty = self.enc.set.mk_false();
-        let mut y = empty.clone();
+        let mut y = match lower {
+            Some(l) => ops.and(l, z)?,
+            None => empty.clone(),
+        };
         let mut rings = Vec::new();
         let mut xs_of_rings = Vec::new();
         let mut xs_of_steps = Vec::new();
@@ -371,6 +463,14 @@ pub(crate) enum Inputs {
     Adversarial,
     /// The two players together ([`SymbolicGame::cooperative_win`]: `∃x'. ρe ∧ …`).
     Cooperative,
+}
+
+/// Where a fixpoint may start instead of at the top and the bottom
+/// ([`SymbolicGame::decide_within`]).
+#[derive(Clone, Copy)]
+struct Bounds<'a> {
+    upper: Option<&'a Bdd>,
+    lower: Option<&'a Bdd>,
 }
 
 /// A goal's `X` sets of one `Z` pass, per sub-step, and per `j` the last one (computed
