@@ -27,6 +27,25 @@ mod why;
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 
+/// `--sys-init`: how a slugs file's `SYS_INIT` is read ([`crate::load::SysInitRule`]).
+#[derive(clap::ValueEnum, Clone, Copy, Debug)]
+pub(crate) enum SysInitArg {
+    /// slugs' default: for every input ENV_INIT allows, some output SYS_INIT allows must win.
+    Slugs,
+    /// slugs' --sysInitRoboticsSemantics, as LTLMoP runs slugs: every start ENV_INIT and
+    /// SYS_INIT allow must win.
+    Robotics,
+}
+
+impl From<SysInitArg> for crate::load::SysInitRule {
+    fn from(arg: SysInitArg) -> Self {
+        match arg {
+            SysInitArg::Slugs => crate::load::SysInitRule::Slugs,
+            SysInitArg::Robotics => crate::load::SysInitRule::Robotics,
+        }
+    }
+}
+
 /// The embedded default task: the paper's Example 1.
 pub const DEFAULT_SPEC: &str = include_str!("../specs/paper_example1.toml");
 /// The name the embedded default is reported under.

@@ -1,28 +1,42 @@
 //! Why a task is not realizable, for any task: who is to blame, a minimal set of the
-//! task's lines that conflict, and what dropping each of them gives.
+//! task's lines that conflict, and what deleting each of them does to the core and to the
+//! whole file.
 //!
 //! - **Blame** ([`Blame`]): the cooperative game of [`SymbolicGame::cooperative_win`]
 //!   decides whether a helping environment would let the robot win. If not, no assumption
 //!   about the environment can make the task realizable without making it vacuous.
-//! - **Core** ([`Core`]): a minimal set of the guarantees (each written formula of a
+//! - **Assumptions that cannot hold** ([`FalseAssumptions`]): starts from which the
+//!   environment cannot keep its assumptions even if the robot helps, with a minimal set of
+//!   assumption lines responsible. A person fixes these first.
+//! - **Core** ([`CoreLine`]): a minimal set of the guarantees (each written formula of a
 //!   `sys` section) that is unrealizable with all the assumptions; dropping any one of its
 //!   lines makes it realizable (QuickXplain over the monotone "unrealizable" test, each test
-//!   an early-stopping solve of the game restricted to the lines kept).
+//!   an early-stopping solve of the game restricted to the lines kept). Each line is a
+//!   [`CoreRole::Conflict`] or only [`CoreRole::KeepsAssumptions`], and says what the core
+//!   ([`Dropping`]) and the whole file ([`FileVerdict`]) become without it.
 //! - For a **vacuous** task (realizable only because the robot can make the environment
 //!   break its assumptions) the core is a minimal set of assumptions the robot can force
 //!   false; for a task with **no initial position** it is a minimal set of contradicting
 //!   init lines.
+//!
+//! Every sentence and label a user reads about a diagnosis is written in [`words`].
 
 pub mod analyses;
+mod assumptions;
 mod core;
-mod words;
+mod guarantees;
+mod lines;
+mod no_start;
+mod trials;
+mod vacuous;
+pub mod words;
 
 use crate::game::cooperative::Together;
 use crate::game::{GameError, Solution, SymbolicGame};
-use crate::ir::logic::{InitRule, Part, Section};
+use crate::ir::logic::{InitRule, Part};
 use crate::load::Loaded;
 use serde::Serialize;
-use std::collections::BTreeSet;
+use std::cell::RefCell;
 
 pub use words::section_name;
 
@@ -52,20 +66,39 @@ impl Default for Options {
 #[derive(Clone, Debug, Serialize)]
 pub struct Diagnosis {
     pub realizable: bool,
-    /// Realizable only because the robot can make the environment break its assumptions.
+    /// Realizable only because the robot can make the environment break its assumptions
+    /// (what `check` computes: false when unrealizable, and when there is no start).
     pub vacuous: bool,
     pub verdict: Verdict,
+    /// The verdict in a few words ([`words::headline`]).
+    pub headline: String,
+    /// How the initial positions were quantified.
+    pub sys_init: SysInit,
     /// Who must change for the task to be realizable (absent when it is realizable and not
     /// vacuous).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub blame: Option<Blame>,
-    /// One minimal conflicting set of lines (empty when realizable and not vacuous).
+    /// Assumptions that cannot hold from some start even if the robot helps (what to fix
+    /// first), when there are such starts.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub false_assumptions: Option<FalseAssumptions>,
+    /// slugs' rule: input valuations that env init allows and no output valuation allowed by
+    /// sys init goes with (each makes the file unrealizable by itself), and the sys init
+    /// lines that constrain the inputs.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub input_constraints: Option<InputConstraints>,
+    /// One minimal conflicting set of lines (empty when realizable and not vacuous), the
+    /// lines whose deletion fixes the file first.
     pub core: Vec<CoreLine>,
     /// When the robot is to blame: a minimal set of guarantees that loses even when the
-    /// environment helps (the core is searched among them first). `dropping` is not judged
-    /// for these lines.
+    /// environment helps, from a start that loses the game (the core is searched among them
+    /// first).
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub together_core: Vec<CoreLine>,
+    /// When some lines of the core only keep the assumptions: a minimal set of assumptions
+    /// the robot could make the environment break without them.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub breakable_assumptions: Vec<CoreLine>,
     /// With `--all`: every core found, up to the bound.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub cores: Option<Vec<Vec<CoreLine>>>,
@@ -75,6 +108,9 @@ pub struct Diagnosis {
     pub starts: Starts,
     /// The diagnosis in sentences, most important first.
     pub sentences: Vec<String>,
+    /// What deleting each line of the core from the file does, in sentences: the fixes
+    /// first, then the lines that leave another conflict, grouped by it.
+    pub deletions: Vec<String>,
     /// slugs' analyses, with `Options::analyses`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub analyses: Option<analyses::Analyses>,
@@ -92,6 +128,27 @@ pub enum Verdict {
     Unrealizable,
     /// No position satisfies the init sections.
     NoInitialPosition,
+}
+
+/// How the initial positions are quantified (`--sys-init` for slugs files).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SysInit {
+    /// slugs' default: every input valuation allowed by env init has an output valuation
+    /// allowed by sys init that wins.
+    Slugs,
+    /// Every position allowed by env init and sys init wins (TOML tasks; slugs'
+    /// `--sysInitRoboticsSemantics`).
+    Robotics,
+}
+
+impl From<InitRule> for SysInit {
+    fn from(rule: InitRule) -> Self {
+        match rule {
+            InitRule::Slugs => SysInit::Slugs,
+            InitRule::Robotics => SysInit::Robotics,
+        }
+    }
 }
 
 /// Who is to blame for an unrealizable (or vacuous) task.
@@ -128,35 +185,95 @@ pub struct CoreLine {
     pub formula: String,
     /// What the core becomes without this line.
     pub dropping: Dropping,
+    /// What the whole file becomes without this line alone: the verdict `check` gives of
+    /// the file with the line deleted.
+    pub dropping_from_file: FileVerdict,
+    /// When the file without this line still fails the same way (still unrealizable, still
+    /// without a start): the lines of a conflicting set it keeps, the rest of the core with
+    /// what takes this line's place (not always minimal), in the file's order.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub another_conflict: Vec<LineRef>,
+    /// In the core of an unrealizable task: whether the line is part of the conflict or only
+    /// keeps the robot from making the environment break its assumptions.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub role: Option<CoreRole>,
+    /// A sys init line of a slugs file that constrains the inputs: some input valuation has
+    /// no output valuation it allows.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub constrains_inputs: bool,
     #[serde(skip)]
     pub part: Part,
 }
 
-impl CoreLine {
-    /// `line 12 (sys.safety #1): F`.
-    pub fn summary(&self) -> String {
-        format!(
-            "line {} ({} #{}): {}",
-            self.line,
-            self.section,
-            self.index + 1,
-            self.formula
-        )
-    }
+/// Where a formula is: its section, its 0-based position there, its 1-based line (a TOML
+/// list may hold several formulas on one line).
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize)]
+pub struct LineRef {
+    pub line: usize,
+    pub section: String,
+    pub index: usize,
 }
 
 /// What a core becomes without one of its lines.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Dropping {
-    /// Realizable, and the environment can still keep its assumptions: a fix.
+    /// Realizable, and the environment can still keep its assumptions (for a core of
+    /// assumptions: the environment can keep the rest).
     Realizable,
     /// Realizable only because the robot can then make the environment break its
-    /// assumptions: no fix.
+    /// assumptions.
     Vacuous,
-    /// Still failing (only for the init lines of a task with no initial position, where
-    /// the test is not realizability).
+    /// Still failing: the init lines of a task with no initial position (where the test is
+    /// not realizability), and the lines of a core that loses only with a helping
+    /// environment and stays unrealizable without one of them.
     Conflicting,
+}
+
+/// What `check` says of a file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FileVerdict {
+    /// Realizable and not vacuous (also a slugs file without initial inputs, which `check`
+    /// calls realizable as slugs does).
+    Realizable,
+    /// Realizable only vacuously.
+    Vacuous,
+    /// Unrealizable (also a task without a start under the robotics rule).
+    Unrealizable,
+}
+
+/// The part a line plays in the core of an unrealizable task.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CoreRole {
+    /// Not a [`CoreRole::KeepsAssumptions`] line: part of what cannot be met.
+    Conflict,
+    /// Without it the rest of the core is realizable only vacuously, and the robot could
+    /// make the environment break its assumptions from a start where it cannot now.
+    KeepsAssumptions,
+}
+
+/// Assumptions that cannot hold from some starts whatever the robot does.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct FalseAssumptions {
+    /// A minimal set of assumption lines that already cannot hold from some start, even if
+    /// the robot helps (`dropping` is `realizable`: without any one the rest can hold).
+    pub lines: Vec<CoreLine>,
+    /// The starts from which the assumptions cannot hold (positions; input valuations under
+    /// slugs' rule).
+    #[serde(serialize_with = "crate::game::count::serialize")]
+    pub starts: f64,
+}
+
+/// slugs' rule: what sys init says about the inputs.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct InputConstraints {
+    /// Input valuations env init allows with no output valuation sys init allows.
+    #[serde(serialize_with = "crate::game::count::serialize")]
+    pub inputs_without_start: f64,
+    /// The sys init lines of the cores that constrain the inputs.
+    pub lines: Vec<CoreLine>,
 }
 
 /// The initial positions and how many lose.
@@ -218,139 +335,78 @@ fn diagnosis_of(
         realizable: false,
         vacuous: false,
         verdict: Verdict::Unrealizable,
+        headline: String::new(),
+        sys_init: game.init_rule.into(),
         blame: None,
+        false_assumptions: None,
+        input_constraints: None,
         core: Vec::new(),
         together_core: Vec::new(),
+        breakable_assumptions: Vec::new(),
         cores: None,
         cores_complete: None,
         starts: Starts::default(),
         sentences: Vec::new(),
+        deletions: Vec::new(),
         analyses: None,
         solves: 0,
     };
+    let trials = RefCell::new(trials::Trials::new(game, solution)?);
+    let context = Context {
+        loaded,
+        game,
+        solution,
+        options,
+        trials: &trials,
+    };
     if !game.has_initial_position()? {
-        return no_initial_position(loaded, game, options, diagnosis);
-    }
-    let verdict = game.initial_verdict(&solution.win)?;
-    diagnosis.starts.total = verdict.initial_positions;
-    diagnosis.starts.losing = verdict.initial_positions - verdict.winning_initial;
-    if verdict.realizable {
-        diagnosis.realizable = true;
-        let force = game.env_can_force()?;
-        if !game.is_vacuous(&solution.win, &force)? {
-            diagnosis.verdict = Verdict::Realizable;
-            diagnosis.sentences = vec!["The specification is realizable.".to_string()];
-            return Ok(diagnosis);
-        }
-        return vacuous(loaded, game, solution, options, diagnosis);
-    }
-    let computed;
-    let together = match together {
-        Some(t) => &t.win,
-        None => {
-            computed = game.cooperative_win()?;
-            &computed
-        }
-    };
-    let together_verdict = game.initial_verdict(together)?;
-    diagnosis.starts.losing_together =
-        together_verdict.initial_positions - together_verdict.winning_initial;
-    let blame = if together_verdict.realizable {
-        Blame::Environment
+        no_start::diagnose(&context, &mut diagnosis)?;
     } else {
-        Blame::Robot
-    };
-    diagnosis.blame = Some(blame);
-    let losing = match blame {
-        Blame::Robot => game.ops.and_not(&game.init, together)?,
-        Blame::Environment => game.ops.and_not(&game.init, &solution.win)?,
-    };
-    if let Some((_, layout)) = &loaded.task {
-        let cells = crate::strategy::zones::cells_of(game, layout.cell, &losing, CELL_LIMIT)?;
-        diagnosis.starts.cells = cells.into_iter().map(|c| layout.cell_name(c)).collect();
+        let verdict = game.initial_verdict(&solution.win)?;
+        diagnosis.starts.total = verdict.initial_positions;
+        diagnosis.starts.losing = verdict.initial_positions - verdict.winning_initial;
+        if verdict.realizable {
+            diagnosis.realizable = true;
+            diagnosis.vacuous = game.is_vacuous(&solution.win, &game.env_can_force()?)?;
+            if diagnosis.vacuous {
+                vacuous::diagnose(&context, &mut diagnosis)?;
+            } else {
+                diagnosis.verdict = Verdict::Realizable;
+            }
+        } else {
+            guarantees::diagnose(&context, together, &mut diagnosis)?;
+        }
     }
-
-    // Under the robotics rule `sys.init` says where the robot starts, a fact of the world:
-    // dropping such a line adds starts that must win too (the test would not be monotone),
-    // so those lines stay in every subset tried.
-    let candidates: &[Section] = match game.init_rule {
-        InitRule::Robotics => &[Section::SysSafety, Section::SysLiveness],
-        InitRule::Slugs => &Section::GUARANTEES,
-    };
-    let mut items = written(loaded, game, candidates);
-    let mut solves = 0;
-    if blame == Blame::Robot {
-        // The lines that lose even with a helping environment (a minimal set, by the same
-        // search over the cooperative game); the core is then searched with them first, so
-        // it is one of their subsets (QuickXplain keeps earlier items in preference).
-        let mut together_test = |kept: &[usize]| -> Result<bool, GameError> {
-            solves += 1;
-            let smaller = game.restricted(&complement(&items, kept))?;
-            let together = smaller.cooperative_win()?;
-            Ok(!smaller.initial_verdict(&together)?.realizable)
-        };
-        let (found, _) = search(&items, Options::default(), &mut together_test)?;
-        let together_core = found.into_iter().next().unwrap_or_default();
-        diagnosis.together_core = lines_of(
-            loaded,
-            &items,
-            std::slice::from_ref(&together_core),
-            Dropping::Realizable,
-        )
-        .remove(0);
-        let first = together_core.iter().map(|&k| items[k]);
-        let rest = (0..items.len())
-            .filter(|k| !together_core.contains(k))
-            .map(|k| items[k]);
-        items = first.chain(rest).collect();
-    }
-    let mut test = |kept: &[usize]| -> Result<bool, GameError> {
-        solves += 1;
-        let dropped = complement(&items, kept);
-        Ok(!game.restricted(&dropped)?.decide()?)
-    };
-    let mut search = core::Search::new(&mut test);
-    let (cores, complete) = find_cores(&mut search, items.len(), options)?;
-    let mut described = Vec::with_capacity(cores.len());
-    for core in &cores {
-        described.push(describe_guarantees(
-            loaded,
-            game,
-            &items,
-            core,
-            &mut search,
-        )?);
-    }
-    drop(search);
-    diagnosis.solves = solves;
-    diagnosis.record(described, complete, options);
-    diagnosis.sentences = words::unrealizable(loaded, &diagnosis);
+    diagnosis.solves += trials.borrow().solves;
+    diagnosis.headline = words::headline(&diagnosis);
+    diagnosis.sentences = words::sentences(loaded, &diagnosis);
+    diagnosis.deletions = words::deletions(&diagnosis);
     Ok(diagnosis)
 }
 
+/// What every part of one diagnosis reads.
+struct Context<'a> {
+    loaded: &'a Loaded,
+    game: &'a SymbolicGame,
+    solution: &'a Solution,
+    options: Options,
+    trials: &'a RefCell<trials::Trials<'a>>,
+}
+
 /// The line of `d`'s core to drop when the robot is to blame and its promises must change:
-/// the first whose removal from the whole task makes it realizable and not vacuous, else
-/// the first whose removal from the core does (the next diagnosis finds the next conflict).
-/// `None` when no line of the core is such a fix.
+/// the first whose deletion from the whole file makes it realizable and not vacuous
+/// ([`CoreLine::dropping_from_file`]), else the first whose removal from the core does
+/// (the next diagnosis finds the next conflict). `None` when no line of the core is such a
+/// fix. `game` is the game `d` diagnosed; its verdicts are already in `d`.
 ///
 /// # Errors
-/// The node budget, or cancellation.
-pub fn weakening(game: &SymbolicGame, d: &Diagnosis) -> Result<Option<CoreLine>, GameError> {
-    for line in &d.core {
-        if line.dropping != Dropping::Realizable {
-            continue;
-        }
-        let smaller = game.restricted(&BTreeSet::from([line.part]))?;
-        let solution = smaller.solve()?;
-        if smaller.initial_verdict(&solution.win)?.realizable
-            && !smaller.is_vacuous(&solution.win, &smaller.env_can_force()?)?
-        {
-            return Ok(Some(line.clone()));
-        }
-    }
+/// None any more (the verdicts of the file without each line are part of the diagnosis);
+/// the `Result` stays for the callers.
+pub fn weakening(_game: &SymbolicGame, d: &Diagnosis) -> Result<Option<CoreLine>, GameError> {
     Ok(d.core
         .iter()
-        .find(|l| l.dropping == Dropping::Realizable)
+        .find(|l| l.dropping_from_file == FileVerdict::Realizable)
+        .or_else(|| d.core.iter().find(|l| l.dropping == Dropping::Realizable))
         .cloned())
 }
 
@@ -367,88 +423,6 @@ pub fn blame(game: &SymbolicGame, together: &Together) -> Result<Blame, GameErro
     })
 }
 
-/// The written formulas of `sections` (a formula a reader added, such as a structuredslugs
-/// range constraint, is always kept).
-fn written(loaded: &Loaded, game: &SymbolicGame, sections: &[Section]) -> Vec<Part> {
-    sections
-        .iter()
-        .flat_map(|&section| {
-            (0..game.formula_count(section)).map(move |index| Part { section, index })
-        })
-        .filter(|part| loaded.game.origins.contains_key(part))
-        .collect()
-}
-
-/// The items not in `kept`, as parts to drop.
-fn complement(items: &[Part], kept: &[usize]) -> BTreeSet<Part> {
-    items
-        .iter()
-        .enumerate()
-        .filter(|(i, _)| !kept.contains(i))
-        .map(|(_, p)| *p)
-        .collect()
-}
-
-/// One core, or every core up to the bound with `options.all`; the items must conflict.
-fn search(
-    items: &[Part],
-    options: Options,
-    test: &mut dyn FnMut(&[usize]) -> Result<bool, GameError>,
-) -> Result<(Vec<Vec<usize>>, bool), GameError> {
-    find_cores(&mut core::Search::new(test), items.len(), options)
-}
-
-/// [`search`] on a search whose remembered answers the caller goes on using.
-fn find_cores(
-    search: &mut core::Search<'_, GameError>,
-    items: usize,
-    options: Options,
-) -> Result<(Vec<Vec<usize>>, bool), GameError> {
-    let indices: Vec<usize> = (0..items).collect();
-    if options.all {
-        search.all_cores(&indices, options.bound.max(1))
-    } else {
-        Ok((vec![search.one_core(&indices)?], true))
-    }
-}
-
-/// A guarantee core's lines, each with what the core becomes without it. Whether the rest
-/// conflicts is asked of `search` (the core search has usually answered it already); its
-/// vacuity needs the environment's forcing fixpoint, and under slugs' rule the winning
-/// region too (the robotics rule's starts do not depend on it).
-fn describe_guarantees(
-    loaded: &Loaded,
-    game: &SymbolicGame,
-    items: &[Part],
-    core: &[usize],
-    search: &mut core::Search<'_, GameError>,
-) -> Result<Vec<CoreLine>, GameError> {
-    let mut lines = Vec::with_capacity(core.len());
-    for &k in core {
-        let kept: Vec<usize> = core.iter().copied().filter(|&i| i != k).collect();
-        let dropping = if search.conflicts(&kept.iter().copied().collect())? {
-            Dropping::Conflicting
-        } else if rest_is_vacuous(game, &complement(items, &kept))? {
-            Dropping::Vacuous
-        } else {
-            Dropping::Realizable
-        };
-        lines.push(line_of(loaded, items[k], dropping));
-    }
-    Ok(lines)
-}
-
-/// Whether `game` without `dropped`, known to be realizable, is vacuous.
-fn rest_is_vacuous(game: &SymbolicGame, dropped: &BTreeSet<Part>) -> Result<bool, GameError> {
-    let smaller = game.restricted(dropped)?;
-    let force = smaller.env_can_force()?;
-    match smaller.init_rule {
-        // The starts are all of `init`: `win` is not read.
-        InitRule::Robotics => smaller.is_vacuous(&smaller.init, &force),
-        InitRule::Slugs => smaller.is_vacuous(&smaller.solve()?.win, &force),
-    }
-}
-
 impl Diagnosis {
     /// Keeps the first of `cores` as the core, and all of them with `options.all`.
     fn record(&mut self, cores: Vec<Vec<CoreLine>>, complete: bool, options: Options) {
@@ -459,103 +433,3 @@ impl Diagnosis {
         }
     }
 }
-
-/// Each core (indices into `items`) as its lines, all with the same `dropping`.
-fn lines_of(
-    loaded: &Loaded,
-    items: &[Part],
-    cores: &[Vec<usize>],
-    dropping: Dropping,
-) -> Vec<Vec<CoreLine>> {
-    cores
-        .iter()
-        .map(|core| {
-            core.iter()
-                .map(|&k| line_of(loaded, items[k], dropping))
-                .collect()
-        })
-        .collect()
-}
-
-fn line_of(loaded: &Loaded, part: Part, dropping: Dropping) -> CoreLine {
-    let origin = loaded.game.origins.get(&part);
-    CoreLine {
-        section: section_name(loaded, part.section).to_string(),
-        index: part.index,
-        line: origin.map_or(0, |o| o.line),
-        formula: origin.map(|o| o.text.clone()).unwrap_or_default(),
-        dropping,
-        part,
-    }
-}
-
-/// A realizable but vacuous task: a minimal set of assumptions the robot can make the
-/// environment break from some start (fewer assumptions are easier to keep, so the test is
-/// monotone).
-fn vacuous(
-    loaded: &Loaded,
-    game: &SymbolicGame,
-    solution: &Solution,
-    options: Options,
-    mut diagnosis: Diagnosis,
-) -> Result<Diagnosis, GameError> {
-    diagnosis.verdict = Verdict::Vacuous;
-    diagnosis.blame = Some(Blame::Environment);
-    let items = written(loaded, game, &Section::ASSUMPTIONS);
-    let mut solves = 0;
-    let mut test = |kept: &[usize]| -> Result<bool, GameError> {
-        solves += 1;
-        let smaller = game.restricted(&complement(&items, kept))?;
-        smaller.is_vacuous(&solution.win, &smaller.env_can_force()?)
-    };
-    let (cores, complete) = search(&items, options, &mut test)?;
-    diagnosis.solves = solves;
-    let described = lines_of(loaded, &items, &cores, Dropping::Realizable);
-    diagnosis.record(described, complete, options);
-    diagnosis.sentences = words::vacuous(&diagnosis);
-    Ok(diagnosis)
-}
-
-/// No position satisfies the init sections: a minimal set of init lines that contradict
-/// each other (under slugs' rule, of `ENV_INIT`: the file is then trivially realizable).
-fn no_initial_position(
-    loaded: &Loaded,
-    game: &SymbolicGame,
-    options: Options,
-    mut diagnosis: Diagnosis,
-) -> Result<Diagnosis, GameError> {
-    diagnosis.verdict = Verdict::NoInitialPosition;
-    let sections: &[Section] = match game.init_rule {
-        InitRule::Robotics => &[Section::EnvInit, Section::SysInit],
-        InitRule::Slugs => &[Section::EnvInit],
-    };
-    // slugs' rule calls a file without initial inputs realizable (for every input
-    // valuation allowed there is nothing to show): vacuously.
-    diagnosis.realizable = game.init_rule == InitRule::Slugs;
-    diagnosis.vacuous = diagnosis.realizable;
-    let items = written(loaded, game, sections);
-    let mut solves = 0;
-    let mut test = |kept: &[usize]| -> Result<bool, GameError> {
-        solves += 1;
-        Ok(!game
-            .restricted(&complement(&items, kept))?
-            .has_initial_position()?)
-    };
-    let (cores, complete) = search(&items, options, &mut test)?;
-    diagnosis.solves = solves;
-    let described = lines_of(loaded, &items, &cores, Dropping::Conflicting);
-    let robot_line = described
-        .first()
-        .is_some_and(|core| core.iter().any(|l| l.part.section.is_guarantee()));
-    diagnosis.blame = Some(if robot_line {
-        Blame::Robot
-    } else {
-        Blame::Environment
-    });
-    diagnosis.record(described, complete, options);
-    diagnosis.sentences = words::no_initial_position(&diagnosis);
-    Ok(diagnosis)
-}
-
-/// Most cells named in a diagnosis.
-const CELL_LIMIT: usize = 64;

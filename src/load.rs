@@ -2,7 +2,7 @@
 //! [`lower`] (a continuous model's abstraction is built here), slugs files through
 //! [`slugs`].
 
-use crate::ir::logic::{Game, Origin, Origins, Part, Section};
+use crate::ir::logic::{Game, InitRule, Origin, Origins, Part, Section};
 use crate::ir::lower::{self, Layout};
 use crate::slugs;
 use crate::spec::{self, Task};
@@ -27,6 +27,50 @@ impl Loaded {
             matches!(layout.geometry, crate::ir::lower::Geometry::Continuous(_))
         })
     }
+}
+
+/// How a slugs file's initial positions are quantified (`--sys-init`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SysInitRule {
+    /// slugs' default: every input valuation `ENV_INIT` allows has an output valuation
+    /// `SYS_INIT` allows that wins (`∀i. θe(i) → ∃o. θs(i,o) ∧ Win(i,o)`).
+    Slugs,
+    /// slugs' `--sysInitRoboticsSemantics`, as LTLMoP runs slugs: every position `ENV_INIT`
+    /// and `SYS_INIT` allow wins (`∀i,o. θe ∧ θs → Win`), and there is one (without one,
+    /// specmend says there is no initial position where slugs says realizable). What a TOML
+    /// task's rule always is: its `sys.init` says where the robot starts.
+    Robotics,
+}
+
+/// `loaded` with its initial positions quantified by `rule` (`None`: the format's own rule,
+/// slugs' default for slugs files). A TOML task is always read by the robotics rule.
+///
+/// # Errors
+/// `Some(SysInitRule::Slugs)` for a TOML task, located at the start of `path`.
+pub fn with_sys_init(
+    mut loaded: Loaded,
+    rule: Option<SysInitRule>,
+    path: &Path,
+) -> Result<Loaded, crate::Error> {
+    match (rule, loaded.task.is_some()) {
+        (None, _) | (Some(SysInitRule::Robotics), true) => {}
+        (Some(SysInitRule::Slugs), true) => {
+            let path = path.display().to_string();
+            let message = "--sys-init slugs applies to slugs files: a TOML task's sys.init \
+                           says where the robot starts, and every such start must win";
+            return Err(crate::slugs::SlugsError {
+                rendered: format!("{path}: error: {message}"),
+                path,
+                line: 1,
+                column: 1,
+                message: message.to_string(),
+            }
+            .into());
+        }
+        (Some(SysInitRule::Slugs), false) => loaded.game.init_rule = InitRule::Slugs,
+        (Some(SysInitRule::Robotics), false) => loaded.game.init_rule = InitRule::Robotics,
+    }
+    Ok(loaded)
 }
 
 /// Reads a spec file's text into a game; the format is chosen by `path`'s extension

@@ -11,9 +11,11 @@
 mod external;
 
 use specmend::check::{DEFAULT_NODE_BUDGET, check_source};
-use specmend::diagnosis::{self, Blame, CoreLine, Diagnosis, Dropping, Options, Verdict};
+use specmend::diagnosis::{
+    self, Blame, CoreLine, Diagnosis, Dropping, FileVerdict, Options, Verdict,
+};
 use specmend::game::SymbolicGame;
-use specmend::ir::logic::Part;
+use specmend::ir::logic::{Part, Section};
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
@@ -32,6 +34,36 @@ const SLOW: &[&str] = &[
     "generated/moving_obstacle_24x24_8glitches.structuredslugs",
     "generated/moving_obstacle_32x32_12glitches.structuredslugs",
 ];
+
+/// The corpus files slugs decides (not `unknown` in `verdicts.tsv`), with the `.slugsin`
+/// slugs' compiler made beside each generated `.structuredslugs`.
+fn decided_corpus() -> Vec<String> {
+    let table = std::fs::read_to_string(corpus().join("verdicts.tsv")).expect("verdicts.tsv");
+    let mut files = Vec::new();
+    for line in table.lines().skip(1) {
+        let cols: Vec<&str> = line.split('\t').collect();
+        if cols.get(1) == Some(&"unknown") {
+            continue;
+        }
+        files.push(cols[0].to_string());
+        if let Some(stem) = cols[0].strip_suffix(".structuredslugs") {
+            let twin = format!("{stem}.slugsin");
+            if corpus().join(&twin).is_file() {
+                files.push(twin);
+            }
+        }
+    }
+    files
+}
+
+/// Whether `file` is one of [`SLOW`] or its compiled twin.
+fn slow(file: &str) -> bool {
+    SLOW.iter().any(|s| {
+        file == *s
+            || s.strip_suffix(".structuredslugs")
+                .is_some_and(|stem| file == format!("{stem}.slugsin"))
+    })
+}
 
 /// The corpus files slugs calls unrealizable.
 fn unrealizable_corpus() -> Vec<String> {
@@ -67,7 +99,7 @@ fn droppable(source: &str, path: &Path) -> Vec<Part> {
 }
 
 /// `source` without the formulas `dropped`: a slugs file loses their lines; a TOML task
-/// loses their entries in its `[sys]` lists (comments and layout kept by `toml_edit`).
+/// loses their entries in its lists (comments and layout kept by `toml_edit`).
 fn without(source: &str, path: &Path, dropped: &BTreeSet<Part>) -> String {
     let loaded = specmend::load::load(source, path).unwrap();
     if loaded.task.is_none() {
@@ -83,10 +115,14 @@ fn without(source: &str, path: &Path, dropped: &BTreeSet<Part>) -> String {
             .join("\n");
     }
     let mut doc: toml_edit::DocumentMut = source.parse().unwrap();
-    for (key, section) in [
-        ("init", specmend::ir::logic::Section::SysInit),
-        ("safety", specmend::ir::logic::Section::SysSafety),
-        ("liveness", specmend::ir::logic::Section::SysLiveness),
+    use specmend::ir::logic::Section;
+    for (table, key, section) in [
+        ("sys", "init", Section::SysInit),
+        ("sys", "safety", Section::SysSafety),
+        ("sys", "liveness", Section::SysLiveness),
+        ("env", "init", Section::EnvInit),
+        ("env", "safety", Section::EnvSafety),
+        ("env", "liveness", Section::EnvLiveness),
     ] {
         let mut indices: Vec<usize> = dropped
             .iter()
@@ -94,9 +130,17 @@ fn without(source: &str, path: &Path, dropped: &BTreeSet<Part>) -> String {
             .map(|p| p.index)
             .collect();
         indices.sort_unstable();
-        let Some(list) = doc["sys"][key].as_array_mut() else {
-            assert!(indices.is_empty(), "{key} is not a list");
+        if indices.is_empty() {
             continue;
+        }
+        if doc[table][key].is_str() {
+            // A one-formula init written as a string.
+            assert_eq!(indices, [0], "{table}.{key}");
+            doc[table][key] = toml_edit::value(toml_edit::Array::new());
+            continue;
+        }
+        let Some(list) = doc[table][key].as_array_mut() else {
+            panic!("{table}.{key} is not a list");
         };
         for i in indices.into_iter().rev() {
             list.remove(i);
@@ -197,4 +241,154 @@ fn the_slowest_unrealizable_corpus_files_get_a_confirmed_core() {
     }
     let files: Vec<PathBuf> = SLOW.iter().map(|f| corpus().join(f)).collect();
     confirm_files(&files);
+}
+
+/// What `check` says of a file, in the words of `dropping_from_file`.
+fn file_verdict(r: &specmend::check::CheckReport) -> FileVerdict {
+    match (r.realizable, r.vacuous) {
+        (true, false) => FileVerdict::Realizable,
+        (true, true) => FileVerdict::Vacuous,
+        (false, _) => FileVerdict::Unrealizable,
+    }
+}
+
+/// Confirms every `dropping_from_file` of one file's diagnosis by checking the file with the
+/// line deleted, and every `another_conflict` by checking it with only those guarantees (or
+/// init lines) left; returns what is wrong and how many lines were confirmed.
+fn confirm_deletions(source: &str, path: &Path, d: &Diagnosis) -> (Vec<String>, usize) {
+    let mut lines: Vec<&CoreLine> = d.core.iter().collect();
+    lines.extend(&d.together_core);
+    lines.extend(&d.breakable_assumptions);
+    lines.extend(d.false_assumptions.iter().flat_map(|f| &f.lines));
+    lines.sort_by_key(|l| l.part);
+    lines.dedup_by_key(|l| l.part);
+    let loaded = specmend::load::load(source, path).unwrap();
+    let part_of = |r: &specmend::diagnosis::LineRef| {
+        loaded
+            .game
+            .origins
+            .iter()
+            .find(|(p, o)| {
+                o.line == r.line
+                    && p.index == r.index
+                    && diagnosis::section_name(&loaded, p.section) == r.section
+            })
+            .map(|(p, _)| *p)
+    };
+    let mut wrong = Vec::new();
+    for line in &lines {
+        let edited = without(source, path, &BTreeSet::from([line.part]));
+        match check_source(&edited, path) {
+            Ok(r) if file_verdict(&r) == line.dropping_from_file => {}
+            other => wrong.push(format!(
+                "deleting line {} ({}) is {:?}, check of the edited file: {other:?}",
+                line.line,
+                line.place(),
+                line.dropping_from_file
+            )),
+        }
+        if line.another_conflict.is_empty() {
+            continue;
+        }
+        let kept: BTreeSet<Part> = line.another_conflict.iter().filter_map(part_of).collect();
+        if kept.contains(&line.part) || kept.len() != line.another_conflict.len() {
+            wrong.push(format!(
+                "line {}: other conflict {:?}",
+                line.line, line.another_conflict
+            ));
+            continue;
+        }
+        let no_start = d.verdict == Verdict::NoInitialPosition;
+        let others: BTreeSet<Part> = loaded
+            .game
+            .origins
+            .keys()
+            .filter(|p| {
+                if no_start {
+                    matches!(p.section, Section::EnvInit | Section::SysInit)
+                } else {
+                    p.section.is_guarantee()
+                        && (loaded.task.is_none() || p.section != Section::SysInit)
+                }
+            })
+            .filter(|p| !kept.contains(p))
+            .copied()
+            .collect();
+        let alone = without(source, path, &others);
+        let fails = match check_source(&alone, path) {
+            Ok(r) if no_start => r.initial_positions == 0.0,
+            Ok(r) => !r.realizable,
+            Err(_) => false,
+        };
+        if !fails {
+            wrong.push(format!(
+                "line {}: the other conflict {:?} alone does not fail",
+                line.line, line.another_conflict
+            ));
+        }
+    }
+    (wrong, lines.len())
+}
+
+#[test]
+fn every_deletion_label_is_true_of_the_file() {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(root().join("specs"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    files.sort();
+    if !external::absent("slugs") {
+        let mut skipped = Vec::new();
+        for file in decided_corpus() {
+            if slow(&file) {
+                skipped.push(file);
+            } else {
+                files.push(corpus().join(file));
+            }
+        }
+        // The skip is said, not silent (`--ignored` runs them).
+        use std::io::Write;
+        let _ = writeln!(
+            std::io::stderr(),
+            "skipped (minutes each; slugs' unknown files are not listed): {}",
+            skipped.join(", ")
+        );
+    }
+    confirm_all_deletions(&files);
+}
+
+#[test]
+#[ignore = "minutes: the corpus's slowest files"]
+fn every_deletion_label_of_the_slowest_corpus_files_is_true_of_the_file() {
+    if external::absent("slugs") {
+        return;
+    }
+    let files: Vec<PathBuf> = decided_corpus()
+        .into_iter()
+        .filter(|f| slow(f))
+        .map(|f| corpus().join(f))
+        .collect();
+    confirm_all_deletions(&files);
+}
+
+fn confirm_all_deletions(files: &[PathBuf]) {
+    let mut wrong = Vec::new();
+    let mut confirmed = 0;
+    let mut diagnosed = 0;
+    for file in files {
+        let source = std::fs::read_to_string(file).unwrap();
+        let report = check_source(&source, file).unwrap();
+        if report.realizable && !report.vacuous && report.initial_positions > 0.0 {
+            continue;
+        }
+        let d = diagnose(&source, file);
+        diagnosed += 1;
+        let (w, n) = confirm_deletions(&source, file, &d);
+        println!("{}: {:?}, {n} lines confirmed", file.display(), d.verdict);
+        confirmed += n;
+        wrong.extend(w.into_iter().map(|w| format!("{}: {w}", file.display())));
+    }
+    println!("{diagnosed} files diagnosed, {confirmed} deletions confirmed");
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+    assert!(files.is_empty() || confirmed > 0);
 }

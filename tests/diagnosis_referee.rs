@@ -8,7 +8,7 @@
 mod referee;
 
 use referee::generator::{Task, random_task};
-use referee::solver::{solve, together_wins};
+use referee::solver::{initial_wins, solve, together_wins};
 use specmend::check::DEFAULT_NODE_BUDGET;
 use specmend::diagnosis::{self, Blame, CoreLine, Diagnosis, Dropping, Options, Verdict};
 use specmend::game::SymbolicGame;
@@ -75,17 +75,32 @@ fn judge_core(task: &Task, core: &[CoreLine]) -> Option<String> {
     None
 }
 
-/// The referee's judgement of the lines that lose even with a helping environment: with
-/// them alone the two players together still lose, without any one of them they win.
+/// The referee's judgement of the lines that lose even with a helping environment, from a
+/// start that loses the game as written (from any start that loses together, when every
+/// such start wins the game): with them alone the two players together still lose from one
+/// of those starts, without any one of them they win from all of them.
 fn judge_together_core(task: &Task, core: &[CoreLine]) -> Option<String> {
     const SECTIONS: [&str; 2] = ["sys.safety", "sys.liveness"];
+    let starts = initial_wins(task);
+    let losing_both: Vec<usize> = (0..starts.len())
+        .filter(|&i| !starts[i].0 && !starts[i].1)
+        .collect();
+    let targets = if losing_both.is_empty() {
+        (0..starts.len()).filter(|&i| !starts[i].1).collect()
+    } else {
+        losing_both
+    };
+    let loses = |lines: &[&CoreLine]| {
+        let together = initial_wins(&reduced(task, lines, &SECTIONS));
+        targets.iter().any(|&i| !together[i].1)
+    };
     let all: Vec<&CoreLine> = core.iter().collect();
-    if together_wins(&reduced(task, &all, &SECTIONS)) {
-        return Some("the cooperative core wins together".to_string());
+    if !loses(&all) {
+        return Some("the cooperative core wins together from every target start".to_string());
     }
     for line in core {
         let rest: Vec<&CoreLine> = core.iter().filter(|l| *l != line).collect();
-        if !together_wins(&reduced(task, &rest, &SECTIONS)) {
+        if loses(&rest) {
             return Some(format!(
                 "the cooperative core without line {} still loses together",
                 line.line

@@ -28,6 +28,11 @@ pub struct CheckArgs {
     /// next command and next state bits, read as `slugs --nonDeterministicMotion` reads it.
     #[arg(long, value_name = "BDD")]
     pub abstraction: Option<PathBuf>,
+    /// How a slugs file's SYS_INIT is read: `slugs` (slugs' default) or `robotics` (slugs'
+    /// --sysInitRoboticsSemantics, as LTLMoP runs slugs). TOML tasks are read the robotics
+    /// way.
+    #[arg(long, value_enum, value_name = "RULE")]
+    pub sys_init: Option<super::SysInitArg>,
 }
 
 /// `specmend` with no arguments: check the embedded paper example.
@@ -40,6 +45,7 @@ pub fn run_default() -> i32 {
         force: false,
         state_budget: 1_000_000,
         abstraction: None,
+        sys_init: None,
     })
 }
 
@@ -53,6 +59,7 @@ pub fn run_file(file: &std::path::Path) -> i32 {
         force: false,
         state_budget: 1_000_000,
         abstraction: None,
+        sys_init: None,
     })
 }
 
@@ -85,7 +92,11 @@ pub fn run(args: &CheckArgs) -> i32 {
 }
 
 fn report(args: &CheckArgs) -> Result<(String, CheckReport), crate::Error> {
-    let (name, loaded) = load(args.file.as_ref(), args.abstraction.as_deref())?;
+    let (name, loaded) = load(
+        args.file.as_ref(),
+        args.abstraction.as_deref(),
+        args.sys_init,
+    )?;
     let (mut report, controller) = match &args.controller {
         Some(_) => check::check_with_controller(&loaded, args.node_budget, args.state_budget)?,
         None => (check::check_game(&loaded.game, args.node_budget)?, None),
@@ -115,19 +126,22 @@ fn report(args: &CheckArgs) -> Result<(String, CheckReport), crate::Error> {
 }
 
 /// The file argument (or the embedded example) read and abstracted, with the name it is
-/// reported under; `abstraction` is `--abstraction`'s BDD for a motion `.slugsin` file.
+/// reported under; `abstraction` is `--abstraction`'s BDD for a motion `.slugsin` file,
+/// `sys_init` the `--sys-init` rule.
 ///
 /// # Errors
-/// Reading, parsing, and building the abstraction.
+/// Reading, parsing, building the abstraction, and `--sys-init slugs` for a TOML task.
 pub(super) fn load(
     file: Option<&PathBuf>,
     abstraction: Option<&Path>,
+    sys_init: Option<super::SysInitArg>,
 ) -> Result<(String, check::Loaded), crate::Error> {
     let (source, path, name) = super::source_of(file)?;
     let loaded = match abstraction {
         None => check::load_with_progress(&source, &path, &mut super::progress_bar())?,
         Some(bdd) => with_abstraction(&source, &path, bdd)?,
     };
+    let loaded = crate::load::with_sys_init(loaded, sys_init.map(Into::into), &path)?;
     Ok((name, loaded))
 }
 

@@ -1,7 +1,7 @@
 //! `specmend why FILE [--json] [--all]`: who is to blame and the minimal lines at fault.
 
 use crate::check::DEFAULT_NODE_BUDGET;
-use crate::diagnosis::{self, Diagnosis, Dropping, Options, Verdict};
+use crate::diagnosis::{self, Diagnosis, Options, Verdict};
 use crate::game::SymbolicGame;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -29,21 +29,29 @@ pub struct WhyArgs {
     /// The robot's abstraction for a `.slugsin` file in the paper's motion format.
     #[arg(long, value_name = "BDD")]
     pub abstraction: Option<PathBuf>,
+    /// How a slugs file's SYS_INIT is read: `slugs` (slugs' default) or `robotics` (slugs'
+    /// --sysInitRoboticsSemantics, as LTLMoP runs slugs). TOML tasks are read the robotics
+    /// way.
+    #[arg(long, value_enum, value_name = "RULE")]
+    pub sys_init: Option<super::SysInitArg>,
 }
 
 pub fn run(args: &WhyArgs) -> i32 {
     let started = Instant::now();
-    let result = super::check::load(args.file.as_ref(), args.abstraction.as_deref()).and_then(
-        |(name, loaded)| {
-            let game = SymbolicGame::new(&loaded.game, args.node_budget)?;
-            let options = Options {
-                all: args.all,
-                bound: args.bound,
-                analyses: args.analyze,
-            };
-            Ok((name, diagnosis::diagnose(&loaded, &game, options)?))
-        },
-    );
+    let result = super::check::load(
+        args.file.as_ref(),
+        args.abstraction.as_deref(),
+        args.sys_init,
+    )
+    .and_then(|(name, loaded)| {
+        let game = SymbolicGame::new(&loaded.game, args.node_budget)?;
+        let options = Options {
+            all: args.all,
+            bound: args.bound,
+            analyses: args.analyze,
+        };
+        Ok((name, diagnosis::diagnose(&loaded, &game, options)?))
+    });
     match result {
         Ok((name, d)) => {
             if args.json {
@@ -74,18 +82,12 @@ pub fn run(args: &WhyArgs) -> i32 {
     }
 }
 
-/// The human-readable diagnosis.
+/// The human-readable diagnosis: the library's headline and sentences, then each core's
+/// lines in a table with their labels ([`diagnosis::words`]).
 /// `seconds`: the whole run's time, printed with the number of solves.
 pub fn render(name: &str, d: &Diagnosis, seconds: Option<f64>) -> String {
-    let headline = match (d.verdict, d.blame) {
-        (Verdict::Realizable, _) => "realizable".to_string(),
-        (Verdict::Vacuous, _) => "realizable, but only vacuously".to_string(),
-        (Verdict::NoInitialPosition, _) => "no initial position".to_string(),
-        (Verdict::Unrealizable, Some(b)) => format!("unrealizable; the {} is to blame", b.word()),
-        (Verdict::Unrealizable, None) => "unrealizable".to_string(),
-    };
-    let mut out = format!("{name}: {headline}\n");
-    for sentence in &d.sentences {
+    let mut out = format!("{name}: {}\n", d.headline);
+    for sentence in d.sentences.iter().chain(&d.deletions) {
         out.push_str(&format!("  {sentence}\n"));
     }
     let cores: Vec<&Vec<diagnosis::CoreLine>> = match &d.cores {
@@ -94,26 +96,18 @@ pub fn render(name: &str, d: &Diagnosis, seconds: Option<f64>) -> String {
         None => Vec::new(),
     };
     for (k, core) in cores.iter().enumerate() {
-        let title = if cores.len() > 1 {
-            format!("core {} of {}", k + 1, cores.len())
-        } else {
-            "core".to_string()
-        };
-        out.push_str(&format!("{title} ({} lines):\n", core.len()));
-        for line in core.iter() {
-            let dropping = match line.dropping {
-                Dropping::Realizable => "drop → realizable",
-                Dropping::Vacuous => "drop → vacuous",
-                Dropping::Conflicting => "",
-            };
-            out.push_str(&format!(
-                "  line {:>4}  {:<13} {:<18} {}\n",
-                line.line,
-                format!("{} #{}", line.section, line.index + 1),
-                dropping,
-                line.formula
-            ));
-        }
+        out.push_str(&format!(
+            "{}:\n",
+            diagnosis::words::core_title(k + 1, cores.len(), core.len())
+        ));
+        out.push_str(&table(core, d.verdict));
+    }
+    if !d.together_core.is_empty() {
+        out.push_str(&format!(
+            "{}:\n",
+            diagnosis::words::together_title(d.together_core.len())
+        ));
+        out.push_str(&table(&d.together_core, d.verdict));
     }
     if let Some(a) = &d.analyses {
         out.push_str("analyses:\n");
@@ -138,6 +132,39 @@ pub fn render(name: &str, d: &Diagnosis, seconds: Option<f64>) -> String {
     }
     if let Some(seconds) = seconds {
         out.push_str(&format!("  {} solves in {seconds:.2} s\n", d.solves));
+    }
+    out
+}
+
+/// A core's lines, one a row: line number, place, role, what the core and the file become
+/// without it, the formula. Columns as wide as their widest entry.
+fn table(core: &[diagnosis::CoreLine], verdict: Verdict) -> String {
+    let rows: Vec<[String; 5]> = core
+        .iter()
+        .map(|l| {
+            [
+                format!("line {:>4}", l.line),
+                l.place(),
+                l.role_label().to_string(),
+                l.core_label().to_string(),
+                l.file_label(verdict).to_string(),
+            ]
+        })
+        .collect();
+    let widths: Vec<usize> = (0..5)
+        .map(|c| rows.iter().map(|r| r[c].chars().count()).max().unwrap_or(0))
+        .collect();
+    let mut out = String::new();
+    for (row, line) in rows.iter().zip(core) {
+        out.push(' ');
+        for (cell, width) in row.iter().zip(&widths) {
+            if *width > 0 {
+                let pad = width - cell.chars().count();
+                out.push_str(&format!(" {cell}{}", " ".repeat(pad + 1)));
+            }
+        }
+        out.push_str(&format!(" {}", line.formula));
+        out.push('\n');
     }
     out
 }

@@ -4,7 +4,7 @@
 //! (`--analyzeSafetyLivenessInteraction`: the task's verdict with each of the environment's
 //! safety and liveness and the robot's safety and liveness switched on or off).
 
-use super::{CoreLine, Dropping};
+use super::{CoreLine, Dropping, FileVerdict};
 use crate::game::{GameError, SymbolicGame};
 use crate::ir::logic::{Part, Section};
 use crate::load::Loaded;
@@ -135,7 +135,11 @@ pub fn analyse(
                 if smaller.initial_verdict(&solution.win)?.realizable
                     && !smaller.is_vacuous(&solution.win, &smaller.env_can_force()?)?
                 {
-                    unneeded.push(super::line_of(loaded, part, Dropping::Realizable));
+                    // Realizable and not vacuous without it: what `check` says of the file
+                    // with the line deleted.
+                    let mut line = super::lines::line_of(loaded, part, Dropping::Realizable);
+                    line.dropping_from_file = FileVerdict::Realizable;
+                    unneeded.push(line);
                 }
             }
         }

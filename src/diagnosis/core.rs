@@ -18,6 +18,8 @@ pub struct Search<'t, E> {
     /// Solves run (answers not remembered).
     pub tests: usize,
     cores: Vec<Items>,
+    /// Conflicting sets found that are not known to be minimal.
+    conflicting: Vec<Items>,
 }
 
 impl<'t, E> Search<'t, E> {
@@ -28,6 +30,7 @@ impl<'t, E> Search<'t, E> {
             answers: HashMap::new(),
             tests: 0,
             cores: Vec::new(),
+            conflicting: Vec::new(),
         }
     }
 
@@ -44,10 +47,31 @@ impl<'t, E> Search<'t, E> {
         if self.cores.iter().any(|c| c.iter().all(|i| set.contains(i))) {
             return Ok(true);
         }
+        // The test is monotone: a subset of a set that does not conflict does not either,
+        // a superset of one that does, does.
+        let within = |known: &Items| known.iter().all(|i| set.contains(i));
+        if self.answers.iter().any(|(known, &c)| c && within(known)) {
+            return Ok(true);
+        }
+        let holds = |known: &Items| set.iter().all(|i| known.binary_search(i).is_ok());
+        if self.answers.iter().any(|(known, &c)| !c && holds(known)) {
+            return Ok(false);
+        }
         self.tests += 1;
         let answer = (self.test)(&key)?;
         self.answers.insert(key, answer);
         Ok(answer)
+    }
+
+    /// A conflicting set found so far (a core, or a core's rest with its
+    /// [`Self::replacement`]) that lies within `set`, the smallest.
+    pub fn conflict_within(&self, set: &BTreeSet<usize>) -> Option<Items> {
+        self.cores
+            .iter()
+            .chain(&self.conflicting)
+            .filter(|c| c.iter().all(|i| set.contains(i)))
+            .min_by_key(|c| c.len())
+            .cloned()
     }
 
     /// A minimal conflicting subset of `items`, which must conflict as a whole. `items` earlier
@@ -66,6 +90,40 @@ impl<'t, E> Search<'t, E> {
             self.cores.push(core.clone());
         }
         Ok(core)
+    }
+
+    /// A minimal set of the items outside `core` that conflicts together with the rest of
+    /// `core` once the items `left_out` (of `core`) are gone: what takes their place in the
+    /// conflict. `items` without `left_out` must conflict. QuickXplain with the rest of the
+    /// core as its background: a conflict without `left_out` usually differs from `core` in
+    /// a few lines, so this asks far fewer questions than a new core over all the items.
+    ///
+    /// # Errors
+    /// The test's.
+    pub fn replacement(
+        &mut self,
+        core: &[usize],
+        left_out: &BTreeSet<usize>,
+        items: &[usize],
+    ) -> Result<Items, E> {
+        let rest: BTreeSet<usize> = core
+            .iter()
+            .copied()
+            .filter(|i| !left_out.contains(i))
+            .collect();
+        let others: Vec<usize> = items
+            .iter()
+            .copied()
+            .filter(|i| !left_out.contains(i) && !core.contains(i))
+            .collect();
+        if others.is_empty() || self.conflicts(&rest)? {
+            return Ok(Vec::new());
+        }
+        let mut added = self.quickxplain(&rest, false, &others)?;
+        added.sort_unstable();
+        let conflict: Items = rest.iter().copied().chain(added.iter().copied()).collect();
+        self.conflicting.push(conflict);
+        Ok(added)
     }
 
     /// QuickXplain: a minimal `X ⊆ candidates` with `background ∪ X` conflicting, given that

@@ -325,6 +325,20 @@ pub fn together_wins(task: &Task) -> bool {
     !game.initial.is_empty() && game.initial.iter().all(|&v| win[v])
 }
 
+/// For each initial position, in an order that is the same for tasks that differ only in
+/// their safety and liveness sections: whether it wins the game, and whether it wins the
+/// cooperative game of [`together_wins`].
+#[allow(dead_code)]
+pub fn initial_wins(task: &Task) -> Vec<(bool, bool)> {
+    let game = build(task);
+    let win = game.win();
+    let together = game.together();
+    game.initial
+        .iter()
+        .map(|&v| (win[v], together[v]))
+        .collect()
+}
+
 /// Realizability (every initial position winning, and there is one) and vacuity.
 pub fn solve(task: &Task) -> Verdict {
     let game = build(task);
