@@ -37,6 +37,7 @@ use crate::ir::logic::{InitRule, Part};
 use crate::load::Loaded;
 use serde::Serialize;
 use std::cell::RefCell;
+use std::collections::BTreeSet;
 
 pub use words::section_name;
 
@@ -367,7 +368,8 @@ fn diagnosis_of(
         diagnosis.starts.losing = verdict.initial_positions - verdict.winning_initial;
         if verdict.realizable {
             diagnosis.realizable = true;
-            diagnosis.vacuous = game.is_vacuous(&solution.win, &game.env_can_force()?)?;
+            let force = trials.borrow_mut().force_without(&BTreeSet::new())?.win;
+            diagnosis.vacuous = game.is_vacuous(&solution.win, &force)?;
             if diagnosis.vacuous {
                 vacuous::diagnose(&context, &mut diagnosis)?;
             } else {

@@ -107,13 +107,10 @@ pub(super) fn breakable(
         .filter(|k| !keeps.contains(k))
         .collect();
     let without_keeps = complement(items, &rest);
-    let mut solves = 0;
     let mut test = |kept: &[usize]| -> Result<bool, GameError> {
-        solves += 1;
         let mut dropped = without_keeps.clone();
         dropped.extend(complement(&assumptions, kept));
-        let smaller = game.restricted(&dropped)?;
-        let now = smaller.starts_only_in(&smaller.all_starts()?, &smaller.env_can_force()?)?;
+        let now = cx.trials.borrow_mut().forced_without(&dropped)?;
         Ok(!forced.within(&now))
     };
     let mut search = Search::new(&mut test);
@@ -139,6 +136,5 @@ pub(super) fn breakable(
         &mut lines,
     )?;
     drop(search);
-    cx.trials.borrow_mut().solves += solves;
     Ok(lines)
 }

@@ -94,9 +94,10 @@ impl<'t, E> Search<'t, E> {
 
     /// A minimal set of the items outside `core` that conflicts together with the rest of
     /// `core` once the items `left_out` (of `core`) are gone: what takes their place in the
-    /// conflict. `items` without `left_out` must conflict. QuickXplain with the rest of the
-    /// core as its background: a conflict without `left_out` usually differs from `core` in
-    /// a few lines, so this asks far fewer questions than a new core over all the items.
+    /// conflict. `items` without `left_out` must conflict; earlier items are preferred, and
+    /// the first outside `core` is tried alone first. QuickXplain with the rest of the core
+    /// as its background: a conflict without `left_out` usually differs from `core` in a few
+    /// lines, so this asks far fewer questions than a new core over all the items.
     ///
     /// # Errors
     /// The test's.
@@ -118,6 +119,14 @@ impl<'t, E> Search<'t, E> {
             .collect();
         if others.is_empty() || self.conflicts(&rest)? {
             return Ok(Vec::new());
+        }
+        // The first candidate alone, as a guess (the caller orders the items by how likely
+        // each is to take the place of `left_out`): one question when it is right.
+        let mut guess = rest.clone();
+        guess.insert(others[0]);
+        if self.conflicts(&guess)? {
+            self.conflicting.push(guess.into_iter().collect());
+            return Ok(vec![others[0]]);
         }
         let mut added = self.quickxplain(&rest, false, &others)?;
         added.sort_unstable();

@@ -5,10 +5,11 @@ use super::core::Search;
 use super::trials::Trials;
 use super::{CoreLine, Dropping, FileVerdict, LineRef, section_name};
 use crate::game::{GameError, SymbolicGame};
-use crate::ir::logic::{Part, Section};
+use crate::ir::logic::{F, Formula, Part, Section};
 use crate::load::Loaded;
 use std::cell::RefCell;
-use std::collections::{BTreeSet, HashMap};
+use std::collections::{BTreeSet, HashMap, HashSet};
+use std::sync::Arc;
 
 /// The written formulas of `sections` (a formula a reader added, such as a structuredslugs
 /// range constraint, is always kept).
@@ -167,7 +168,8 @@ impl Deletions {
                 groups.push(first.to_vec());
                 continue;
             }
-            let added = search.replacement(core, &left_out, &all)?;
+            let order = by_likeness(loaded, items, &group);
+            let added = search.replacement(core, &left_out, &order)?;
             let found: Vec<usize> = core
                 .iter()
                 .copied()
@@ -210,6 +212,52 @@ impl Deletions {
         line.another_conflict.clone_from(&numbers);
         self.known
             .insert(items[k], (line.dropping_from_file, numbers));
+    }
+}
+
+/// The indices of `items`, those whose formulas share the most variables with the formulas
+/// of `group` first, then those written nearest them (a line that takes another's place in
+/// a conflict usually speaks of what it spoke of, or is written beside it).
+fn by_likeness(loaded: &Loaded, items: &[Part], group: &[usize]) -> Vec<usize> {
+    let support = |part: Part| -> BTreeSet<usize> {
+        let mut vars = BTreeSet::new();
+        if let Some(f) = loaded.game.section(part.section).get(part.index) {
+            variables(f, &mut vars, &mut HashSet::new());
+        }
+        vars
+    };
+    let line = |part: Part| loaded.game.origins.get(&part).map_or(0, |o| o.line);
+    let wanted: BTreeSet<usize> = group.iter().flat_map(|&k| support(items[k])).collect();
+    let near = |i: usize| {
+        group
+            .iter()
+            .map(|&k| line(items[i]).abs_diff(line(items[k])))
+            .min()
+            .unwrap_or(0)
+    };
+    let mut order: Vec<(usize, usize, usize)> = (0..items.len())
+        .map(|i| (support(items[i]).intersection(&wanted).count(), near(i), i))
+        .collect();
+    order.sort_by_key(|&(shared, distance, i)| (std::cmp::Reverse(shared), distance, i));
+    order.into_iter().map(|(_, _, i)| i).collect()
+}
+
+/// The variables `f` reads, into `vars` (`seen`: the shared subformulas already visited, as
+/// a slugs memory buffer shares them).
+fn variables(f: &F, vars: &mut BTreeSet<usize>, seen: &mut HashSet<*const Formula>) {
+    if !seen.insert(Arc::as_ptr(f)) {
+        return;
+    }
+    match f.as_ref() {
+        Formula::Const(_) => {}
+        Formula::In { var, .. } => {
+            vars.insert(*var);
+        }
+        Formula::Not(a) => variables(a, vars, seen),
+        Formula::And(a, b) | Formula::Or(a, b) | Formula::Xor(a, b) | Formula::Iff(a, b) => {
+            variables(a, vars, seen);
+            variables(b, vars, seen);
+        }
     }
 }
 

@@ -21,11 +21,11 @@ pub(super) fn diagnose(cx: &Context<'_>, d: &mut Diagnosis) -> Result<(), GameEr
     d.false_assumptions = assumptions::false_assumptions(cx)?;
     let game = cx.game;
     let items = written(cx.loaded, game, &[Section::EnvSafety, Section::EnvLiveness]);
-    let mut solves = 0;
     let mut test = |kept: &[usize]| -> Result<bool, GameError> {
-        solves += 1;
-        let smaller = game.restricted(&complement(&items, kept))?;
-        smaller.is_vacuous(&cx.solution.win, &smaller.env_can_force()?)
+        let dropped = complement(&items, kept);
+        let force = cx.trials.borrow_mut().force_without(&dropped)?.win;
+        game.restricted(&dropped)?
+            .is_vacuous(&cx.solution.win, &force)
     };
     let mut search = Search::new(&mut test);
     let (cores, complete) = find_cores(&mut search, items.len(), cx.options)?;
@@ -49,7 +49,6 @@ pub(super) fn diagnose(cx: &Context<'_>, d: &mut Diagnosis) -> Result<(), GameEr
         described.push(core_lines);
     }
     drop(search);
-    cx.trials.borrow_mut().solves += solves;
     d.record(described, complete, cx.options);
     Ok(())
 }

@@ -56,7 +56,9 @@ impl SymbolicGame {
     /// `upper` instead of at every position, and each `μY` at `lower` instead of empty. A
     /// diagnosis's trials start where solved games left off instead of at the top and the
     /// bottom; only the winning region of the solution is meaningful then (its rings are
-    /// those above `lower`).
+    /// those above `lower`). With `side_by_side` the goals of a pass run on the machine's
+    /// cores ([`Self::fixpoint`], for games whose passes are long); without, one after
+    /// another ([`Self::chained_fixpoint`]: fewer passes, no threads to start).
     ///
     /// `upper` must contain this game's `Win` and be mapped into itself by its operator, as
     /// the winning region of a game with the same encoding, fewer guarantees and more
@@ -75,9 +77,14 @@ impl SymbolicGame {
         &self,
         upper: Option<&Bdd>,
         lower: Option<&Bdd>,
+        side_by_side: bool,
     ) -> Result<Option<Solution>, GameError> {
         let bounds = Bounds { upper, lower };
-        let (solution, stopped) = self.chained_fixpoint(&self.objective(), bounds)?;
+        let (solution, stopped) = if side_by_side {
+            self.fixpoint_from(&self.objective(), true, bounds)?
+        } else {
+            self.chained_fixpoint(&self.objective(), bounds)?
+        };
         Ok((!stopped && self.initial_verdict(&solution.win)?.realizable).then_some(solution))
     }
 
@@ -90,6 +97,18 @@ impl SymbolicGame {
         objective: &Objective,
         early: bool,
     ) -> Result<(Solution, bool), GameError> {
+        self.fixpoint_from(objective, early, Bounds::default())
+    }
+
+    /// [`Self::fixpoint`] with `Z` started at `bounds.upper` (every position when `None`)
+    /// and each `μY` at `bounds.lower` (empty when `None`); see [`Self::decide_within`] for
+    /// what they must be.
+    fn fixpoint_from(
+        &self,
+        objective: &Objective,
+        early: bool,
+        bounds: Bounds<'_>,
+    ) -> Result<(Solution, bool), GameError> {
         let ops = &self.ops;
         let mut cpre_calls = 0;
         if trace() {
@@ -100,7 +119,10 @@ impl SymbolicGame {
                 self.enc.num_vars()
             );
         }
-        let mut z = self.enc.set.mk_true();
+        let mut z = bounds
+            .upper
+            .cloned()
+            .unwrap_or_else(|| self.enc.set.mk_true());
         // Fixed-point recycling: the `X` sets of the previous `Z` pass bound this pass's from
         // above (everything is monotone in `Z` and `Y`, and `Z` only shrinks), so each `νX`
         // starts there instead of at `Z`. `previous[i]` = (X per sub-step, the last X per `j`).
@@ -110,7 +132,14 @@ impl SymbolicGame {
             // Within a pass every goal's `μY` reads the same `Z`: they are independent and run
             // on the machine's cores (the BDDs are plain data; each thread builds its own).
             let passes = parallel_map(objective.goals.len(), |i| {
-                self.goal_pass(objective, i, &z, &z_next, previous[i].as_ref(), None)
+                self.goal_pass(
+                    objective,
+                    i,
+                    &z,
+                    &z_next,
+                    previous[i].as_ref(),
+                    bounds.lower,
+                )
             });
             let mut new_z = self.valid.clone();
             let mut all_rings = Vec::with_capacity(objective.goals.len());
@@ -311,29 +340,59 @@ impl SymbolicGame {
     /// # Errors
     /// The node budget.
     pub fn env_can_force(&self) -> Result<Bdd, GameError> {
+        self.env_can_force_within(None, None)
+    }
+
+    /// [`Self::env_can_force`] with `Z` started at `upper` instead of at every position and
+    /// each `μY` at `lower` instead of empty, the goals one after another, each against the
+    /// `Z` the goals before it shrank (a chaotic iteration of the same monotone operator
+    /// from above: the same greatest fixpoint). The environment's operator grows with the
+    /// guarantees (the robot has fewer moves) and shrinks with the assumptions: `upper` may
+    /// be the forcing region of a game with the same encoding, more guarantees and fewer
+    /// assumptions, `lower` that of a game with fewer guarantees and more assumptions (as
+    /// for [`Self::decide_within`]).
+    ///
+    /// # Errors
+    /// The node budget, or cancellation.
+    pub fn env_can_force_within(
+        &self,
+        upper: Option<&Bdd>,
+        lower: Option<&Bdd>,
+    ) -> Result<Bdd, GameError> {
         let ops = &self.ops;
-        let mut z = self.enc.set.mk_true();
-        loop {
+        let mut z = match upper {
+            Some(u) => ops.and(u, &self.valid)?,
+            None => self.valid.clone(),
+        };
+        let goals = self.env_live.len();
+        let mut unchanged = 0;
+        for je in self.env_live.iter().cycle() {
+            if unchanged == goals {
+                break;
+            }
             let z_next = self.enc.prime(&z);
-            let mut new_z = self.valid.clone();
-            for je in &self.env_live {
-                let goal = ops.and(je, &z_next)?;
-                let mut y = self.enc.set.mk_false();
-                loop {
-                    let target = ops.or(&goal, &self.enc.prime(&y))?;
-                    let new_y = ops.and(&ops.or(&y, &self.pre_env(&target)?)?, &z)?;
-                    if new_y == y {
-                        break;
-                    }
-                    y = new_y;
+            let goal = ops.and(je, &z_next)?;
+            let mut y = match lower {
+                Some(l) => ops.and(l, &z)?,
+                None => self.enc.set.mk_false(),
+            };
+            loop {
+                let target = ops.or(&goal, &self.enc.prime(&y))?;
+                let new_y = ops.and(&ops.or(&y, &self.pre_env(&target)?)?, &z)?;
+                if new_y == y {
+                    break;
                 }
-                new_z = ops.and(&new_z, &y)?;
+                y = new_y;
             }
+            let new_z = ops.and(&z, &y)?;
             if new_z == z {
-                return Ok(z);
+                unchanged += 1;
+            } else {
+                unchanged = 0;
+                z = new_z;
             }
-            z = new_z;
         }
+        Ok(z)
     }
 
     /// The initial positions that decide realizability, and how many of them win.
@@ -467,7 +526,7 @@ pub(crate) enum Inputs {
 
 /// Where a fixpoint may start instead of at the top and the bottom
 /// ([`SymbolicGame::decide_within`]).
-#[derive(Clone, Copy)]
+#[derive(Clone, Copy, Default)]
 struct Bounds<'a> {
     upper: Option<&'a Bdd>,
     lower: Option<&'a Bdd>,
