@@ -37,6 +37,23 @@ pub(crate) enum SysInitArg {
     Robotics,
 }
 
+/// The reading options of every subcommand that reads slugs files.
+#[derive(clap::Args, Clone, Copy, Debug, Default)]
+pub(crate) struct Reading {
+    /// How a slugs file's SYS_INIT is read: `slugs` (slugs' default) or `robotics` (slugs'
+    /// --sysInitRoboticsSemantics, as LTLMoP runs slugs). TOML tasks are read the robotics
+    /// way.
+    #[arg(long, value_enum, value_name = "RULE")]
+    pub sys_init: Option<SysInitArg>,
+}
+
+impl Reading {
+    /// The rule to read with (`None`: the format's own).
+    pub fn rule(self) -> Option<crate::load::SysInitRule> {
+        self.sys_init.map(Into::into)
+    }
+}
+
 impl From<SysInitArg> for crate::load::SysInitRule {
     fn from(arg: SysInitArg) -> Self {
         match arg {

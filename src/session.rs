@@ -143,11 +143,27 @@ impl Session {
         limits: Limits,
         progress: &mut dyn FnMut(usize, usize),
     ) -> Result<Session, crate::Error> {
+        Session::open_as(source, path, limits, None, progress)
+    }
+
+    /// [`Session::open`] with a slugs file's `SYS_INIT` read by `rule` (`--sys-init`;
+    /// `None`: the format's own rule, see [`crate::load::with_sys_init`]).
+    ///
+    /// # Errors
+    /// As [`Session::open`], and `--sys-init slugs` for a TOML task.
+    pub fn open_as(
+        source: String,
+        path: PathBuf,
+        limits: Limits,
+        rule: Option<crate::load::SysInitRule>,
+        progress: &mut dyn FnMut(usize, usize),
+    ) -> Result<Session, crate::Error> {
         let control = limits.control.clone();
         let loaded = check::load_with_progress(&source, &path, &mut |done, total| {
             progress(done, total);
             !control.is_cancelled()
         })?;
+        let loaded = crate::load::with_sys_init(loaded, rule, &path)?;
         let encoded = SymbolicGame::with_ops(&loaded.game, limits.ops())?;
         Ok(Session {
             source,

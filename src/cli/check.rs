@@ -28,11 +28,8 @@ pub struct CheckArgs {
     /// next command and next state bits, read as `slugs --nonDeterministicMotion` reads it.
     #[arg(long, value_name = "BDD")]
     pub abstraction: Option<PathBuf>,
-    /// How a slugs file's SYS_INIT is read: `slugs` (slugs' default) or `robotics` (slugs'
-    /// --sysInitRoboticsSemantics, as LTLMoP runs slugs). TOML tasks are read the robotics
-    /// way.
-    #[arg(long, value_enum, value_name = "RULE")]
-    pub sys_init: Option<super::SysInitArg>,
+    #[command(flatten)]
+    pub reading: super::Reading,
 }
 
 /// `specmend` with no arguments: check the embedded paper example.
@@ -45,7 +42,7 @@ pub fn run_default() -> i32 {
         force: false,
         state_budget: 1_000_000,
         abstraction: None,
-        sys_init: None,
+        reading: super::Reading::default(),
     })
 }
 
@@ -59,7 +56,7 @@ pub fn run_file(file: &std::path::Path) -> i32 {
         force: false,
         state_budget: 1_000_000,
         abstraction: None,
-        sys_init: None,
+        reading: super::Reading::default(),
     })
 }
 
@@ -95,7 +92,7 @@ fn report(args: &CheckArgs) -> Result<(String, CheckReport), crate::Error> {
     let (name, loaded) = load(
         args.file.as_ref(),
         args.abstraction.as_deref(),
-        args.sys_init,
+        args.reading.sys_init,
     )?;
     let (mut report, controller) = match &args.controller {
         Some(_) => check::check_with_controller(&loaded, args.node_budget, args.state_budget)?,

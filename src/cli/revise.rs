@@ -50,6 +50,8 @@ pub struct ReviseArgs {
     pub node_budget: usize,
     #[arg(long, default_value_t = DEFAULT_STATE_BUDGET)]
     pub state_budget: usize,
+    #[command(flatten)]
+    pub reading: super::Reading,
     /// When the robot is to blame (no assumption about the environment can help), propose
     /// dropping a guarantee of the unrealizable core: this changes what the robot promises,
     /// so `--yes` accepts it only with this flag.
@@ -88,9 +90,15 @@ fn revise(args: &ReviseArgs, answers: &Answers) -> Result<i32, crate::Error> {
     let (original, path, name) = super::source_of(args.file.as_ref())?;
     let limits = Limits::new(args.node_budget, args.state_budget);
     let mut bar = super::progress_bar();
-    let mut session = Session::open(original.clone(), path, limits, &mut |done, total| {
-        bar(done, total);
-    })?;
+    let mut session = Session::open_as(
+        original.clone(),
+        path,
+        limits,
+        args.reading.rule(),
+        &mut |done, total| {
+            bar(done, total);
+        },
+    )?;
     let mut rounds: Vec<Value> = Vec::new();
     let mut realizable = false;
     let mut vacuous = false;

@@ -19,6 +19,8 @@ pub struct TraceArgs {
     /// Largest counterstrategy (in states) to build.
     #[arg(long, default_value_t = DEFAULT_STATE_BUDGET)]
     pub state_budget: usize,
+    #[command(flatten)]
+    pub reading: super::Reading,
 }
 
 /// Exit 0 when realizable (nothing to trace), 1 with a trace or when no position satisfies
@@ -90,7 +92,7 @@ enum Outcome {
 
 fn trace(args: &TraceArgs, source: String, path: PathBuf) -> Result<Option<Trace>, crate::Error> {
     let limits = Limits::new(args.node_budget, args.state_budget);
-    let mut session = Session::open(source, path, limits, &mut |_, _| {})?;
+    let mut session = Session::open_as(source, path, limits, args.reading.rule(), &mut |_, _| {})?;
     session.trace()
 }
 

@@ -29,11 +29,8 @@ pub struct WhyArgs {
     /// The robot's abstraction for a `.slugsin` file in the paper's motion format.
     #[arg(long, value_name = "BDD")]
     pub abstraction: Option<PathBuf>,
-    /// How a slugs file's SYS_INIT is read: `slugs` (slugs' default) or `robotics` (slugs'
-    /// --sysInitRoboticsSemantics, as LTLMoP runs slugs). TOML tasks are read the robotics
-    /// way.
-    #[arg(long, value_enum, value_name = "RULE")]
-    pub sys_init: Option<super::SysInitArg>,
+    #[command(flatten)]
+    pub reading: super::Reading,
 }
 
 pub fn run(args: &WhyArgs) -> i32 {
@@ -41,7 +38,7 @@ pub fn run(args: &WhyArgs) -> i32 {
     let result = super::check::load(
         args.file.as_ref(),
         args.abstraction.as_deref(),
-        args.sys_init,
+        args.reading.sys_init,
     )
     .and_then(|(name, loaded)| {
         let game = SymbolicGame::new(&loaded.game, args.node_budget)?;
