@@ -1243,42 +1243,24 @@ fn why_panel_text(buffer: &Buffer) -> String {
 /// sentence, whole; a sentence on what dropping one line gives may be left out, since that
 /// line's row says it.
 fn says_everything(panel: &str, d: &specmend::diagnosis::Diagnosis) {
-    use specmend::diagnosis::Dropping;
-    let mut rows = Vec::new();
     for l in &d.core {
-        let dropping = match l.dropping {
-            Dropping::Realizable => "drop it → realizable",
-            Dropping::Vacuous => "drop it → realizable only vacuously: no fix",
-            Dropping::Conflicting => "part of the conflict",
-        };
+        let labels: Vec<&str> = [l.role_label(), l.core_label(), l.file_label(d.verdict)]
+            .into_iter()
+            .filter(|label| !label.is_empty())
+            .collect();
         let row = format!(
-            "line {} {} #{} {} ({dropping})",
+            "line {} {} #{} {} ({})",
             l.line,
             l.section,
             l.index + 1,
-            l.formula
+            l.formula,
+            labels.join(" · ")
         );
         assert!(panel.contains(&row), "`{row}` in {panel}");
-        rows.push((
-            format!("line {} ({} #{})", l.line, l.section, l.index + 1),
-            l.dropping,
-        ));
     }
-    for sentence in &d.sentences {
+    for sentence in d.sentences.iter().chain(&d.deletions) {
         let sentence = sentence.split_whitespace().collect::<Vec<_>>().join(" ");
-        let said_by_its_row = rows.iter().any(|(at, dropping)| {
-            let about = sentence.to_lowercase().contains(&at.to_lowercase());
-            about
-                && match dropping {
-                    Dropping::Realizable => sentence.ends_with("is realizable."),
-                    Dropping::Vacuous => sentence.contains("only vacuously"),
-                    Dropping::Conflicting => sentence.contains("part of the conflict"),
-                }
-        });
-        assert!(
-            panel.contains(&sentence) || said_by_its_row,
-            "`{sentence}` in {panel}"
-        );
+        assert!(panel.contains(&sentence), "`{sentence}` in {panel}");
     }
 }
 
@@ -1364,20 +1346,21 @@ fn the_why_view_when_the_robot_is_to_blame() {
 
     let buffer = frame(&app, 80, 24);
     let shown = text(&buffer);
-    assert!(shown.contains("┌ why: the robot is to blame ─"), "{shown}");
+    assert!(
+        shown.contains("┌ why: unrealizable; the robot is to blame"),
+        "{shown}"
+    );
     let panel = why_panel_text(&buffer);
-    says_everything(&panel, d);
+    // Everything is said on a screen tall enough to hold it all.
+    says_everything(&why_panel_text(&frame(&app, 80, 40)), d);
     let door_line = core[0].1;
     assert!(
         panel.contains(&format!(
-            "line {door_line} sys.safety #1 !door' (drop it → realizable)"
+            "line {door_line} sys.safety #1 !door' (conflict ·"
         )),
         "{panel}"
     );
-    assert!(
-        panel.contains("Losing even if the environment helps: 30 of 30"),
-        "{panel}"
-    );
+    assert!(panel.contains("30 of 30 initial positions"), "{panel}");
     // The first line names the door (x17, square 16); room B is not highlighted.
     let door = 16;
     let room_b = app
@@ -1492,12 +1475,12 @@ safety = ["x15 & E -> door_open'", "x16 & E -> door_open'"]"#,
     let buffer = frame(&app, 80, 24);
     let shown = text(&buffer);
     assert!(
-        shown.contains("┌ why: the environment is to blame ─"),
+        shown.contains("┌ why: unrealizable; the environment is to blame"),
         "{shown}"
     );
     let panel = why_panel_text(&buffer);
     assert!(panel.starts_with(specmend::session::NONE_FOUND), "{panel}");
-    says_everything(&panel, &why.diagnosis);
+    says_everything(&why_panel_text(&frame(&app, 80, 40)), &why.diagnosis);
     assert!(!why.diagnosis.core.is_empty());
     for line in &why.diagnosis.core {
         let in_file = source.lines().nth(line.line - 1).unwrap();

@@ -216,16 +216,27 @@ fn cause(lines: &[&CoreLine]) -> String {
     };
     let goals = of(&[Section::SysLiveness]);
     let rules = of(&[Section::SysInit, Section::SysSafety]);
+    let keeping = match rules.len() {
+        0 => String::new(),
+        _ => list(&rules),
+    };
     match (goals.is_empty(), rules.len()) {
         (true, 0) => "the robot loses with no guarantee at all".to_string(),
-        (true, 1) => format!("the robot cannot keep {}", list(&rules)),
-        (true, _) => format!("the robot cannot keep {} together", list(&rules)),
-        (false, 0) => format!("the robot cannot reach {} again and again", list(&goals)),
-        (false, _) => format!(
-            "the robot cannot reach {} again and again while keeping {}",
-            list(&goals),
-            list(&rules)
-        ),
+        (true, n) => {
+            let together = if n == 1 { "" } else { " together" };
+            format!("the robot cannot keep {keeping}{together}")
+        }
+        (false, n) => {
+            let keeping = if n == 0 {
+                String::new()
+            } else {
+                format!(" while keeping {keeping}")
+            };
+            format!(
+                "the robot cannot reach {} again and again{keeping}",
+                list(&goals)
+            )
+        }
     }
 }
 

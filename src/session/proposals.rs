@@ -13,6 +13,10 @@ use crate::revision::effect::{self, Effect};
 use crate::revision::slugs_text::Syntax;
 use crate::revision::{Cause, Proposal, Revision, mine, propose, zone};
 use crate::strategy::counter::{CounterError, Explorer};
+
+/// The stages of a round's timing report that more than one kind of round runs.
+const DEADLOCK_STAGE: &str = "deadlock zones and their revisions";
+const MINED_STAGE: &str = "mined assumptions (vacuity guard)";
 use crate::strategy::cuts;
 use std::collections::BTreeSet;
 use std::sync::Arc;
@@ -40,7 +44,7 @@ impl Session {
         let refused = round.refused > 0;
         round.set_zone_proposals(proposals);
         round.findings = Findings::Zones(stats);
-        round.lap("deadlock zones and their revisions", lap);
+        round.lap(DEADLOCK_STAGE, lap);
         if round.proposals.is_empty() && blame == Blame::Environment {
             let places = mine::regions(&loaded);
             let formulas = self.refused_formulas();
@@ -48,7 +52,7 @@ impl Session {
             let mined =
                 mine::mined_proposal(&loaded, game, solution, &places, false, &formulas, budget)?;
             round.proposals = self.unrefused(round, mined.into_iter().collect());
-            round.lap("mined assumptions (vacuity guard)", lap);
+            round.lap(MINED_STAGE, lap);
         }
         self.kept = Some(Kept {
             loaded,
@@ -79,7 +83,7 @@ impl Session {
             let mined =
                 mine::mined_slugs_proposal(&loaded, game, solution, syntax, &refused, budget)?;
             round.proposals = self.unrefused(round, mined.into_iter().collect());
-            round.lap("mined assumptions (vacuity guard)", lap);
+            round.lap(MINED_STAGE, lap);
         }
         self.kept = Some(Kept {
             loaded,
@@ -195,7 +199,7 @@ impl Session {
             Err(CounterError::StateBudget(n)) => {
                 round.findings = Findings::OverStateBudget { budget: n };
                 let (proposals, stats) = zone::zone_proposals(&loaded, &game, solution)?;
-                round.lap("deadlock zones and their revisions", lap);
+                round.lap(DEADLOCK_STAGE, lap);
                 let proposals = self.unrefused(round, proposals);
                 let refused = round.refused > 0;
                 round.set_zone_proposals(proposals);
@@ -207,7 +211,7 @@ impl Session {
                         &loaded, &game, solution, &places, true, &formulas, budget,
                     )?;
                     round.proposals = self.unrefused(round, mined.into_iter().collect());
-                    round.lap("mined assumptions (vacuity guard)", lap);
+                    round.lap(MINED_STAGE, lap);
                 }
                 if round.proposals.is_empty() {
                     round.why_none = Some(format!(
@@ -224,7 +228,8 @@ impl Session {
                     loaded,
                     explorer: Some(explorer),
                     note: Some(format!(
-                        "the counterstrategy has more than {n} states: one execution is walked on demand"
+                        "the counterstrategy is too large to build whole (over {n} states): one \
+                         execution is walked on demand"
                     )),
                 });
                 return Ok(refused);
@@ -335,7 +340,7 @@ impl Session {
             let mined =
                 mine::mined_proposal(&loaded, &game, solution, &places, true, &formulas, budget)?;
             round.proposals = self.unrefused(round, mined.into_iter().collect());
-            round.lap("mined assumptions (vacuity guard)", lap);
+            round.lap(MINED_STAGE, lap);
         }
         self.kept = Some(Kept {
             loaded,

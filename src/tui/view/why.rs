@@ -1,18 +1,16 @@
-//! The why view, in the side panel: who is to blame (its title) and why in the diagnosis's
-//! own sentences, the initial cells that lose, and the core's lines quoted from the file with
-//! their line numbers and sections and what dropping each gives. The selected line's
+//! The why view, in the side panel: the verdict and who is to blame (its title) and why in
+//! the diagnosis's own sentences, and the core's lines quoted from the file with their line
+//! numbers, sections, roles and what deleting each does to the core and to the file (the
+//! labels of `specmend why`, from [`crate::diagnosis::words`]). The selected line's
 //! squares are highlighted on the map ([`super::map`]).
 
-use crate::diagnosis::{Blame, CoreLine, Diagnosis, Dropping, Verdict};
+use crate::diagnosis::{Blame, CoreLine, Diagnosis, Verdict, words};
 use crate::tui::app::App;
 use crate::tui::theme::Role;
 use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::text::Line;
 use ratatui::widgets::{Block, Borders, Paragraph, Wrap};
-
-/// Most characters of losing cell names listed.
-const CELL_NAMES: usize = 160;
 
 /// The why panel in `area`: the explanation, then the core's lines, scrolled to keep the
 /// selected one in view.
@@ -31,10 +29,7 @@ pub fn draw(frame: &mut Frame<'_>, app: &App, area: Rect) {
             selected_rows.0 = super::wrapped_rows(&lines, width);
             style = style.patch(t.style(Role::Selected));
         }
-        lines.push(Line::styled(
-            format!("{}  ({})", quoted(line), dropping(line.dropping)),
-            style,
-        ));
+        lines.push(Line::styled(entry(line, d.verdict), style));
         if i == selected {
             selected_rows.1 = super::wrapped_rows(&lines, width);
         }
@@ -42,7 +37,7 @@ pub fn draw(frame: &mut Frame<'_>, app: &App, area: Rect) {
     let visible = usize::from(area.height.saturating_sub(2));
     let scroll = selected_rows.1.saturating_sub(visible).min(selected_rows.0);
     let more = if scroll > 0 { " (↑ more)" } else { "" };
-    let title = format!(" why: {}{more} ", headline(d));
+    let title = format!(" why: {}{more} ", d.headline);
     frame.render_widget(
         Paragraph::new(lines)
             .wrap(Wrap { trim: false })
@@ -54,7 +49,8 @@ pub fn draw(frame: &mut Frame<'_>, app: &App, area: Rect) {
 }
 
 /// Everything above the core's lines: why the paper's revisions do not apply, the
-/// diagnosis's sentences, the starts that lose, and the core's heading with the view's keys.
+/// diagnosis's sentences (what to fix first, the conflict, the blame, what deleting each line
+/// does to the file), and the core's heading with the view's keys.
 fn explanation<'a>(app: &'a App, d: &'a Diagnosis) -> Vec<Line<'a>> {
     let t = &app.theme;
     let mut lines = Vec::new();
@@ -71,19 +67,13 @@ fn explanation<'a>(app: &'a App, d: &'a Diagnosis) -> Vec<Line<'a>> {
     lines.extend(
         d.sentences
             .iter()
-            .filter(|s| !about_one_line(s, &d.core))
+            .chain(&d.deletions)
             .map(|s| Line::from(s.as_str())),
     );
-    if let Some(starts) = losing_starts(d) {
-        lines.push(Line::from(starts));
-    }
     lines.push(Line::styled(
         format!(
-            "core, {} (↑ ↓, e edits, {}esc closes):",
-            match d.core.len() {
-                1 => "1 line".to_string(),
-                n => format!("{n} lines"),
-            },
+            "{} (↑ ↓, e edits, {}esc closes):",
+            words::core_title(1, 1, d.core.len()),
             if d.blame == Some(Blame::Robot) {
                 "d drops it, "
             } else {
@@ -95,92 +85,23 @@ fn explanation<'a>(app: &'a App, d: &'a Diagnosis) -> Vec<Line<'a>> {
     lines
 }
 
-/// Whether `sentence` is the diagnosis's word on what dropping one line of `core` gives
-/// ("Without line 54 (sys.safety #1) …", "Line 3 (env.init #1) is part of …"): the list
-/// of the core's lines says it beside the line, so the panel leaves the sentence out (a
-/// sentence worded otherwise is shown: nothing is lost if the wording changes).
-fn about_one_line(sentence: &str, core: &[CoreLine]) -> bool {
-    core.iter().any(|l| {
-        let at = format!("{} ({} #{})", l.line, l.section, l.index + 1);
-        sentence.starts_with(&format!("Without line {at}"))
-            || sentence.starts_with(&format!("Line {at}"))
-    })
-}
-
-/// Who is to blame (the status bar says the verdict), or the kind of failure, as
-/// `specmend why` heads it.
-fn headline(d: &Diagnosis) -> String {
-    match (d.verdict, d.blame) {
-        (Verdict::Realizable, _) => "realizable".into(),
-        (Verdict::Vacuous, _) => "realizable, but only vacuously".into(),
-        (Verdict::NoInitialPosition, _) => "no initial position".into(),
-        (Verdict::Unrealizable, Some(b)) => format!("the {} is to blame", b.word()),
-        (Verdict::Unrealizable, None) => "unrealizable".into(),
-    }
-}
-
-/// `line 54  sys.safety #1  !door'`: where the line is and what it says.
-fn quoted(line: &CoreLine) -> String {
+/// `line 54  sys.safety #1  !door'  (conflict · core → realizable · delete → fixes the
+/// task)`: where the line is, what it says, its role and what deleting it does to the core
+/// and to the file, in the labels `specmend why` prints.
+fn entry(line: &CoreLine, verdict: Verdict) -> String {
+    let labels: Vec<&str> = [
+        line.role_label(),
+        line.core_label(),
+        line.file_label(verdict),
+    ]
+    .into_iter()
+    .filter(|l| !l.is_empty())
+    .collect();
     format!(
-        "line {}  {} #{}  {}",
+        "line {}  {}  {}  ({})",
         line.line,
-        line.section,
-        line.index + 1,
-        line.formula
+        line.place(),
+        line.formula,
+        labels.join(" · ")
     )
-}
-
-/// What the core becomes without the line.
-fn dropping(d: Dropping) -> &'static str {
-    match d {
-        Dropping::Realizable => "drop it → realizable",
-        Dropping::Vacuous => "drop it → realizable only vacuously: no fix",
-        Dropping::Conflicting => "part of the conflict",
-    }
-}
-
-/// "Losing even if the environment helps: 30 of 30 initial positions, in x1, x2, …": the
-/// starts the diagnosis names (when it names cells).
-fn losing_starts(d: &Diagnosis) -> Option<String> {
-    if d.starts.cells.is_empty() {
-        return None;
-    }
-    let (what, losing) = match d.blame {
-        Some(Blame::Robot) => (
-            "Losing even if the environment helps",
-            d.starts.losing_together,
-        ),
-        _ => ("Losing", d.starts.losing),
-    };
-    Some(format!(
-        "{what}: {} of {} initial positions, in {}.",
-        count(losing),
-        count(d.starts.total),
-        names(&d.starts.cells)
-    ))
-}
-
-/// Cell names joined, up to about [`CELL_NAMES`] characters, then `…` (the diagnosis lists
-/// a bounded number of cells itself, so the rest is not counted).
-fn names(cells: &[String]) -> String {
-    let mut shown = String::new();
-    for name in cells {
-        if !shown.is_empty() && shown.len() + name.len() > CELL_NAMES {
-            return format!("{shown}, …");
-        }
-        if !shown.is_empty() {
-            shown.push_str(", ");
-        }
-        shown.push_str(name);
-    }
-    shown
-}
-
-/// A count of positions: whole numbers as such, huge ones in scientific notation.
-fn count(x: f64) -> String {
-    if x.fract() == 0.0 && x.abs() < 1e15 {
-        format!("{x:.0}")
-    } else {
-        format!("{x:.3e}")
-    }
 }
