@@ -301,9 +301,12 @@ fn the_why_view_quotes_the_lines_at_fault_and_edits_at_one() {
     let Some(t) = Terminal::start("why", &command) else {
         return;
     };
-    t.wait_for("┌ why: the robot is to blame ");
-    let door_row = format!("line {door_line}  sys.safety #1  !door'  (drop it → realizable)");
-    let goal_row = format!("line {goal_line}  sys.liveness #2  B  (drop it → realizable)");
+    t.wait_for("┌ why: unrealizable; the robot is to blame ");
+    // Each row's start, which fits on one screen row: the place, the formula, the role and
+    // what deleting the line does to the core (the file's label may wrap onto the next).
+    let door_row =
+        format!("line {door_line}  sys.safety #1  !door'  (conflict · core → realizable");
+    let goal_row = format!("line {goal_line}  sys.liveness #2  B  (conflict · core → realizable");
     let shown = t.wait_for(&goal_row);
     assert!(shown.contains(&door_row), "{shown}");
     t.keys("j");
