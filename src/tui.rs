@@ -42,7 +42,7 @@ pub fn run(
             Ok(picked) => picked,
             Err(e) => {
                 // Before the terminal is taken over: a plain error, as for a bad spec.
-                eprintln!("specmend: {e}");
+                say(&mut std::io::stderr(), &format!("specmend: {e}"));
                 return 2;
             }
         };
@@ -71,18 +71,24 @@ pub fn run(
     match result {
         Ok(()) => 0,
         Err(e) => {
-            eprintln!("specmend: the terminal failed: {e}");
+            say(
+                &mut std::io::stderr(),
+                &format!("specmend: the terminal failed: {e}"),
+            );
             2
         }
     }
 }
 
-/// `ratatui::init` (raw mode, alternate screen, a panic hook that restores them) with mouse
-/// reporting on; the panic hook turns mouse reporting off too.
+/// `ratatui::init` (raw mode, alternate screen) with mouse reporting on, and a panic hook
+/// that gives the terminal back ([`restore`]) before the standard hook reports the panic.
+/// ratatui's own hook is not kept: its restore prints with `eprintln!`, which panics again
+/// (and aborts) when the terminal is gone.
 fn init() -> ratatui::DefaultTerminal {
+    let standard_hook = std::panic::take_hook();
     let terminal = ratatui::init();
+    drop(std::panic::take_hook());
     let _ = crossterm::execute!(std::io::stdout(), crossterm::event::EnableMouseCapture);
-    let ratatui_hook = std::panic::take_hook();
     let ui_thread = std::thread::current().id();
     std::panic::set_hook(Box::new(move |info| {
         // A panic off the UI thread (the worker's) is caught there and shown in the UI
@@ -90,12 +96,8 @@ fn init() -> ratatui::DefaultTerminal {
         if std::thread::current().id() != ui_thread {
             return;
         }
-        let _ = crossterm::execute!(
-            std::io::stdout(),
-            crossterm::event::DisableMouseCapture,
-            crossterm::cursor::Show
-        );
-        ratatui_hook(info);
+        restore();
+        standard_hook(info);
     }));
     terminal
 }
@@ -110,14 +112,28 @@ fn injected_ui_fault(app: &App) {
 }
 
 /// Undoes [`init`], the cursor included (the terminal object, which would show it when
-/// dropped, is not dropped on a signal's way out).
+/// dropped, is not dropped on a signal's way out). Never fails and never panics: on a closed
+/// terminal (SIGHUP, an ssh drop) every write fails with EIO and there is nothing to restore.
 fn restore() {
+    let _ = crossterm::terminal::disable_raw_mode();
+    leave_screen(std::io::stdout());
+}
+
+/// The escape sequences that leave the UI's screen: mouse reporting off, the main screen
+/// back, the cursor shown. Write errors are ignored (see [`restore`]).
+fn leave_screen(mut out: impl std::io::Write) {
     let _ = crossterm::execute!(
-        std::io::stdout(),
+        &mut out,
         crossterm::event::DisableMouseCapture,
+        crossterm::terminal::LeaveAlternateScreen,
         crossterm::cursor::Show
     );
-    ratatui::restore();
+}
+
+/// A line on `out`, ignoring a failed write (`eprintln!` panics when stderr is a closed
+/// terminal).
+fn say(out: &mut dyn std::io::Write, line: &str) {
+    let _ = writeln!(out, "{line}");
 }
 
 /// Takes the terminal again after a suspension: raw mode, the alternate screen, mouse
@@ -178,6 +194,8 @@ enum Wake {
     /// The file, read on another thread after a change: the number of the read (only the
     /// latest counts) and what it found.
     FileRead(u64, Result<std::sync::Arc<str>, String>),
+    /// The terminal is gone (closed, hung up, an ssh drop): the UI ends.
+    Closed(std::io::Error),
 }
 
 /// The thread reading the terminal, paused while `$EDITOR` owns it.
@@ -196,17 +214,21 @@ impl Input {
                     continue;
                 }
                 // A bounded wait, so a pause takes effect before the editor starts.
-                match event::poll(Duration::from_millis(250)) {
-                    Ok(true) => match event::read() {
-                        Ok(e) => {
-                            if tx.send(Wake::Terminal(e)).is_err() {
-                                return;
-                            }
-                        }
-                        Err(_) => return,
-                    },
-                    Ok(false) => {}
-                    Err(_) => return,
+                let read = match event::poll(Duration::from_millis(250)) {
+                    Ok(true) => event::read().map(Some),
+                    // A hung-up terminal reads as nothing for ever: ask it its size, which
+                    // fails (EIO) once it is gone.
+                    Ok(false) => crossterm::terminal::size().map(|_| None),
+                    Err(e) => Err(e),
+                };
+                let wake = match read {
+                    Ok(Some(e)) => Wake::Terminal(e),
+                    Ok(None) => continue,
+                    Err(e) => Wake::Closed(e),
+                };
+                let closed = matches!(wake, Wake::Closed(_));
+                if tx.send(wake).is_err() || closed {
+                    return;
                 }
             }
         });
@@ -270,6 +292,10 @@ fn event_loop(
                 Ok(w) => Some(w),
                 Err(_) => return Ok(()),
             },
+        };
+        let woke = match woke {
+            Some(Wake::Closed(e)) => return Err(e),
+            other => other,
         };
         if matches!(woke, Some(Wake::Redraw)) {
             terminal.clear()?;
@@ -487,4 +513,30 @@ fn write_file(app: &mut App, target: PathBuf, armed: bool) {
         }
         Err(e) => format!("not written to {}: {e}", target.display()),
     });
+}
+
+#[cfg(test)]
+mod tests {
+    /// A terminal that has hung up: every write fails with EIO.
+    struct HungUp;
+
+    impl std::io::Write for HungUp {
+        fn write(&mut self, _: &[u8]) -> std::io::Result<usize> {
+            Err(std::io::Error::from_raw_os_error(5))
+        }
+        fn flush(&mut self) -> std::io::Result<()> {
+            Err(std::io::Error::from_raw_os_error(5))
+        }
+    }
+
+    /// The signal path's writes (leaving the screen, the closing message) on a terminal
+    /// that is gone return instead of panicking, so SIGHUP's thread lives to end the process.
+    #[test]
+    fn leaving_a_hung_up_terminal_does_not_panic() {
+        let left = std::panic::catch_unwind(|| {
+            super::leave_screen(HungUp);
+            super::say(&mut HungUp, "specmend: the terminal failed");
+        });
+        assert!(left.is_ok());
+    }
 }

@@ -109,6 +109,17 @@ impl Drop for Terminal {
     }
 }
 
+/// Whether process `pid` has ended (gone, or a zombie its parent has not reaped yet).
+fn ended(pid: &str) -> bool {
+    match std::fs::read_to_string(format!("/proc/{pid}/stat")) {
+        Err(_) => true,
+        // `pid (comm) S …`: the state follows the parenthesised name.
+        Ok(stat) => stat
+            .rsplit_once(") ")
+            .is_some_and(|(_, rest)| rest.starts_with('Z') || rest.starts_with('X')),
+    }
+}
+
 /// The status bar: the last non-empty line.
 fn status(screen: &str) -> &str {
     screen
@@ -668,4 +679,43 @@ fn a_one_by_one_terminal_and_back() {
     t.keys("q");
     let after = t.wait_for("EXITED:");
     assert!(after.contains("EXITED:0"), "{after}");
+}
+
+/// Closing the terminal (tmux kills the session: the pane's terminal hangs up, as an ssh
+/// drop does) ends the UI, whether it is idle or synthesizing, instead of leaving it spinning
+/// on a dead terminal: SIGHUP restores what it can without panicking on the failed writes,
+/// and the input thread treats a terminal that fails as closed.
+#[test]
+fn the_ui_ends_when_its_terminal_closes() {
+    let bin = env!("CARGO_BIN_EXE_specmend");
+    let dir = std::env::temp_dir().join(format!("specmend-hangup-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for (name, spec, on_screen) in [
+        ("idle", "paper_example1.toml", "UNREALIZABLE"),
+        ("busy", "door_unicycle.toml", "workspace"),
+    ] {
+        let pid_file = dir.join(format!("{name}.pid"));
+        let spec = format!("{}/specs/{spec}", env!("CARGO_MANIFEST_DIR"));
+        let command = format!("echo $$ > {}; exec {bin} {spec}", pid_file.display());
+        let Some(t) = Terminal::start(&format!("hangup-{name}"), &command) else {
+            return;
+        };
+        t.wait_for(on_screen);
+        let pid = std::fs::read_to_string(&pid_file)
+            .unwrap()
+            .trim()
+            .to_string();
+        assert!(!ended(&pid), "{name}: the UI runs");
+        drop(t);
+        let start = Instant::now();
+        while !ended(&pid) && start.elapsed() < Duration::from_secs(20) {
+            std::thread::sleep(Duration::from_millis(50));
+        }
+        let still = !ended(&pid);
+        if still {
+            let _ = Command::new("kill").args(["-9", &pid]).status();
+        }
+        assert!(!still, "{name}: the UI outlived its terminal");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
 }
