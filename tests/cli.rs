@@ -772,3 +772,31 @@ fn endless_or_binary_files_are_refused_plainly() {
     assert!(theme.contains("larger than 64 MiB"), "{theme}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A flat `|` of 400 cells is no nesting (issue 22, item 5): the task checks, and the
+/// goal it names is the whole row band, so the robot reaches it (realizable).
+#[test]
+fn a_goal_written_as_a_long_flat_or_is_read() {
+    let dir = std::env::temp_dir().join(format!("specmend-flat-or-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let map: Vec<String> = (0..20).map(|_| format!("\"{}\"", ".".repeat(20))).collect();
+    let band: Vec<String> = (1..=400).map(|k| format!("x{k}")).collect();
+    let task = format!(
+        "name = \"flat-or\"\n[workspace]\ncell = 1.0\nmap = [{}]\n[robot]\nmodel = \"grid\"\n\
+         commands = [\"N\", \"S\", \"E\", \"W\", \"stay\"]\n[sys]\ninit = [\"x1\"]\n\
+         liveness = [\"{}\", \"x400\"]\n",
+        map.join(", "),
+        band.join(" | ")
+    );
+    let path = dir.join("flat.toml");
+    std::fs::write(&path, task).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_specmend"))
+        .args(["check", path.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let said =
+        String::from_utf8_lossy(&out.stdout).to_string() + &String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{said}");
+    assert!(said.contains("realizable"), "{said}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -3,7 +3,10 @@
 //! Precedence from tightest: postfix `'`, `!`, `&`, `|`, `->`, `<->`. `&`, `|` and `<->` are
 //! left-associative (`a <-> b <-> c` is `(a <-> b) <-> c`), `->` is right-associative. The
 //! parser keeps its own stacks instead of recursing, and the tree it builds is at most
-//! [`MAX_DEPTH`] nodes deep, so no input can overflow the stack here or in later passes.
+//! [`MAX_DEPTH`] nodes deep, so no input can overflow the stack here or in later passes. A flat
+//! run of `&` or of `|` (`x1 | x2 | … | x5000`, as a revision or a generated task writes) is
+//! associative: it is built as a balanced tree, so it costs the depth of its logarithm, not
+//! of its length; only nesting (parentheses, `!`, `->`, `<->`, mixed operators) counts.
 
 use std::ops::Range;
 
@@ -216,8 +219,14 @@ enum Kind {
 }
 
 struct Operand {
+    /// The formula (a placeholder while `run` holds a flat run's operands).
     expr: Expr,
+    /// The depth of the tree, balanced for a run.
     height: usize,
+    /// A flat run of one associative operator (`&` or `|`) still being read: the operator
+    /// and its operands with their heights, built into a balanced tree by [`Operand::settled`]
+    /// once something else takes the operand.
+    run: Option<(BinOp, Vec<(Expr, usize)>)>,
     /// Contains a primed name or a `(f)'`.
     primed: bool,
     kind: Kind,
@@ -235,6 +244,53 @@ struct Parser<'o> {
     origin: &'o Origin,
     ops: Vec<Op>,
     operands: Vec<Operand>,
+}
+
+impl Operand {
+    /// The operand with a pending run built into its balanced tree.
+    fn settled(mut self) -> Operand {
+        if let Some((op, items)) = self.run.take() {
+            let (expr, height) = balanced(op, items);
+            self.expr = expr;
+            self.height = height;
+        }
+        self
+    }
+}
+
+/// `a op b op c op …` as a balanced tree of `op` (an associative `&` or `|`), left to right
+/// in the order written, and its depth.
+fn balanced(op: BinOp, items: Vec<(Expr, usize)>) -> (Expr, usize) {
+    let mut level = items;
+    while level.len() > 1 {
+        let mut next = Vec::with_capacity(level.len().div_ceil(2));
+        let mut pairs = level.into_iter();
+        while let Some((a, ha)) = pairs.next() {
+            next.push(match pairs.next() {
+                Some((b, hb)) => (binary(op, a, b), ha.max(hb) + 1),
+                None => (a, ha),
+            });
+        }
+        level = next;
+    }
+    level
+        .pop()
+        .unwrap_or((Expr::Const(op == BinOp::And, Span::default()), 1))
+}
+
+fn binary(op: BinOp, a: Expr, b: Expr) -> Expr {
+    let (l, r) = (Box::new(a), Box::new(b));
+    match op {
+        BinOp::And => Expr::And(l, r),
+        BinOp::Or => Expr::Or(l, r),
+        BinOp::Implies => Expr::Implies(l, r),
+        BinOp::Iff => Expr::Iff(l, r),
+    }
+}
+
+/// The depth of a balanced tree over `count` operands of at most `deepest` depth.
+fn run_height(deepest: usize, count: usize) -> usize {
+    deepest + (usize::BITS - count.saturating_sub(1).leading_zeros()) as usize
 }
 
 fn too_deep(span: Span) -> Diagnostic {
@@ -266,7 +322,7 @@ impl Parser<'_> {
     fn reduce(&mut self) -> Result<(), Diagnostic> {
         let (expr, height, primed, range, op_range) = match self.ops.pop() {
             Some(Op::Not(op_range)) => {
-                let inner = self.pop_operand()?;
+                let inner = self.pop_operand()?.settled();
                 let range = op_range.start..inner.range.end;
                 (
                     Expr::Not(Box::new(inner.expr)),
@@ -277,17 +333,14 @@ impl Parser<'_> {
                 )
             }
             Some(Op::Bin(op, op_range)) => {
-                let right = self.pop_operand()?;
+                let right = self.pop_operand()?.settled();
                 let left = self.pop_operand()?;
-                let (l, r) = (Box::new(left.expr), Box::new(right.expr));
-                let expr = match op {
-                    BinOp::And => Expr::And(l, r),
-                    BinOp::Or => Expr::Or(l, r),
-                    BinOp::Implies => Expr::Implies(l, r),
-                    BinOp::Iff => Expr::Iff(l, r),
-                };
+                if matches!(op, BinOp::And | BinOp::Or) {
+                    return self.extend_run(op, left, right, op_range);
+                }
+                let left = left.settled();
                 (
-                    expr,
+                    binary(op, left.expr, right.expr),
                     left.height.max(right.height) + 1,
                     left.primed || right.primed,
                     left.range.start..right.range.end,
@@ -307,6 +360,7 @@ impl Parser<'_> {
         self.operands.push(Operand {
             expr,
             height,
+            run: None,
             primed,
             kind: Kind::Compound,
             range,
@@ -314,8 +368,50 @@ impl Parser<'_> {
         Ok(())
     }
 
+    /// `left op right` for an associative `op`: `right` joins `left`'s run of `op` (a new
+    /// run when `left` is anything else), with the depth of the balanced tree it will be.
+    fn extend_run(
+        &mut self,
+        op: BinOp,
+        left: Operand,
+        right: Operand,
+        op_range: Range<usize>,
+    ) -> Result<(), Diagnostic> {
+        let mut run = match left.run {
+            Some((o, _)) if o == op => left,
+            _ => {
+                let left = left.settled();
+                Operand {
+                    run: Some((op, vec![(left.expr, left.height)])),
+                    expr: Expr::Const(true, Span::default()),
+                    ..left
+                }
+            }
+        };
+        let primed = run.primed || right.primed;
+        let range = run.range.start..right.range.end;
+        if let Some((_, items)) = &mut run.run {
+            items.push((right.expr, right.height));
+            let deepest = items.iter().map(|(_, h)| *h).max().unwrap_or(0);
+            run.height = run_height(deepest, items.len());
+        }
+        if run.height > MAX_DEPTH {
+            return Err(too_deep(self.origin.span(op_range)));
+        }
+        self.operands.push(Operand {
+            primed,
+            kind: Kind::Compound,
+            range,
+            ..run
+        });
+        Ok(())
+    }
+
     fn prime(&mut self, range: Range<usize>) -> Result<(), Diagnostic> {
         let span = self.origin.span(range.clone());
+        if let Some(top) = self.operands.pop() {
+            self.operands.push(top.settled());
+        }
         let Some(top) = self.operands.last_mut() else {
             return Err(Diagnostic::new(span, "internal: `'` without an operand"));
         };
@@ -400,6 +496,7 @@ pub(crate) fn parse(
                             span,
                         },
                         height: 1,
+                        run: None,
                         primed: false,
                         kind: Kind::Name,
                         range,
@@ -422,6 +519,7 @@ pub(crate) fn parse(
                     p.operands.push(Operand {
                         expr,
                         height: 1,
+                        run: None,
                         primed: false,
                         kind,
                         range,
@@ -524,7 +622,7 @@ pub(crate) fn parse(
         p.reduce()?;
     }
     match (p.operands.pop(), p.operands.is_empty()) {
-        (Some(result), true) => Ok(result.expr),
+        (Some(result), true) => Ok(result.settled().expr),
         _ => Err(Diagnostic::new(end, "internal: unbalanced formula")),
     }
 }
@@ -631,9 +729,55 @@ mod tests {
         assert!(err(&deep).message.contains("too deeply"));
         let nots = format!("{}i1", "!".repeat(100_000));
         assert!(err(&nots).message.contains("too deeply"));
-        let chain = vec!["i1"; 10_000].join(" & ");
-        assert!(err(&chain).message.contains("too deeply"));
+        let implications = vec!["i1"; 300].join(" -> ");
+        assert!(err(&implications).message.contains("too deeply"));
         let fine = vec!["i1"; 200].join(" -> ");
         assert!(parse(&fine, &origin(&fine), &names).is_ok());
+    }
+
+    /// The depth of `e`'s tree.
+    fn depth(e: &Expr) -> usize {
+        match e {
+            Expr::Const(..) | Expr::Name { .. } => 1,
+            Expr::Not(a) | Expr::Next(a, _) => 1 + depth(a),
+            Expr::And(a, b) | Expr::Or(a, b) | Expr::Implies(a, b) | Expr::Iff(a, b) => {
+                1 + depth(a).max(depth(b))
+            }
+        }
+    }
+
+    /// The operands of a flat run, left to right.
+    fn leaves(e: &Expr, out: &mut Vec<String>) {
+        match e {
+            Expr::And(a, b) | Expr::Or(a, b) => {
+                leaves(a, out);
+                leaves(b, out);
+            }
+            other => out.push(show(other)),
+        }
+    }
+
+    /// A flat `|` or `&` chain is no nesting: 20,000 operands parse, into a tree of
+    /// logarithmic depth with the operands in the order written; mixed with `!` and
+    /// parentheses the run still counts once.
+    #[test]
+    fn a_flat_run_of_one_operator_is_not_nesting() {
+        for op in [" | ", " & "] {
+            let names_list: Vec<String> = (0..20_000).map(|k| format!("i{k}")).collect();
+            let chain = names_list.join(op);
+            let e = parse(&chain, &origin(&chain), &names).unwrap();
+            assert!(depth(&e) <= 20, "depth {}", depth(&e));
+            let mut found = Vec::new();
+            leaves(&e, &mut found);
+            assert_eq!(found, names_list);
+        }
+        let mixed = format!("!({}) & i1'", vec!["i2"; 5_000].join(" | "));
+        let e = parse(&mixed, &origin(&mixed), &names).unwrap();
+        assert!(matches!(e, Expr::And(..)) && depth(&e) <= 20);
+        let grouped = format!("({})'", vec!["i2"; 3_000].join(" & "));
+        assert!(matches!(
+            parse(&grouped, &origin(&grouped), &names).unwrap(),
+            Expr::Next(..)
+        ));
     }
 }
