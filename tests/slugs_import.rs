@@ -696,3 +696,27 @@ fn deep_nesting_does_not_overflow() {
     );
     assert!(structured(&long_sum).is_ok());
 }
+
+/// A `$` buffer whose entries refer to earlier ones twice each (`& ? k ? k`) is a formula
+/// graph of 41 nodes whose tree has 2^40 leaves (issue 22, item 2): every pass walks the
+/// graph, not the tree, so the file is decided at once. Its transition rule is `a & b` in
+/// the current state, which the environment breaks by starting with `a` false: unrealizable.
+#[test]
+fn a_buffer_that_shares_its_entries_is_read_as_a_graph() {
+    let mut entries = vec!["& a b".to_string()];
+    entries.extend((0..40).map(|k| format!("& ? {k} ? {k}")));
+    let text = format!(
+        "[INPUT]\na\nc\n\n[OUTPUT]\nb\n\n[SYS_TRANS]\n$ {} {}\n\n[SYS_LIVENESS]\nb\n",
+        entries.len(),
+        entries.join(" ")
+    );
+    let report = specmend::check::check_source(&text, Path::new("shared.slugsin")).unwrap();
+    assert!(!report.realizable);
+    // Without the shared conjunction the same file is realizable: the buffer is what decides.
+    let free = text.replace(&format!("$ {} {}", entries.len(), entries.join(" ")), "1");
+    assert!(
+        specmend::check::check_source(&free, Path::new("free.slugsin"))
+            .unwrap()
+            .realizable
+    );
+}

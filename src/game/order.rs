@@ -315,11 +315,18 @@ fn formula_lists(game: &Game) -> [&Vec<F>; 6] {
 }
 
 /// The top-level conjuncts of a formula: `a & (b & c)` is three constraints, each its own
-/// hyperedge (a line of slugs often joins unrelated constraints with `&`).
+/// hyperedge (a line of slugs often joins unrelated constraints with `&`). Each shared node
+/// is visited once (a slugs `$` buffer may refer to its own entries again and again, so the
+/// formula as a tree can be exponentially larger than its graph), and a conjunct met twice is
+/// one constraint.
 fn conjuncts(root: &F) -> Vec<F> {
+    let mut seen: HashSet<*const Formula> = HashSet::new();
     let mut out = Vec::new();
     let mut stack = vec![root.clone()];
     while let Some(f) = stack.pop() {
+        if !seen.insert(F::as_ptr(&f)) {
+            continue;
+        }
         match &*f {
             Formula::And(a, b) => {
                 stack.push(b.clone());

@@ -13,6 +13,8 @@ use crate::ir::logic::{
     F, Formula, Game, InitRule, Motion, MoveTable, Origins, Owner, VarId, Variable,
 };
 use crate::spec::{ContinuousRobot, Expr, Located, Robot, Symbol, Task};
+use std::cell::RefCell;
+use std::collections::HashMap;
 use std::sync::Arc;
 
 /// Why a task cannot become a game.
@@ -243,18 +245,38 @@ fn continuous_parts(
 /// variable predicates, regions ε-strengthened by eq. (epsformula) for continuous models).
 /// Revisions are lowered this way too, so an accepted one extends the game in place.
 pub fn lower(task: &Task, layout: &Layout, formula: &Located) -> F {
-    Names { task, layout }.formula(&formula.expr, false, true)
+    Names {
+        task,
+        layout,
+        lowered: RefCell::new(HashMap::new()),
+    }
+    .formula(&formula.expr, false, true)
 }
 
 struct Names<'a> {
     task: &'a Task,
     layout: &'a Layout,
+    /// Each subformula lowered once per (next, polarity): a continuous model's `<->` needs
+    /// both sides in both polarities, and without this a chain of them would double the
+    /// work (and the formula) at every `<->`.
+    lowered: RefCell<HashMap<(*const Expr, bool, bool), F>>,
 }
 
 impl Names<'_> {
     /// One formula; `primed` is set inside `(f)'`; `positive` is false under an odd number
-    /// of negations (the polarity in the negation normal form).
+    /// of negations (the polarity in the negation normal form). The result shares the
+    /// formulas of subexpressions met again ([`Names::lowered`]).
     fn formula(&self, expr: &Expr, primed: bool, positive: bool) -> F {
+        let key = (std::ptr::from_ref(expr), primed, positive);
+        if let Some(f) = self.lowered.borrow().get(&key) {
+            return f.clone();
+        }
+        let f = self.lower_node(expr, primed, positive);
+        self.lowered.borrow_mut().insert(key, f.clone());
+        f
+    }
+
+    fn lower_node(&self, expr: &Expr, primed: bool, positive: bool) -> F {
         let go = |e: &Expr, pos: bool| self.formula(e, primed, pos);
         match expr {
             Expr::Const(b, _) => Formula::constant(*b),
