@@ -90,25 +90,41 @@ pub fn revised_path(path: &Path) -> PathBuf {
     let stem = path
         .file_stem()
         .map_or_else(|| "task".into(), |s| s.to_string_lossy().into_owned());
-    let name = match path.extension() {
-        Some(ext) => format!("{stem}.revised.{}", ext.to_string_lossy()),
-        None => format!("{stem}.revised"),
+    let suffix = match path.extension() {
+        Some(ext) => format!(".revised.{}", ext.to_string_lossy()),
+        None => ".revised".into(),
     };
-    path.with_file_name(name)
+    path.with_file_name(within_name_max(&stem, &suffix))
+}
+
+/// `stem` + `suffix`, the stem cut (at a character's end) so that the name stays within the
+/// 255 bytes a folder allows: a revised copy of a long name is still a name.
+fn within_name_max(stem: &str, suffix: &str) -> String {
+    const NAME_MAX: usize = 255;
+    let room = NAME_MAX.saturating_sub(suffix.len());
+    let cut = (0..=room.min(stem.len()))
+        .rev()
+        .find(|&end| stem.is_char_boundary(end))
+        .unwrap_or(0);
+    format!("{}{suffix}", &stem[..cut])
 }
 
 /// Another name for `target` when it exists: the first of `task.revised-2.toml`,
-/// `task.revised-3.toml`, … that does not exist (`target` itself after 10,000 tries).
+/// `task.revised-3.toml`, … that does not exist (`target` itself after 10,000 tries). A name
+/// cut to fit 255 bytes loses the end of its first part, never its last (`.revised`).
 pub fn free_name(target: &Path) -> PathBuf {
     let stem = target
         .file_stem()
         .map_or_else(|| "task".into(), |s| s.to_string_lossy().into_owned());
+    let (first, last) = stem
+        .rfind('.')
+        .map_or((&*stem, ""), |dot| stem.split_at(dot));
     let ext = target
         .extension()
         .map(|e| format!(".{}", e.to_string_lossy()))
         .unwrap_or_default();
     (2..10_000)
-        .map(|k| target.with_file_name(format!("{stem}-{k}{ext}")))
+        .map(|k| target.with_file_name(within_name_max(first, &format!("{last}-{k}{ext}"))))
         .find(|p| !p.exists())
         .unwrap_or_else(|| target.to_path_buf())
 }
@@ -660,6 +676,24 @@ mod tests {
         save(&file, "two", Expect::Holding("one")).unwrap();
         assert_eq!(std::fs::read_to_string(&file).unwrap(), "two");
         assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
+        // Its revised copies' names are cut to fit, never mid-character.
+        let wide = dir.join(format!("{}.toml", "é".repeat(125)));
+        for source in [&file, &wide] {
+            let copy = free_revised_path(source);
+            let name = copy.file_name().unwrap().to_str().unwrap();
+            assert!(
+                name.len() <= 255 && name.ends_with(".revised.toml"),
+                "{name}"
+            );
+            save(&copy, "copy", Expect::Absent).unwrap();
+            let next = free_revised_path(source);
+            let name = next.file_name().unwrap().to_str().unwrap();
+            assert!(
+                name.len() <= 255 && name.ends_with(".revised-2.toml"),
+                "{name}"
+            );
+            save(&next, "copy", Expect::Absent).unwrap();
+        }
         let _ = std::fs::remove_dir_all(&dir);
     }
 

@@ -194,13 +194,30 @@ fn a_fifo_or_a_device_is_refused_even_with_force_and_stays_what_it_was() {
 }
 
 /// A file name of 250 bytes is revised in place and written by `-o` (the temporary name
-/// once took the name plus a suffix, past the 255 bytes a name may have).
+/// once took the name plus a suffix, past the 255 bytes a name may have), and its revised
+/// copy gets a name cut to fit.
 #[test]
 fn a_file_name_of_250_bytes_is_written() {
     let (dir, spec) = example_in("long-name");
     let long = dir.join(format!("{}.toml", "t".repeat(245)));
     assert_eq!(long.file_name().unwrap().len(), 250);
     std::fs::rename(&spec, &long).unwrap();
+    // With no -o, a revised copy beside it, its name cut to fit.
+    let out = specmend(&["revise", "--yes", s(&long)]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let copies: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .flatten()
+        .filter(|e| e.file_name().to_string_lossy().ends_with(".revised.toml"))
+        .collect();
+    assert_eq!(copies.len(), 1, "one revised copy");
+    let copied = std::fs::read_to_string(copies[0].path()).unwrap();
+    std::fs::remove_file(copies[0].path()).unwrap();
     let out = specmend(&["revise", "--yes", "--in-place", s(&long)]);
     assert_eq!(
         out.status.code(),
@@ -210,6 +227,10 @@ fn a_file_name_of_250_bytes_is_written() {
     );
     let revised = std::fs::read_to_string(&long).unwrap();
     assert_ne!(revised, example());
+    assert_eq!(
+        copied, revised,
+        "the copy and the in-place text are one revision"
+    );
     std::fs::write(&spec, example()).unwrap();
     let copy = dir.join(format!("{}.toml", "c".repeat(245)));
     let out = specmend(&["revise", "--yes", s(&spec), "-o", s(&copy)]);
