@@ -159,8 +159,12 @@ fn a_fifo_or_a_device_is_refused_even_with_force_and_stays_what_it_was() {
             .arg(&device)
             .args(["c", "1", "3"])
             .status();
-        assert!(made.unwrap().success());
-        targets.push((device, "character device"));
+        // Root in a container may still lack the right to make devices (CAP_MKNOD).
+        if made.is_ok_and(|status| status.success()) {
+            targets.push((device, "character device"));
+        } else {
+            eprintln!("mknod refused: the character device part of this test is skipped");
+        }
     }
     for (target, kind) in &targets {
         let runs: [&[&str]; 2] = [
