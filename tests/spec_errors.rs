@@ -647,9 +647,12 @@ fn never_panics_on_truncated_or_random_input() {
 
 #[test]
 fn never_panics_on_huge_input() {
-    // A 5 MB formula: a long conjunction is refused for its depth; a long name is unknown.
+    // A 5 MB formula: a long flat conjunction is read (a balanced tree, no nesting), and
+    // the same run under 300 parentheses is refused for its depth; a long name is unknown.
     let long = vec!["sen'"; 1_000_000].join(" & ");
-    let e = err(&example_with("r2 -> !sen'", &long));
+    assert!(parse(&example_with("r2 -> !sen'", &long)).is_ok());
+    let wrapped = format!("{}{long}{}", "(".repeat(300), ")".repeat(300));
+    let e = err(&example_with("r2 -> !sen'", &wrapped));
     assert!(e.message.contains("nested too deeply"));
     let name = "a".repeat(5_000_000);
     let e = err(&example_with("r2 -> !sen'", &name));
@@ -733,6 +736,26 @@ fn a_tab_in_the_map_is_an_error_at_its_place() {
     // Written as an escape, the tab is still found (the caret then covers the string).
     let src = example_with("  \"....\",\n  \"B", "  \"..\\t.\",\n  \"B");
     assert_error(&src, "\"..\\t.\"", 0, &["map row 2 has a tab"]);
+}
+
+/// A character two columns wide, or one that shows as nothing, would not show the map as
+/// written (the panel's border would break, or a cell would be blank): an error at it.
+#[test]
+fn a_wide_or_control_character_in_the_map_is_an_error_at_its_place() {
+    let src = example_with("  \"....\",\n  \"B", "  \"..日.\",\n  \"B");
+    assert_error(
+        &src,
+        "日",
+        0,
+        &["map row 2 has `日`, 2 columns wide", "one column"],
+    );
+    let src = example_with("  \"....\",\n  \"B", "  \"..\\u0001.\",\n  \"B");
+    assert_error(
+        &src,
+        "\"..\\u0001.\"",
+        0,
+        &["map row 2 has a control character (U+0001)"],
+    );
 }
 
 /// A row wider than the first one: the caret stands on its first extra character.

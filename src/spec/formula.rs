@@ -391,9 +391,11 @@ impl Parser<'_> {
         let primed = run.primed || right.primed;
         let range = run.range.start..right.range.end;
         if let Some((_, items)) = &mut run.run {
+            // The run's depth before this operand, without its logarithm, is its deepest
+            // operand's: kept in `height` as the run grows (no rescan of the run).
+            let deepest = run.height.saturating_sub(run_height(0, items.len()));
             items.push((right.expr, right.height));
-            let deepest = items.iter().map(|(_, h)| *h).max().unwrap_or(0);
-            run.height = run_height(deepest, items.len());
+            run.height = run_height(deepest.max(right.height), items.len());
         }
         if run.height > MAX_DEPTH {
             return Err(too_deep(self.origin.span(op_range)));
