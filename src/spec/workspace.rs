@@ -1,6 +1,7 @@
 //! `[workspace]`: the cell size, the character map and the regions drawn on it.
 
 use std::collections::BTreeSet;
+use unicode_width::UnicodeWidthChar;
 
 use toml::de::DeTable;
 
@@ -109,6 +110,22 @@ fn read_map(source: &str, value: &Value<'_>) -> Result<(Vec<Vec<char>>, usize, u
                 format!("map row {} has a tab", r + 1),
             )
             .note("a tab is one cell but an editor shows it several columns wide, so the map would not be what you see; use `.` or another visible character"));
+        }
+        if let Some((at, c)) = row
+            .text
+            .char_indices()
+            .find(|&(_, c)| c.is_control() || c.width() != Some(1))
+        {
+            let what = if c.is_control() {
+                format!("a control character (U+{:04X})", u32::from(c))
+            } else {
+                format!("`{c}`, {} columns wide", c.width().unwrap_or(0))
+            };
+            return Err(Diagnostic::new(
+                row.origin.span(at..at + c.len_utf8()),
+                format!("map row {} has {what}", r + 1),
+            )
+            .note("every map character is one cell and must show as one column, or the map would not be what you see; use `.` or another visible character"));
         }
         if chars.len() != cols {
             return Err(ragged(row, r + 1, chars.len(), cols));
