@@ -410,9 +410,9 @@ fn message(
     Ok(Some(Msg::Key(key)))
 }
 
-/// `e`: the user's `$EDITOR` (or `vi`) on the file, at `line` when given (`$EDITOR +LINE
-/// FILE`, as vi, vim, nano and emacs read it), with the terminal handed over and taken back
-/// afterwards.
+/// `e`: the user's `$VISUAL` or `$EDITOR` (or `vi`) on the file, at `line` when given
+/// (`$EDITOR +LINE FILE`, as vi, vim, nano and emacs read it), with the terminal handed over
+/// and taken back afterwards. The variable is a shell command (`code --wait`, `vi -n`).
 fn edit(
     terminal: &mut ratatui::DefaultTerminal,
     app: &mut App,
@@ -422,7 +422,13 @@ fn edit(
         .or_else(|_| std::env::var("EDITOR"))
         .unwrap_or_else(|_| "vi".into());
     restore();
-    let mut command = std::process::Command::new(&editor);
+    // Through the shell, as git runs it: `EDITOR='code --wait'` or `'vi -n'` is a command
+    // with its words, and the file's path is passed as an argument, never spliced in.
+    let mut command = std::process::Command::new("sh");
+    command
+        .arg("-c")
+        .arg(format!("{editor} \"$@\""))
+        .arg(&editor);
     if let Some(line) = line {
         command.arg(format!("+{line}"));
     }

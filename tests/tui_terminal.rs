@@ -304,8 +304,9 @@ fn the_why_view_quotes_the_lines_at_fault_and_edits_at_one() {
         .args(["+x", &editor.display().to_string()])
         .status()
         .expect("chmod runs");
+    // An editor command with words of its own, as `code --wait` or `vi -n` is.
     let command = format!(
-        "env -u VISUAL EDITOR={} {bin} {}; echo EXITED:$?; sleep 30",
+        "env -u VISUAL EDITOR='{} --wait' {bin} {}; echo EXITED:$?; sleep 30",
         editor.display(),
         spec.display()
     );
@@ -326,7 +327,7 @@ fn the_why_view_quotes_the_lines_at_fault_and_edits_at_one() {
     let recorded = std::fs::read_to_string(&args).expect("the editor ran");
     assert_eq!(
         recorded,
-        format!("+{goal_line}\n{}\n", spec.display()),
+        format!("--wait\n+{goal_line}\n{}\n", spec.display()),
         "the editor opens the file at the selected line"
     );
     // `q` leaves the why view; in the main view it quits (nothing accepted to lose).
