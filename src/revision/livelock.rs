@@ -86,7 +86,12 @@ pub fn escape(game: &Game, cs: &CounterStrategy, cut: &Cut) -> Escape {
             };
         }
     }
-    let complement: BTreeSet<Vec<u32>> = all_inputs(n).filter(|x| !loose.contains(x)).collect();
+    // The cut states' inputs were enumerated already, so `n` is within the bound.
+    let complement: BTreeSet<Vec<u32>> = all_inputs(n)
+        .into_iter()
+        .flatten()
+        .filter(|x| !loose.contains(x))
+        .collect();
     if let Some(lits) = as_cube(&complement, n) {
         return Escape {
             formula: not_cube_next(&named(&lits)),

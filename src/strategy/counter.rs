@@ -147,6 +147,15 @@ pub enum CounterError {
     Game(#[from] GameError),
     #[error("the counterstrategy has more than {0} states; raise --state-budget")]
     StateBudget(usize),
+    /// The livelock step enumerates the environment's inputs at each cut state.
+    #[error(
+        "the livelock step weighs every valuation of the environment's {0} inputs at each cut \
+         state, and more than {max} inputs ({max_valuations} valuations) is too many: \
+         fewer inputs, or the inputs a goal depends on only",
+        max = crate::strategy::cuts::MAX_ENUMERATED_INPUTS,
+        max_valuations = 1u64 << crate::strategy::cuts::MAX_ENUMERATED_INPUTS
+    )]
+    TooManyInputs(usize),
     #[error("the specification is realizable: there is no counterstrategy")]
     Realizable,
     #[error(

@@ -6,7 +6,7 @@
 use crate::game::SymbolicGame;
 use crate::game::counter_solve::EnvSolution;
 use crate::load::Loaded;
-use crate::strategy::counter::CounterStrategy;
+use crate::strategy::counter::{CounterError, CounterStrategy};
 use crate::strategy::valuations::point;
 use biodivine_lib_bdd::BddValuation;
 use std::collections::{BTreeMap, BTreeSet};
@@ -21,9 +21,20 @@ pub struct Cut {
     pub illegal: BTreeSet<Vec<u32>>,
 }
 
+/// The most inputs whose valuations are enumerated one by one (at a cut state, or to find
+/// the inputs a deadlock needs): 2^16 valuations.
+pub const MAX_ENUMERATED_INPUTS: usize = 16;
+
 /// Every input valuation over `n` inputs, in value order (input `i` is bit `i`).
-pub fn all_inputs(n: usize) -> impl Iterator<Item = Vec<u32>> {
-    (0..1u64 << n).map(move |bits| (0..n).map(|i| u32::from(bits >> i & 1 == 1)).collect())
+///
+/// # Errors
+/// More than [`MAX_ENUMERATED_INPUTS`] inputs (a shift by 64 or more would wrap and
+/// enumerate almost nothing: a wrong answer, not a slow one).
+pub fn all_inputs(n: usize) -> Result<impl Iterator<Item = Vec<u32>>, CounterError> {
+    if n > MAX_ENUMERATED_INPUTS {
+        return Err(CounterError::TooManyInputs(n));
+    }
+    Ok((0..1u64 << n).map(move |bits| (0..n).map(|i| u32::from(bits >> i & 1 == 1)).collect()))
 }
 
 /// `Q_cut` with the paper's `M_X(q)`: the inputs `x'` after which every available command has
@@ -68,7 +79,7 @@ pub fn paper_cuts(
         let commands = moves
             .entry(s.values[motion.cell])
             .or_insert_with(|| motion.moves.at(s.values[motion.cell]));
-        for x in all_inputs(cs.input_vars.len()) {
+        for x in all_inputs(cs.input_vars.len())? {
             let mut next = s.values.clone();
             for (&var, &value) in cs.input_vars.iter().zip(&x) {
                 next[var] = value;
@@ -100,4 +111,23 @@ pub fn cut_states(cuts: &[Cut]) -> Vec<usize> {
     (0..cuts.len())
         .filter(|&q| !cuts[q].escapes.is_empty())
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    /// Within the bound every valuation comes once; past it (64 inputs wrapped the shift to
+    /// one valuation, a wrong answer) the enumeration is refused with the inputs' count.
+    #[test]
+    fn input_valuations_are_all_listed_or_refused() {
+        let all: Vec<Vec<u32>> = super::all_inputs(3).unwrap().collect();
+        assert_eq!(all.len(), 8);
+        assert_eq!(
+            all.iter().collect::<std::collections::BTreeSet<_>>().len(),
+            8
+        );
+        for n in [super::MAX_ENUMERATED_INPUTS + 1, 64, 300] {
+            let e = super::all_inputs(n).err().expect("refused");
+            assert!(e.to_string().contains(&format!("{n} inputs")), "{e}");
+        }
+    }
 }

@@ -69,6 +69,12 @@ impl<'a> Relevance<'a> {
         for i in 0..input.len() {
             needed[i] = false;
             let free: Vec<usize> = (0..input.len()).filter(|&k| !needed[k]).collect();
+            if free.len() > crate::strategy::cuts::MAX_ENUMERATED_INPUTS {
+                // Too many valuations to weigh one by one: the input stays in `ψ2` (a
+                // narrower revision, never a wrong one).
+                needed[i] = true;
+                continue;
+            }
             let all_harmless = (0..1u64 << free.len()).all(|bits| {
                 let mut x = input.to_vec();
                 for (n, &k) in free.iter().enumerate() {

@@ -15,7 +15,9 @@ pub fn assignments(set: &Bdd, bits: &[BddVariable], limit: usize) -> Vec<Vec<boo
         for k in 0..combos {
             let mut row: Vec<bool> = fixed.iter().map(|v| v.unwrap_or(false)).collect();
             for (n, &i) in free.iter().enumerate() {
-                row[i] = (k >> n) & 1 == 1;
+                // Only the first 63 free bits are counted through (`limit` stops far
+                // sooner); the others stay false, and no shift overflows.
+                row[i] = n < 63 && (k >> n) & 1 == 1;
             }
             out.insert(row);
             if out.len() >= limit {
@@ -70,4 +72,18 @@ pub fn restrict_next(enc: &Encoding, set: &Bdd, which: &[usize], values: &[u32])
         }
     }
     set.restrict(&fix)
+}
+
+#[cfg(test)]
+mod tests {
+    /// Seventy free bits: the first assignments are listed, none is repeated, and no shift
+    /// overflows (a shift by 64 panicked in a debug build and wrapped in a release one).
+    #[test]
+    fn many_free_bits_are_enumerated_up_to_the_limit() {
+        let vars = biodivine_lib_bdd::BddVariableSet::new_anonymous(70);
+        let bits: Vec<_> = vars.variables();
+        let rows = super::assignments(&vars.mk_true(), &bits, 5);
+        assert_eq!(rows.len(), 5);
+        assert!(rows.iter().all(|r| r.len() == 70 && !r[69]));
+    }
 }
