@@ -1,5 +1,5 @@
 //! `cargo bench --bench corpus`: `specmend check` on slugs' generated benchmark files
-//! (`../shared/corpus/slugs/generated/`), parsing included, in a release build.
+//! (the external corpus's `slugs/generated/`, `$SPECMEND_CORPUS`), parsing included, in a release build.
 //!
 //! Filter by name as divan does, e.g. `cargo bench --bench corpus -- moving_obstacle_16`.
 //! Files slugs needs over 30 s for are skipped unless `SPECMEND_BENCH_ALL=1`.

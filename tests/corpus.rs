@@ -1,4 +1,4 @@
-//! slugs' own verdicts on its corpus (`../shared/corpus/slugs/verdicts.tsv`): every known
+//! slugs' own verdicts on its corpus (`verdicts.tsv` of the external corpus, found by `tests/external/mod.rs`): every known
 //! verdict must agree. Files whose verdict slugs did not find (`unknown`) are solved by the
 //! benchmark (`benches/corpus_table.sh`), not here.
 //!

@@ -1,5 +1,5 @@
 //! `specmend why` on the unrealizable files people bring: every unrealizable spec in
-//! `specs/` and every unrealizable file of slugs' corpus (`../shared/corpus/slugs`). Each
+//! `specs/` and every unrealizable file of slugs' corpus (the external corpus, found by `tests/external/mod.rs`). Each
 //! core is confirmed by writing the reduced file — the core alone (every other written
 //! guarantee deleted), and the core less each of its lines — and checking it from scratch:
 //! the core alone is unrealizable, each one-smaller file realizable (vacuously exactly when

@@ -1,4 +1,4 @@
-//! The paper authors' own inputs (`../shared/corpus/paper-code/`): `.slugsin` files with motion
+//! The paper authors' own inputs (the external corpus's `paper-code/`, found by `tests/external/mod.rs`): `.slugsin` files with motion
 //! sections and DDDMP abstractions, read as `slugs --nonDeterministicMotion` reads them
 //! (`src/slugs/motion.rs`).
 //!

@@ -1,5 +1,5 @@
 //! `specmend revise --yes` on the unrealizable files of slugs' corpus
-//! (`../shared/corpus/slugs`, issue 21 point 4): where the environment is to blame, the
+//! (the external corpus, found by `tests/external/mod.rs`): where the environment is to blame, the
 //! session mines an assumption from the environment's inputs and writes it into the file in
 //! the file's own syntax. Every file it calls fixed is written to disk and solved again from
 //! scratch by the engine: realizable and not vacuous. The written file is the original byte
