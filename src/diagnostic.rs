@@ -9,6 +9,8 @@
 //!   = expected one of: inputs sen; regions r2, r1; …
 //! ```
 
+use std::path::Path;
+
 /// A problem located in a file: where, what, and the rendered text with the line and a caret.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error("{rendered}")]
@@ -77,6 +79,19 @@ pub fn pad_to(text: &str, column: usize) -> String {
 }
 
 impl SourceError {
+    /// An error about the file as a whole (an option that does not apply to it), reported
+    /// at its first line and column without a caret: `path: error: message`.
+    pub fn of_file(path: &Path, message: &str) -> SourceError {
+        let path = path.display().to_string();
+        SourceError {
+            rendered: format!("{path}: error: {message}"),
+            path,
+            line: 1,
+            column: 1,
+            message: message.to_string(),
+        }
+    }
+
     /// The error `message` at `column` (1-based, in characters) of line `line`, whose text is
     /// `raw`, with one caret.
     pub fn at(

@@ -55,17 +55,9 @@ pub fn with_sys_init(
     match (rule, loaded.task.is_some()) {
         (None, _) | (Some(SysInitRule::Robotics), true) => {}
         (Some(SysInitRule::Slugs), true) => {
-            let path = path.display().to_string();
             let message = "--sys-init slugs applies to slugs files: a TOML task's sys.init \
                            says where the robot starts, and every such start must win";
-            return Err(crate::slugs::SlugsError {
-                rendered: format!("{path}: error: {message}"),
-                path,
-                line: 1,
-                column: 1,
-                message: message.to_string(),
-            }
-            .into());
+            return Err(crate::slugs::SlugsError::of_file(path, message).into());
         }
         (Some(SysInitRule::Slugs), false) => loaded.game.init_rule = InitRule::Slugs,
         (Some(SysInitRule::Robotics), false) => loaded.game.init_rule = InitRule::Robotics,

@@ -145,17 +145,9 @@ pub(super) fn load(
 /// A motion `.slugsin` spec and its `--abstraction` BDD as a loaded game.
 fn with_abstraction(source: &str, path: &Path, bdd: &Path) -> Result<check::Loaded, crate::Error> {
     if path.extension().and_then(|e| e.to_str()) != Some("slugsin") {
-        let path = path.display().to_string();
         let message = "--abstraction goes with a `.slugsin` file in the paper's motion format \
                        ([MOTION STATE OUTPUT], [MOTION CONTROLLER OUTPUT], [OTHER OUTPUT])";
-        return Err(crate::slugs::SlugsError {
-            rendered: format!("{path}: error: {message}"),
-            path,
-            line: 1,
-            column: 1,
-            message: message.to_string(),
-        }
-        .into());
+        return Err(crate::slugs::SlugsError::of_file(path, message).into());
     }
     let text = check::read(bdd)?;
     let (game, warnings) =
