@@ -114,9 +114,10 @@ enum Command {
     /// environment let the robot win?), a minimal set of conflicting lines, and what
     /// dropping each gives.
     Why(why::WhyArgs),
-    /// Write a task for another tool: `--paper-code DIR` writes the `.slugsin` and the DDDMP
-    /// abstraction that the paper authors' slugs fork (`slugs --nonDeterministicMotion`)
-    /// reads, so it can play the same game.
+    /// Write a game for another tool: `--slugsin OUT` writes any game specmend reads as a
+    /// plain `.slugsin` that slugs solves as it is; `--paper-code DIR` writes a task's
+    /// `.slugsin` and the DDDMP abstraction that the paper authors' slugs fork (`slugs
+    /// --nonDeterministicMotion`) reads, so it can play the same game.
     Export(export::ExportArgs),
     /// Write a commented starter task (a small grid, two regions, a sensor, two goals) to
     /// FILE, to learn the format from and open with `specmend FILE`; never overwrites.

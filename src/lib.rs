@@ -28,6 +28,7 @@ pub mod session;
 pub mod simulate;
 pub mod slugs;
 pub mod spec;
+pub mod spectra;
 pub mod strategy;
 pub mod tui;
 

@@ -66,7 +66,7 @@ pub fn with_sys_init(
 }
 
 /// Reads a spec file's text into a game; the format is chosen by `path`'s extension
-/// (`.toml` tasks, `.structuredslugs`, `.slugsin`, slugs' `.txt` examples).
+/// (`.toml` tasks, `.structuredslugs`, `.slugsin`, slugs' `.txt` examples, `.spectra`).
 ///
 /// # Errors
 /// A located parse error, or a task the engine cannot take yet.
@@ -84,6 +84,15 @@ pub fn load_with_progress(
     path: &Path,
     progress: crate::abstraction::continuous::Progress<'_>,
 ) -> Result<Loaded, crate::Error> {
+    if crate::spectra::is_spectra(path) {
+        let game = crate::spectra::parse(source, path)?;
+        return Ok(Loaded {
+            game,
+            warnings: Vec::new(),
+            task: None,
+            abstraction_ms: None,
+        });
+    }
     if let Some(dialect) = slugs::Dialect::from_path(path) {
         let game = slugs::parse(source, path, dialect)?;
         return Ok(Loaded {

@@ -15,6 +15,7 @@ fn allowed() -> BTreeMap<&'static str, Vec<&'static str>> {
         "spec",
         "slugs",
         "slugs::dddmp",
+        "spectra",
         "abstraction",
         "abstraction::dynamics",
         "ir::logic",
@@ -49,9 +50,17 @@ fn allowed() -> BTreeMap<&'static str, Vec<&'static str>> {
             vec!["spec", "abstraction", "abstraction::dynamics", "ir::logic"],
         ),
         ("slugs", vec!["diagnostic", "ir::logic", "slugs::dddmp"]),
+        ("spectra", vec!["diagnostic", "ir::logic"]),
         (
             "load",
-            vec!["spec", "slugs", "ir::lower", "abstraction", "ir::logic"],
+            vec![
+                "spec",
+                "slugs",
+                "spectra",
+                "ir::lower",
+                "abstraction",
+                "ir::logic",
+            ],
         ),
         ("game", vec!["ir::logic", "memory"]),
         (

@@ -1,3 +1,5 @@
+//! `specmend export --slugsin OUT FILE [--force]`: any game specmend reads as a plain
+//! `.slugsin` that slugs solves as it is (`src/slugs/export/plain.rs`);
 //! `specmend export --paper-code DIR FILE [--force]`: a TOML task as the paper authors' own
 //! tool input (`DIR/<stem>.slugsin` and `DIR/<stem>.bdd`, see `src/slugs/export.rs`).
 
@@ -6,14 +8,26 @@ use std::path::{Path, PathBuf};
 
 #[derive(clap::Args, Debug)]
 pub struct ExportArgs {
+    /// Write the game as a plain `.slugsin` that slugs solves as it is (`slugs OUT`), for any
+    /// file specmend reads (TOML task, `.spectra`, `.structuredslugs`, `.slugsin`). A robot
+    /// task's step (inputs, command, successor cell) becomes two slugs steps, told apart by
+    /// the output `robot_moves`; the file's comments say how each line was made.
+    #[arg(
+        long,
+        value_name = "OUT",
+        required_unless_present = "paper_code",
+        conflicts_with = "paper_code"
+    )]
+    pub slugsin: Option<PathBuf>,
     /// Write the task as the paper authors' slugs fork reads it (`slugs
     /// --nonDeterministicMotion`): DIR/<stem>.slugsin and the abstraction DIR/<stem>.bdd
     /// (DDDMP). DIR is created if missing.
     #[arg(long, value_name = "DIR")]
-    pub paper_code: PathBuf,
-    /// The task (`.toml`).
+    pub paper_code: Option<PathBuf>,
+    /// The task or game (`.toml`; for `--slugsin` also `.spectra`, `.structuredslugs`,
+    /// `.slugsin`).
     pub file: PathBuf,
-    /// Overwrite the two files when they exist (without it, nothing is overwritten).
+    /// Overwrite the output file(s) when they exist (without it, nothing is overwritten).
     #[arg(long)]
     pub force: bool,
 }
@@ -37,7 +51,43 @@ fn error(path: &Path, message: impl std::fmt::Display) -> String {
 }
 
 fn export(args: &ExportArgs) -> Result<String, String> {
-    let file = &args.file;
+    match (&args.slugsin, &args.paper_code) {
+        (Some(out), _) => plain(&args.file, out, args.force),
+        (None, Some(dir)) => paper_code(&args.file, dir, args.force),
+        (None, None) => Err("give --slugsin OUT or --paper-code DIR".into()),
+    }
+}
+
+/// `--slugsin OUT`: the game as slugs reads it.
+fn plain(file: &Path, out: &Path, force: bool) -> Result<String, String> {
+    let source = crate::check::read(file).map_err(|e| e.to_string())?;
+    let loaded = crate::check::load_with_progress(&source, file, &mut super::progress_bar())
+        .map_err(|e| e.to_string())?;
+    let exported = export::slugsin(&loaded.game).map_err(|e| error(file, e))?;
+    if !force && out.exists() {
+        return Err(error(
+            out,
+            "already exists; nothing was written (pass --force to overwrite it)",
+        ));
+    }
+    write(out, &exported.text, force)?;
+    let flags: String = exported.flags.iter().map(|f| format!("{f} ")).collect();
+    let mut report = format!(
+        "wrote {}\nrun slugs on it:\n  slugs {flags}{}\nor read it back with specmend:\n  \
+         specmend check {}\n",
+        out.display(),
+        out.display(),
+        out.display()
+    );
+
+    for note in &exported.notes {
+        report.push_str(&format!("note: {note}\n"));
+    }
+    Ok(report)
+}
+
+/// `--paper-code DIR`: the two files of the paper authors' fork.
+fn paper_code(file: &Path, dir: &Path, force: bool) -> Result<String, String> {
     if file.extension().and_then(|e| e.to_str()) != Some("toml") {
         return Err(error(
             file,
@@ -68,12 +118,11 @@ fn export(args: &ExportArgs) -> Result<String, String> {
         .unwrap_or("task")
         .to_string();
     let exported = export::paper_code(&loaded.game, &naming, &stem).map_err(|e| error(file, e))?;
-    let dir = &args.paper_code;
     std::fs::create_dir_all(dir)
         .map_err(|e| error(dir, format!("cannot create the folder: {e}")))?;
     let spec_path = dir.join(format!("{stem}.slugsin"));
     let bdd_path = dir.join(format!("{stem}.bdd"));
-    if !args.force {
+    if !force {
         let existing: Vec<&PathBuf> = [&spec_path, &bdd_path]
             .into_iter()
             .filter(|p| p.exists())
@@ -92,8 +141,8 @@ fn export(args: &ExportArgs) -> Result<String, String> {
             ));
         }
     }
-    write(&spec_path, &exported.slugsin, args.force)?;
-    write(&bdd_path, &exported.abstraction, args.force)?;
+    write(&spec_path, &exported.slugsin, force)?;
+    write(&bdd_path, &exported.abstraction, force)?;
     let (n, m) = (exported.state_bits, exported.command_bits);
     let mut report = format!(
         "wrote {}\nwrote {} (δa: {} BDD nodes over {} variables: {n} state, {m} command, {n} \

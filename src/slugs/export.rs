@@ -39,9 +39,11 @@
 
 mod delta;
 mod names;
+mod plain;
 mod print;
 mod starts;
 
+pub use plain::{Slugsin, slugsin};
 pub use starts::StartCount;
 
 use super::lines::Section;

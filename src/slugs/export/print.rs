@@ -43,7 +43,7 @@ pub(super) struct NotAllowed {
 }
 
 /// One printed term: a constant, a (possibly primed) bit name, or an operator.
-enum Term {
+pub(super) enum Term {
     Const(bool),
     Name(String),
     Not(usize),
@@ -52,7 +52,7 @@ enum Term {
 
 /// The terms of one line, children before parents, each distinct term once.
 #[derive(Default)]
-struct Graph {
+pub(super) struct Graph {
     terms: Vec<Term>,
     formulas: HashMap<*const Formula, usize>,
     nodes: HashMap<(Ref, bool), usize>,
@@ -61,12 +61,12 @@ struct Graph {
 }
 
 impl Graph {
-    fn push(&mut self, t: Term) -> usize {
+    pub(super) fn push(&mut self, t: Term) -> usize {
         self.terms.push(t);
         self.terms.len() - 1
     }
 
-    fn name(&mut self, name: String) -> usize {
+    pub(super) fn name(&mut self, name: String) -> usize {
         if let Some(&t) = self.names.get(&name) {
             return t;
         }
@@ -75,7 +75,15 @@ impl Graph {
         t
     }
 
-    fn not(&mut self, a: usize) -> usize {
+    /// The value of term `t` when it is a constant.
+    pub(super) fn constant(&self, t: usize) -> Option<bool> {
+        match self.terms[t] {
+            Term::Const(v) => Some(v),
+            _ => None,
+        }
+    }
+
+    pub(super) fn not(&mut self, a: usize) -> usize {
         if let Term::Not(inner) = self.terms[a] {
             return inner;
         }
@@ -316,7 +324,7 @@ impl<'a> Printer<'a> {
 
 /// The line of `root`: plain prefix when nothing is shared, else one memory buffer whose
 /// entries are the shared terms (children first) and, last, the root.
-fn emit(g: &Graph, root: usize) -> String {
+pub(super) fn emit(g: &Graph, root: usize) -> String {
     let mut uses = vec![0usize; g.terms.len()];
     let mut seen = vec![false; g.terms.len()];
     let mut stack = vec![root];

@@ -1,0 +1,220 @@
+//! Spectra's values as formulas: a Boolean is a formula; an integer or enumeration value is a
+//! list of cases `(value, when)`, one per value it can take, each `when` a formula saying it
+//! takes that value (the cases exclude each other). Arithmetic and comparison go case by case,
+//! so `x + 1 = next(x)` means what Spectra means: a value outside a variable's range matches
+//! no value of the variable.
+
+use super::Fault;
+use super::ast::{At, Op};
+use crate::ir::logic::{F, Formula};
+use std::collections::BTreeMap;
+use std::sync::Arc;
+
+/// The most cases one arithmetic operation may produce (pairs of operand values).
+const MAX_PAIRS: usize = 1 << 20;
+
+/// A value of an expression.
+#[derive(Clone, Debug)]
+pub enum Val {
+    Bool(F),
+    /// An integer: `(value, when)`.
+    Int(Vec<(i64, F)>),
+    /// A value of the enumeration `values`: `(index, when)`.
+    Enum(Arc<[String]>, Vec<(usize, F)>),
+    /// An enumeration value named on its own (`RED`), typed by what it is compared with.
+    Label(String),
+}
+
+impl Val {
+    /// An integer constant.
+    pub fn int(value: i64) -> Val {
+        Val::Int(vec![(value, Formula::constant(true))])
+    }
+
+    /// The value as a Boolean formula.
+    ///
+    /// # Errors
+    /// A number or an enumeration value where a condition is expected.
+    pub fn boolean(self, at: At) -> Result<F, Fault> {
+        match self {
+            Val::Bool(f) => Ok(f),
+            Val::Int(_) => Err(Fault::at(
+                at.line,
+                at.column,
+                "a number where a condition is expected",
+            )),
+            Val::Enum(..) | Val::Label(_) => Err(Fault::at(
+                at.line,
+                at.column,
+                "an enumeration value where a condition is expected (compare it: `x = A`)",
+            )),
+        }
+    }
+
+    /// The constant integer, if the value is one.
+    pub fn constant(&self) -> Option<i64> {
+        match self {
+            Val::Int(cases) => match cases.as_slice() {
+                [(v, f)] if **f == Formula::Const(true) => Some(*v),
+                _ => None,
+            },
+            _ => None,
+        }
+    }
+}
+
+/// `!f`, `a & b`, … with constants folded (so a predicate over constants stays small).
+pub fn not(f: F) -> F {
+    match *f {
+        Formula::Const(v) => Formula::constant(!v),
+        _ => Formula::not(f),
+    }
+}
+
+pub fn and(a: F, b: F) -> F {
+    match (&*a, &*b) {
+        (Formula::Const(false), _) | (_, Formula::Const(false)) => Formula::constant(false),
+        (Formula::Const(true), _) => b,
+        (_, Formula::Const(true)) => a,
+        _ => Formula::and(a, b),
+    }
+}
+
+pub fn or(a: F, b: F) -> F {
+    match (&*a, &*b) {
+        (Formula::Const(true), _) | (_, Formula::Const(true)) => Formula::constant(true),
+        (Formula::Const(false), _) => b,
+        (_, Formula::Const(false)) => a,
+        _ => Formula::or(a, b),
+    }
+}
+
+/// A disjunction of many, balanced (so a long one is shallow).
+pub fn any(mut items: Vec<F>) -> F {
+    items.retain(|f| **f != Formula::Const(false));
+    if items.iter().any(|f| **f == Formula::Const(true)) {
+        return Formula::constant(true);
+    }
+    balanced(&items, &or, false)
+}
+
+/// A conjunction of many, balanced.
+pub fn all(mut items: Vec<F>) -> F {
+    items.retain(|f| **f != Formula::Const(true));
+    if items.iter().any(|f| **f == Formula::Const(false)) {
+        return Formula::constant(false);
+    }
+    balanced(&items, &and, true)
+}
+
+fn balanced(items: &[F], join: &dyn Fn(F, F) -> F, empty: bool) -> F {
+    match items {
+        [] => Formula::constant(empty),
+        [one] => one.clone(),
+        _ => {
+            let (a, b) = items.split_at(items.len() / 2);
+            join(balanced(a, join, empty), balanced(b, join, empty))
+        }
+    }
+}
+
+/// The cases of an integer operation `a op b`, merged by result value.
+///
+/// # Errors
+/// Division or `mod` by zero in every case, or too many pairs of values.
+pub fn arithmetic(op: Op, a: &[(i64, F)], b: &[(i64, F)], at: At) -> Result<Vec<(i64, F)>, Fault> {
+    if a.len().saturating_mul(b.len()) > MAX_PAIRS {
+        return Err(Fault::at(
+            at.line,
+            at.column,
+            format!(
+                "this arithmetic has {} × {} pairs of values, more than specmend weighs ({MAX_PAIRS})",
+                a.len(),
+                b.len()
+            ),
+        ));
+    }
+    let mut merged: BTreeMap<i64, Vec<F>> = BTreeMap::new();
+    for (x, fx) in a {
+        for (y, fy) in b {
+            let value = match op {
+                Op::Add => x.checked_add(*y),
+                Op::Sub => x.checked_sub(*y),
+                Op::Mul => x.checked_mul(*y),
+                // Spectra's division and modulo are Java's on non-negative ranges; a zero
+                // divisor gives no value (the case is impossible).
+                Op::Div => (*y != 0).then(|| x / y),
+                Op::Mod => (*y != 0).then(|| x.rem_euclid(*y)),
+                _ => None,
+            };
+            if let Some(v) = value {
+                merged
+                    .entry(v)
+                    .or_default()
+                    .push(and(fx.clone(), fy.clone()));
+            }
+        }
+    }
+    Ok(merged.into_iter().map(|(v, fs)| (v, any(fs))).collect())
+}
+
+/// `a op b` for a comparison of two integers.
+pub fn compare(op: Op, a: &[(i64, F)], b: &[(i64, F)]) -> F {
+    let holds = |x: i64, y: i64| match op {
+        Op::Eq => x == y,
+        Op::Ne => x != y,
+        Op::Lt => x < y,
+        Op::Le => x <= y,
+        Op::Gt => x > y,
+        _ => x >= y,
+    };
+    let mut terms = Vec::new();
+    for (x, fx) in a {
+        for (y, fy) in b {
+            if holds(*x, *y) {
+                terms.push(and(fx.clone(), fy.clone()));
+            }
+        }
+    }
+    any(terms)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn eval(f: &F, x: u32) -> bool {
+        match &**f {
+            Formula::Const(v) => *v,
+            Formula::In { values, .. } => values.contains(&x),
+            Formula::Not(a) => !eval(a, x),
+            Formula::And(a, b) => eval(a, x) && eval(b, x),
+            Formula::Or(a, b) => eval(a, x) || eval(b, x),
+            Formula::Xor(a, b) => eval(a, x) != eval(b, x),
+            Formula::Iff(a, b) => eval(a, x) == eval(b, x),
+        }
+    }
+
+    /// `x + 1 = 3` over `x ∈ 0..3` holds at `x = 2` only; `x + 1` at the top of the range
+    /// matches nothing, as a value outside a range does in Spectra.
+    #[test]
+    fn arithmetic_goes_case_by_case() {
+        let x: Vec<(i64, F)> = (0..4)
+            .map(|k| (k, Formula::is_in(0, false, vec![k as u32])))
+            .collect();
+        let sum = arithmetic(Op::Add, &x, &[(1, Formula::constant(true))], At::default()).unwrap();
+        let three = compare(Op::Eq, &sum, &[(3, Formula::constant(true))]);
+        assert_eq!(
+            (0..4).filter(|&k| eval(&three, k)).collect::<Vec<_>>(),
+            vec![2]
+        );
+        let same = compare(Op::Eq, &sum, &x);
+        assert!((0..4).all(|k| !eval(&same, k)));
+        let m = arithmetic(Op::Mod, &x, &[(2, Formula::constant(true))], At::default()).unwrap();
+        let even = compare(Op::Eq, &m, &[(0, Formula::constant(true))]);
+        assert_eq!(
+            (0..4).filter(|&k| eval(&even, k)).collect::<Vec<_>>(),
+            vec![0, 2]
+        );
+    }
+}

@@ -1,0 +1,185 @@
+//! The `.spectra` reader: the same game written in Spectra and in slugs' structured language
+//! (read by specmend's other, independent reader) gets the same verdict and the same
+//! positions; bad input gets a located error; and over the Spectra benchmark folders of the
+//! external corpus (`spectra/`, skipped plainly when absent), the files read and the
+//! verdicts that agree with their folder (`realizable` / `unrealizable`, Spectra's own
+//! answers) are counted and bounded.
+
+// Only `path`: the Spectra folder is skipped when absent, on CI too (the issue asks for a
+// green run with and without it).
+#[allow(dead_code)]
+mod external;
+
+use specmend::check::{DEFAULT_NODE_BUDGET, check_game};
+use std::path::{Path, PathBuf};
+
+/// Writes `text` as `name` in a fresh folder of this test.
+fn write(name: &str, text: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("specmend-spectra-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join(name);
+    std::fs::write(&file, text).unwrap();
+    file
+}
+
+/// Verdict and number of positions of a file, read by its extension.
+fn verdict(path: &Path) -> (bool, f64) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let loaded =
+        specmend::load::load(&text, path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let report = check_game(&loaded.game, DEFAULT_NODE_BUDGET).unwrap();
+    (report.realizable, report.positions)
+}
+
+/// A counter the system keeps in step with an input the environment sets infinitely often,
+/// as Spectra (an `Int` range, `next`, arithmetic, an enumeration, `PREV` and a pattern with
+/// its own variable, used by an assumption) and as structuredslugs (integers, the past and
+/// the pattern's variable as explicit outputs): both readers give the same verdict and the
+/// same number of positions. Counting to 3 the goal `c = 3` is met; stopped at 2 it never
+/// is, and both say unrealizable.
+#[test]
+fn a_spectra_game_and_its_structuredslugs_twin_agree() {
+    for (top, realizable) in [(3, true), (2, false)] {
+        let spectra = format!(
+            "module Counter\n\
+             env boolean tick;\n\
+             sys Int(0..3) c;\n\
+             sys {{IDLE, BUSY}} mode;\n\
+             pattern often(p) {{ var boolean s; !s; G next(s) iff p; GF s; }}\n\
+             guarantee c = 0;\n\
+             guarantee G (tick & c < {top}) -> next(c) = c + 1;\n\
+             guarantee G !(tick & c < {top}) -> next(c) = c;\n\
+             guarantee G (mode = BUSY) <-> PREV(tick);\n\
+             guarantee GF c = 3;\n\
+             assumption often(tick);\n"
+        );
+        let slugs = format!(
+            "[INPUT]\ntick\n\n[OUTPUT]\nc:0...3\nmode\nprev\ns\n\n\
+             [SYS_INIT]\nc = 0\n!prev\n!s\n\n\
+             [SYS_TRANS]\n(tick & c < {top}) -> c' = c + 1\n!(tick & c < {top}) -> c' = c\n\
+             mode <-> prev\nprev' <-> tick\ns' <-> tick\n\n\
+             [SYS_LIVENESS]\nc = 3\n\n[ENV_LIVENESS]\ns\n"
+        );
+        let a = verdict(&write(&format!("counter{top}.spectra"), &spectra));
+        let b = verdict(&write(&format!("counter{top}.structuredslugs"), &slugs));
+        assert_eq!(a, b, "top {top}: spectra {a:?}, structuredslugs {b:?}");
+        assert_eq!(a.0, realizable, "top {top}");
+    }
+}
+
+/// Errors name the file, line and column, in the file they are in (an imported one too),
+/// and constructs beyond GR(1) are refused by name.
+#[test]
+fn bad_spectra_is_a_located_error() {
+    let cases = [
+        (
+            "module M\nsys boolean a;\ngar G a &;\n",
+            3,
+            "expected an expression",
+        ),
+        (
+            "module M\nsys Int(0..3) c;\ngar G c = RED;\n",
+            3,
+            "no variable, define or value",
+        ),
+        ("module M\nweight w: 1 TRUE;\n", 2, "beyond GR(1)"),
+        (
+            "import \"missing.spectra\"\nmodule M\nsys boolean a;\n",
+            1,
+            "cannot read",
+        ),
+    ];
+    for (i, (text, line, words)) in cases.iter().enumerate() {
+        let path = write(&format!("bad{i}.spectra"), text);
+        let e = specmend::load::load(text, &path).err().expect("an error");
+        let shown = e.to_string();
+        assert!(
+            shown.contains(&format!("bad{i}.spectra:{line}:")) && shown.contains(words),
+            "case {i}: {shown}"
+        );
+    }
+}
+
+/// Over the Spectra benchmarks (SYNTECH15, SYNTECH17, and the debugging benchmarks): every
+/// file is read or refused with an error at a line and column, at least 95% are read, and of
+/// the 60 smallest files read that have a verdict in their folder name (solving them all
+/// takes a release build many minutes; `benches/spectra.sh` does), at least 95% agree with
+/// it.
+#[test]
+fn the_spectra_benchmarks_are_read_and_agree_with_their_folders() {
+    let root = external::path("spectra");
+    if !root.is_dir() {
+        eprintln!("skipped: no Spectra corpus at {}", root.display());
+        return;
+    }
+    let mut files = Vec::new();
+    let mut stack = vec![root.clone()];
+    while let Some(dir) = stack.pop() {
+        for entry in std::fs::read_dir(&dir).unwrap().flatten() {
+            let p = entry.path();
+            if p.is_dir() && p.file_name().is_some_and(|n| n != "patterns") {
+                stack.push(p);
+            } else if p.extension().is_some_and(|e| e == "spectra") {
+                files.push(p);
+            }
+        }
+    }
+    files.sort();
+    let mut read = Vec::new();
+    let mut refused = Vec::new();
+    for file in &files {
+        let text = std::fs::read_to_string(file).unwrap();
+        match specmend::load::load(&text, file) {
+            Ok(loaded) => read.push((text.len(), file.clone(), loaded)),
+            Err(e) => {
+                let message = e.to_string();
+                // `FILE:LINE:COL: error: …`, in this file or one it imports.
+                let located = message
+                    .split(": error:")
+                    .next()
+                    .and_then(|place| place.rsplit(':').nth(1))
+                    .is_some_and(|line| line.parse::<usize>().is_ok());
+                assert!(located, "{}: not located: {message}", file.display());
+                refused.push(message);
+            }
+        }
+    }
+    assert!(
+        read.len() * 100 >= files.len() * 95,
+        "{} of {} read; refused: {refused:#?}",
+        read.len(),
+        files.len()
+    );
+    read.sort_by(|a, b| (a.0, &a.1).cmp(&(b.0, &b.1)));
+    let (mut agree, mut decided) = (0usize, 0usize);
+    let mut disagreements = Vec::new();
+    for (_, file, loaded) in &read {
+        if decided == 60 {
+            break;
+        }
+        let name = file.display().to_string();
+        let want = if name.contains("unrealizable") {
+            false
+        } else if name.contains("realizable") || name.contains("/SYNTECH15/") {
+            true
+        } else {
+            continue;
+        };
+        let report = check_game(&loaded.game, DEFAULT_NODE_BUDGET).unwrap();
+        decided += 1;
+        if report.realizable == want {
+            agree += 1;
+        } else {
+            disagreements.push(name);
+        }
+    }
+    eprintln!(
+        "spectra corpus: {} of {} read; {agree} of {decided} verdicts agree with their folder; disagreeing: {disagreements:?}",
+        read.len(),
+        files.len()
+    );
+    assert!(
+        decided == 60 && agree * 100 >= decided * 95,
+        "{agree} of {decided} agree: {disagreements:?}"
+    );
+}
