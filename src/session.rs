@@ -390,7 +390,12 @@ impl Session {
                     .iter()
                     .filter_map(|p| self.written.game.origins.get(p).map(|o| o.line))
                     .collect();
-                slugs_text::without_lines(&text, &lines, &words::dropped_line)
+                slugs_text::without_lines(
+                    &text,
+                    self.slugs_syntax().unwrap_or(Syntax::Prefix),
+                    &lines,
+                    &words::dropped_line,
+                )
             };
         }
         text = if kept.is_empty() {
@@ -398,7 +403,12 @@ impl Session {
         } else if toml {
             apply::with_verdict(&text, &kept, Some(verdict))?
         } else {
-            slugs_text::with_revisions(&text, &kept, Some(verdict))
+            slugs_text::with_revisions(
+                &text,
+                self.slugs_syntax().unwrap_or(Syntax::Prefix),
+                &kept,
+                Some(verdict),
+            )
         };
         Ok(Revised {
             text,

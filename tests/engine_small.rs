@@ -22,6 +22,7 @@ fn follower(
         motion: None,
         init_rule: InitRule::Slugs,
         origins: Default::default(),
+        labels: Default::default(),
     }
 }
 

@@ -183,3 +183,39 @@ fn the_spectra_benchmarks_are_read_and_agree_with_their_folders() {
         "{agree} of {decided} agree: {disagreements:?}"
     );
 }
+
+/// `revise --yes` on a Spectra file the environment is to blame for writes the mined
+/// assumption back in Spectra's syntax, as an `asm` line with its comment at the end of the
+/// file, into a new file that reads back realizable and not vacuous; the original is kept.
+#[test]
+fn revisions_are_written_back_as_spectra_assumptions() {
+    let source = "module Rover\n\
+                  env {CLEAR, BLOCKED} obstacle;\n\
+                  sys boolean go;\n\
+                  gar G obstacle = BLOCKED -> !go;\n\
+                  gar GF go;\n";
+    let file = write("rover.spectra", source);
+    let out = file.with_file_name("rover_revised.spectra");
+    let _ = std::fs::remove_file(&out);
+    let run = std::process::Command::new(env!("CARGO_BIN_EXE_specmend"))
+        .args(["revise", "--yes", "-o"])
+        .arg(&out)
+        .arg(&file)
+        .output()
+        .unwrap();
+    assert_eq!(run.status.code(), Some(0), "{run:?}");
+    let revised = std::fs::read_to_string(&out).unwrap();
+    assert!(revised.starts_with(source), "{revised}");
+    let added = &revised[source.len()..];
+    assert!(added.contains("\n// "), "{added}");
+    assert!(
+        added
+            .lines()
+            .any(|l| l.starts_with("asm ") && l.contains("obstacle = CLEAR") && l.ends_with(';')),
+        "{added}"
+    );
+    let loaded = specmend::load::load(&revised, &out).unwrap();
+    let report = check_game(&loaded.game, DEFAULT_NODE_BUDGET).unwrap();
+    assert!(report.realizable && !report.vacuous, "{revised}");
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), source);
+}

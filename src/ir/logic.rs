@@ -292,11 +292,17 @@ pub struct Game {
     /// `None` for imported slugs files (the abstraction is trivial).
     pub motion: Option<Motion>,
     pub init_rule: InitRule,
+    /// The names of the values of a variable, by code, where the file named them (a Spectra
+    /// enumeration's `{A, B}`, an `Int(2..5)`'s numbers); others show their codes.
+    pub labels: Labels,
     /// Where each formula was written: its line in the spec file and its text as written.
     /// A formula with no entry was added by a reader (a structuredslugs integer's range
     /// constraint), not written by the user.
     pub origins: Origins,
 }
+
+/// Value names by variable ([`Game::labels`]).
+pub type Labels = std::collections::BTreeMap<VarId, Vec<String>>;
 
 /// The line each of a game's formulas was written on.
 pub type Origins = std::collections::BTreeMap<Part, Origin>;

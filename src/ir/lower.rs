@@ -207,6 +207,7 @@ pub fn compile_with_progress(
         init_rule: InitRule::Robotics,
         // The lines are known only with the source text: `load` fills them.
         origins: Origins::new(),
+        labels: Default::default(),
     };
     Ok((game, layout))
 }

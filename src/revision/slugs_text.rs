@@ -18,6 +18,9 @@ pub enum Syntax {
     /// `.structuredslugs` (and the corpus's `.structureslugs`): infix, with integer
     /// comparisons.
     Infix,
+    /// `.spectra`: infix with `next(x)` for a next value and `x = VALUE` for an enumeration
+    /// or integer; a revision is an `asm`/`gar` line at the end of the file.
+    Spectra,
 }
 
 impl Syntax {
@@ -27,6 +30,7 @@ impl Syntax {
         match path.extension()?.to_str()? {
             "structuredslugs" | "structureslugs" => Some(Syntax::Infix),
             "slugsin" | "txt" => Some(Syntax::Prefix),
+            "spectra" => Some(Syntax::Spectra),
             _ => None,
         }
     }
@@ -41,12 +45,30 @@ pub fn header(kind: RevisionKind) -> &'static str {
     }
 }
 
+/// The Spectra constraint a revision of `kind` is written as.
+fn spectra_keyword(kind: RevisionKind) -> &'static str {
+    match kind {
+        RevisionKind::EnvSafety => "asm G",
+        RevisionKind::SysSafety => "gar G",
+        RevisionKind::EnvLiveness => "asm GF",
+    }
+}
+
 /// `source` with each revision written into its section (see the module docs), in order, and
 /// the header's `# specmend check:` comment brought up to date with `verdict` (dropped when
-/// `None`), as for a TOML task. Without revisions the text is returned as it is.
-pub fn with_revisions(source: &str, revisions: &[Revision], verdict: Option<Verdict>) -> String {
+/// `None`), as for a TOML task. A Spectra file gets each revision as an `asm`/`gar` line at
+/// its end, under `//` comments. Without revisions the text is returned as it is.
+pub fn with_revisions(
+    source: &str,
+    syntax: Syntax,
+    revisions: &[Revision],
+    verdict: Option<Verdict>,
+) -> String {
     if revisions.is_empty() {
         return source.to_string();
+    }
+    if syntax == Syntax::Spectra {
+        return with_spectra_revisions(source, revisions);
     }
     let newline = if source.contains("\r\n") {
         "\r\n"
@@ -82,26 +104,85 @@ pub fn with_revisions(source: &str, revisions: &[Revision], verdict: Option<Verd
     super::apply::replace_verdict(&text, verdict)
 }
 
-/// `source` with the formulas on `lines` (1-based) replaced by a comment saying they were
-/// dropped (`note` of the formula), so every other line keeps its number.
-pub fn without_lines(source: &str, dropped: &[usize], note: &dyn Fn(&str) -> String) -> String {
+/// A Spectra file with the revisions appended (see [`with_revisions`]).
+fn with_spectra_revisions(source: &str, revisions: &[Revision]) -> String {
     let newline = if source.contains("\r\n") {
         "\r\n"
     } else {
         "\n"
     };
-    split_lines(source)
+    let mut text = source.trim_end().to_string();
+    text.push_str(newline);
+    for revision in revisions {
+        text.push_str(newline);
+        for l in revision.comment.lines() {
+            text.push_str(format!("// {l}").trim_end());
+            text.push_str(newline);
+        }
+        text.push_str(&format!(
+            "{} {};",
+            spectra_keyword(revision.kind),
+            revision.formula
+        ));
+        text.push_str(newline);
+    }
+    text
+}
+
+/// `source` with the formulas on `lines` (1-based) replaced by a comment saying they were
+/// dropped (`note` of the formula), so every other line keeps its number. In a Spectra file
+/// a constraint runs to its `;`, so every line up to the one that ends it is commented out
+/// with `//`.
+pub fn without_lines(
+    source: &str,
+    syntax: Syntax,
+    dropped: &[usize],
+    note: &dyn Fn(&str) -> String,
+) -> String {
+    let newline = if source.contains("\r\n") {
+        "\r\n"
+    } else {
+        "\n"
+    };
+    let lines = split_lines(source);
+    let mut out_of_use = vec![false; lines.len()];
+    for &line in dropped {
+        let first = line.saturating_sub(1);
+        let mut last = first;
+        if syntax == Syntax::Spectra {
+            while last + 1 < lines.len() && !code_of(&lines[last]).contains(';') {
+                last += 1;
+            }
+        }
+        for flag in out_of_use.iter_mut().take(last + 1).skip(first) {
+            *flag = true;
+        }
+    }
+    let comment = if syntax == Syntax::Spectra { "//" } else { "#" };
+    lines
         .into_iter()
         .enumerate()
         .map(|(i, l)| {
             if dropped.contains(&(i + 1)) {
-                format!("# {}", note(l.trim()))
+                format!("{comment} {}", note(l.trim()))
+            } else if out_of_use[i] {
+                format!("{comment} {l}")
             } else {
                 l
             }
         })
         .collect::<Vec<_>>()
         .join(newline)
+}
+
+/// A Spectra line without its `//` or `--` comment.
+fn code_of(line: &str) -> &str {
+    let cut = [line.find("//"), line.find("--")]
+        .into_iter()
+        .flatten()
+        .min()
+        .unwrap_or(line.len());
+    &line[..cut]
 }
 
 /// The lines of `source` without their terminators (`\n` or `\r\n`); joined back with the
@@ -146,7 +227,12 @@ mod tests {
     #[test]
     fn a_revision_goes_after_the_last_line_of_its_section() {
         let src = "[INPUT]\na\n\n[ENV_LIVENESS]\na'\n\n[SYS_LIVENESS]\n! a\n";
-        let out = with_revisions(src, &[liveness("! a'", "Assume a is false.")], None);
+        let out = with_revisions(
+            src,
+            Syntax::Prefix,
+            &[liveness("! a'", "Assume a is false.")],
+            None,
+        );
         assert_eq!(
             out,
             "[INPUT]\na\n\n[ENV_LIVENESS]\na'\n# Assume a is false.\n! a'\n\n[SYS_LIVENESS]\n! a\n"
@@ -158,6 +244,7 @@ mod tests {
         let src = "[INPUT]\na\n[OUTPUT]\nb\n";
         let out = with_revisions(
             src,
+            Syntax::Prefix,
             &[Revision::new(RevisionKind::EnvSafety, "!a'", "Two\nlines.")],
             None,
         );
@@ -166,14 +253,14 @@ mod tests {
             "[INPUT]\na\n[OUTPUT]\nb\n\n[ENV_TRANS]\n# Two\n# lines.\n!a'\n"
         );
         // Without a final newline, and with Windows line ends, the rest is kept as it is.
-        let out = with_revisions("[INPUT]\r\na", &[liveness("a'", "c")], None);
+        let out = with_revisions("[INPUT]\r\na", Syntax::Prefix, &[liveness("a'", "c")], None);
         assert_eq!(out, "[INPUT]\r\na\r\n\r\n[ENV_LIVENESS]\r\n# c\r\na'\r\n");
     }
 
     #[test]
     fn an_empty_section_gets_the_formula_under_its_header_and_repeats_take_the_last() {
         let src = "[ENV_LIVENESS]\n\n[INPUT]\na\n[ENV_LIVENESS]\n[SYS_TRANS]\n1\n";
-        let out = with_revisions(src, &[liveness("a'", "c")], None);
+        let out = with_revisions(src, Syntax::Prefix, &[liveness("a'", "c")], None);
         assert_eq!(
             out,
             "[ENV_LIVENESS]\n\n[INPUT]\na\n[ENV_LIVENESS]\n# c\na'\n[SYS_TRANS]\n1\n"
@@ -183,8 +270,32 @@ mod tests {
     #[test]
     fn dropped_lines_become_comments_and_keep_the_numbering() {
         let src = "[SYS_LIVENESS]\na\n! a\n";
-        let out = without_lines(src, &[3], &|f| format!("dropped: {f}"));
+        let out = without_lines(src, Syntax::Prefix, &[3], &|f| format!("dropped: {f}"));
         assert_eq!(out, "[SYS_LIVENESS]\na\n# dropped: ! a\n");
+    }
+
+    #[test]
+    fn a_spectra_file_gets_asm_lines_at_its_end_and_drops_whole_constraints() {
+        let src = "module M\nenv boolean a;\ngar G a |\n  !a;\ngar GF a;\n";
+        let out = with_revisions(
+            src,
+            Syntax::Spectra,
+            &[
+                Revision::new(RevisionKind::EnvSafety, "!next(a)", "Two\nlines."),
+                liveness("a", "c"),
+            ],
+            None,
+        );
+        assert_eq!(
+            out,
+            "module M\nenv boolean a;\ngar G a |\n  !a;\ngar GF a;\n\n// Two\n// lines.\n\
+             asm G !next(a);\n\n// c\nasm GF a;\n"
+        );
+        let out = without_lines(src, Syntax::Spectra, &[3], &|f| format!("dropped: {f}"));
+        assert_eq!(
+            out,
+            "module M\nenv boolean a;\n// dropped: gar G a |\n//   !a;\ngar GF a;\n"
+        );
     }
 
     #[test]

@@ -66,7 +66,7 @@ impl Heading {
             }
             Heading::MinedForSlugs => {
                 "Assumptions mined from the environment's inputs (the paper's revisions are \
-                 about a map, which a slugs file does not have)."
+                 about a map, which a slugs or Spectra file does not have)."
             }
         }
     }

@@ -165,6 +165,7 @@ impl Properties {
             motion: None,
             init_rule: InitRule::Slugs,
             origins: self.origins,
+            labels: Default::default(),
         }
     }
 }

@@ -589,5 +589,6 @@ fn into_game(
         }),
         init_rule: InitRule::Slugs,
         origins: plain.origins,
+        labels: plain.labels,
     }
 }

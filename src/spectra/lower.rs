@@ -15,7 +15,7 @@ use super::Fault;
 use super::ast::{At, Constraint, Decl, Expr, Kind, Module, Op, Side, Temporal, Type};
 use super::values::{self, Val, all, and, any, not, or};
 use crate::ir::logic::{
-    F, Formula, Game, InitRule, Origin, Origins, Owner, Part, Section, VarId, Variable,
+    F, Formula, Game, InitRule, Labels, Origin, Origins, Owner, Part, Section, VarId, Variable,
 };
 use std::collections::HashMap;
 use std::sync::Arc;
@@ -70,6 +70,8 @@ struct Source {
 struct Lowering {
     syms: HashMap<String, Sym>,
     variables: Vec<Variable>,
+    /// The value names of the enumerations and integers declared.
+    labels: Labels,
     sections: HashMap<Section, Vec<(F, Source)>>,
     /// Past-time operators already given a variable, by (expression address, primed).
     past: HashMap<(usize, bool), F>,
@@ -97,6 +99,7 @@ pub fn lower(module: &Module) -> Result<Game, Fault> {
     let mut l = Lowering {
         syms: HashMap::new(),
         variables: Vec::new(),
+        labels: Labels::new(),
         sections: HashMap::new(),
         past: HashMap::new(),
         instances: HashMap::new(),
@@ -256,7 +259,19 @@ impl Lowering {
                     owner,
                     domain,
                 });
-                self.variables.len() - 1
+                let id = self.variables.len() - 1;
+                match ty {
+                    Ty::Bool => {}
+                    Ty::Enum(values) => {
+                        self.labels
+                            .insert(id, values.iter().map(ToString::to_string).collect());
+                    }
+                    Ty::Int(lo, hi) => {
+                        self.labels
+                            .insert(id, (*lo..=*hi).map(|v| v.to_string()).collect());
+                    }
+                }
+                id
             })
             .collect()
     }
@@ -321,6 +336,7 @@ impl Lowering {
         let mut scratch = Lowering {
             syms: self.syms.clone(),
             variables: self.variables.clone(),
+            labels: Labels::new(),
             sections: HashMap::new(),
             past: HashMap::new(),
             instances: HashMap::new(),
@@ -768,6 +784,7 @@ impl Lowering {
             sys_liveness: vec![],
             motion: None,
             init_rule: InitRule::Slugs,
+            labels: self.labels,
             origins: Origins::new(),
         };
         let mut sections = self.sections;

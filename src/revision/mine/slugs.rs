@@ -34,6 +34,13 @@ enum Var {
         id: VarId,
         name: String,
     },
+    /// A variable of more than two values the file names (a Spectra enumeration or
+    /// integer), one game variable.
+    Value {
+        id: VarId,
+        name: String,
+        labels: Vec<String>,
+    },
     /// `name:min...max`, its bits least significant first.
     Int {
         name: String,
@@ -62,6 +69,7 @@ impl Literal<'_> {
     /// The literal over the game's bits.
     fn lowered(&self) -> F {
         match self.var {
+            Var::Value { id, .. } => Formula::is_in(*id, self.primed, vec![self.value]),
             Var::Bool { id, .. } => {
                 let bit = Formula::bit(*id, self.primed);
                 if self.value == 1 {
@@ -89,10 +97,31 @@ impl Literal<'_> {
         }
     }
 
-    /// `a'`, `!a'`, `x' = 3` (infix); `a'`, `! a'`, `& x@0.0.5' ! x@1'` (prefix).
+    /// `a'`, `!a'`, `x' = 3` (infix); `a'`, `! a'`, `& x@0.0.5' ! x@1'` (prefix);
+    /// `next(a)`, `!next(a)`, `next(mode) = BUSY` (Spectra).
     fn text(&self, syntax: Syntax) -> String {
         let prime = if self.primed { "'" } else { "" };
+        let next = |name: &str| {
+            if self.primed {
+                format!("next({name})")
+            } else {
+                name.to_string()
+            }
+        };
         match (self.var, syntax) {
+            (Var::Bool { name, .. }, Syntax::Spectra) => {
+                let not = if self.value == 1 { "" } else { "!" };
+                format!("{not}{}", next(name))
+            }
+            (Var::Value { name, labels, .. }, Syntax::Spectra) => {
+                format!("{} = {}", next(name), label(labels, self.value))
+            }
+            (Var::Value { name, labels, .. }, _) => {
+                format!("{name}{prime} = {}", label(labels, self.value))
+            }
+            (Var::Int { name, min, .. }, Syntax::Spectra) => {
+                format!("{} = {}", next(name), min + i64::from(self.value))
+            }
             (Var::Bool { name, .. }, Syntax::Infix) => {
                 let not = if self.value == 1 { "" } else { "!" };
                 format!("{not}{name}{prime}")
@@ -121,6 +150,9 @@ impl Literal<'_> {
     /// `! l` in the file's syntax (`x != 3` for an integer in infix).
     fn negated_text(&self, syntax: Syntax) -> String {
         match (self.var, syntax) {
+            (Var::Value { .. }, _) | (Var::Int { .. }, Syntax::Spectra) => {
+                self.text(syntax).replacen(" = ", " != ", 1)
+            }
             (Var::Bool { .. }, _) => Literal {
                 value: 1 - self.value,
                 ..self.clone()
@@ -144,8 +176,27 @@ impl Literal<'_> {
                 )
             }
             Var::Int { name, min, .. } => format!("{name} is {}", min + i64::from(self.value)),
+            Var::Value { name, labels, .. } => format!("{name} is {}", label(labels, self.value)),
         }
     }
+}
+
+/// A goal's literal: read on the step in slugs (`GF a'`); Spectra's goals take no `next`, and
+/// infinitely often either way is the same.
+fn goal<'a>(l: &Literal<'a>, syntax: Syntax) -> Literal<'a> {
+    if syntax == Syntax::Spectra {
+        l.clone()
+    } else {
+        l.primed()
+    }
+}
+
+/// The name of value `value` (its code when the file names none).
+fn label(labels: &[String], value: u32) -> String {
+    labels
+        .get(value as usize)
+        .cloned()
+        .unwrap_or_else(|| value.to_string())
 }
 
 /// `& & a b c` for `[a, b, c]`.
@@ -167,7 +218,20 @@ fn prefix_and(items: &[String]) -> String {
 fn variables(game: &Game, owner: Owner) -> Vec<Var> {
     let mut out: Vec<Var> = Vec::new();
     for (id, v) in game.variables.iter().enumerate() {
-        if v.owner != owner || v.domain != 2 {
+        if v.owner != owner {
+            continue;
+        }
+        // A variable whose values the file names (a Spectra enumeration or integer, two
+        // values or more) is one literal per value; other non-Booleans are not mined.
+        if let Some(labels) = game.labels.get(&id) {
+            out.push(Var::Value {
+                id,
+                name: v.name.clone(),
+                labels: labels.clone(),
+            });
+            continue;
+        }
+        if v.domain != 2 {
             continue;
         }
         match bit_of(&v.name) {
@@ -253,11 +317,12 @@ fn literals(var: &Var) -> Vec<Literal<'_>> {
     let values = match var {
         Var::Bool { .. } => 2,
         Var::Int { values, .. } => *values,
+        Var::Value { labels, .. } => u32::try_from(labels.len()).unwrap_or(u32::MAX),
     };
     // A Boolean's `true` first, as a reader names it.
     let order: Vec<u32> = match var {
         Var::Bool { .. } => vec![1, 0],
-        Var::Int { .. } => (0..values.min(MAX_VALUES)).collect(),
+        Var::Int { .. } | Var::Value { .. } => (0..values.min(MAX_VALUES)).collect(),
     };
     order
         .into_iter()
@@ -276,15 +341,15 @@ pub(super) fn candidates(game: &Game, syntax: Syntax) -> Vec<Candidate> {
     let ins: Vec<Literal> = inputs.iter().flat_map(literals).collect();
     let outs: Vec<Literal> = outputs.iter().flat_map(literals).collect();
     let or = |a: String, b: String| match syntax {
-        Syntax::Infix => format!("{a} | {b}"),
+        Syntax::Infix | Syntax::Spectra => format!("{a} | {b}"),
         Syntax::Prefix => format!("| {a} {b}"),
     };
     let and = |a: String, b: String| match syntax {
-        Syntax::Infix => format!("{a} & {b}"),
+        Syntax::Infix | Syntax::Spectra => format!("{a} & {b}"),
         Syntax::Prefix => format!("& {a} {b}"),
     };
     let implies = |a: String, b: String| match syntax {
-        Syntax::Infix => format!("{a} -> {b}"),
+        Syntax::Infix | Syntax::Spectra => format!("{a} -> {b}"),
         Syntax::Prefix => format!("| {} {b}", negated_prefix(&a)),
     };
     let make = |family, kind, formula: String, lowered: F, sentence: String| Candidate {
@@ -302,7 +367,7 @@ pub(super) fn candidates(game: &Game, syntax: Syntax) -> Vec<Candidate> {
     };
     let mut out = Vec::new();
     for l in &ins {
-        let n = l.primed();
+        let n = goal(l, syntax);
         out.push(make(
             Family::Recurring,
             RevisionKind::EnvLiveness,
@@ -328,7 +393,7 @@ pub(super) fn candidates(game: &Game, syntax: Syntax) -> Vec<Candidate> {
         .filter(|(a, b)| a.var != b.var)
         .take(MAX_PAIRED);
     for (a, b) in pairs {
-        let (na, nb) = (a.primed(), b.primed());
+        let (na, nb) = (goal(a, syntax), goal(b, syntax));
         out.push(make(
             Family::Together,
             RevisionKind::EnvLiveness,
@@ -411,6 +476,7 @@ mod tests {
             motion: None,
             init_rule: InitRule::Slugs,
             origins: Default::default(),
+            labels: Default::default(),
         }
     }
 
