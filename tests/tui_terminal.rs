@@ -3,6 +3,9 @@
 //! (the shell's output is back, the UI's frame is gone); and the same after SIGTERM.
 //! `.ci/run` installs tmux if missing.
 
+#[allow(dead_code)]
+mod external;
+
 use std::process::Command;
 use std::time::{Duration, Instant};
 
@@ -726,4 +729,46 @@ fn the_ui_ends_when_its_terminal_closes() {
         assert!(!still, "{name}: the UI outlived its terminal");
     }
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A Spectra user opens a benchmark file of the Spectra corpus (SYNTECH15's
+/// `HumanoidLTL_531`, unrealizable) and reads, in the terminal alone, what the environment
+/// does to win (the execution pane: its input by the enumeration's value name, the goal it
+/// keeps the robot from, the deadlock) and, in the why view, which guarantees conflict (the
+/// file's own lines, with their numbers) and who is to blame.
+#[test]
+fn a_spectra_benchmark_is_read_in_the_terminal() {
+    let file = external::path("spectra")
+        .join("SYNTECH15/unrealizable/HumanoidLTL_531_Humanoid_unrealizable.spectra");
+    if !file.is_file() {
+        eprintln!("skipped: no Spectra corpus at {}", file.display());
+        return;
+    }
+    let bin = env!("CARGO_BIN_EXE_specmend");
+    let command = format!("{bin} {}; echo EXITED:$?; sleep 30", file.display());
+    let Some(t) = Terminal::start("spectra", &command) else {
+        return;
+    };
+    let main = t.wait_for("the environment keeps the robot from GF (moveMode=FWD)");
+    let text = words(&main);
+    assert!(text.contains("inputs Obstacle=CLEAR"), "{main}");
+    assert!(text.contains("moveMode=FWD"), "{main}");
+    assert!(text.contains("deadlock here"), "{main}");
+    assert!(
+        text.contains("Assume that once Obstacle is CLEAR it stays so"),
+        "{main}"
+    );
+    t.keys("y");
+    let why = t.wait_for("┌ why: unrealizable; the environment is to blame");
+    assert!(words(&why).contains("core (14 lines)"), "{why}");
+    // The core's first lines are the file's own guarantees, by line number.
+    assert!(
+        words(&why).contains("line 14 SYS_TRANS #1 G((state = Q0 & moveMode = FWD &"),
+        "{why}"
+    );
+    t.keys("q");
+    t.wait("the why view to close", |s| !s.contains("┌ why: "));
+    t.keys("q");
+    let after = t.wait_for("EXITED:");
+    assert!(after.contains("EXITED:0"), "{after}");
 }

@@ -359,6 +359,16 @@ pub struct Part {
 }
 
 impl Game {
+    /// `name=VALUE` for value `value` of `var`, by the file's name for it where it has one
+    /// (`moveMode=FWD`), else by code (`c=3`).
+    pub fn value_text(&self, var: VarId, value: u32) -> String {
+        let name = &self.variables[var].name;
+        match self.labels.get(&var).and_then(|l| l.get(value as usize)) {
+            Some(label) => format!("{name}={label}"),
+            None => format!("{name}={value}"),
+        }
+    }
+
     /// The formulas of `section`, in order.
     pub fn section(&self, section: Section) -> &[F] {
         match section {

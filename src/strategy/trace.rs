@@ -255,7 +255,14 @@ impl<'a> Names<'a> {
         cs.input_vars
             .iter()
             .zip(values)
-            .map(|(&v, &x)| (self.game().variables[v].name.clone(), x == 1))
+            .map(|(&v, &x)| {
+                // A variable with named values shows its value (`Obstacle=CLEAR`).
+                if self.game().labels.contains_key(&v) {
+                    (self.game().value_text(v, x), true)
+                } else {
+                    (self.game().variables[v].name.clone(), x == 1)
+                }
+            })
             .collect()
     }
 
@@ -275,7 +282,7 @@ impl<'a> Names<'a> {
                 let outs: Vec<String> = cs
                     .command_vars
                     .iter()
-                    .map(|&v| format!("{}={}", self.game().variables[v].name, s.values[v]))
+                    .map(|&v| self.game().value_text(v, s.values[v]))
                     .collect();
                 (outs.join(" "), vec![], None)
             }

@@ -49,9 +49,18 @@ pub fn goal_text(loaded: &Loaded, index: usize) -> String {
         .map_or_else(|| "true".into(), |o| o.text.clone())
 }
 
-/// "the environment keeps the robot from GF kitchen".
+/// "the environment keeps the robot from GF kitchen" (a goal quoted with its own `GF`, as a
+/// Spectra line is, keeps it).
 pub fn keeps_from(goal: &str) -> String {
-    format!("the environment keeps the robot from GF {goal}")
+    let goal = goal.trim();
+    if ["GF", "alwEv", "alwaysEventually"].iter().any(|k| {
+        goal.strip_prefix(k)
+            .is_some_and(|r| r.starts_with([' ', '(']))
+    }) {
+        format!("the environment keeps the robot from {goal}")
+    } else {
+        format!("the environment keeps the robot from GF {goal}")
+    }
 }
 
 /// "the environment sets sen and every available command breaks a guarantee", the deadlock

@@ -237,6 +237,15 @@ impl Analyst {
             let task = session.written().task.as_ref().map(|(task, _)| task);
             analysis.why = Some(Why::new(d, task));
         }
+        if !analysis.report.realizable && analysis.why.is_none() && session.written().task.is_none()
+        {
+            // A file without a map (slugs, Spectra): its revisions are mined assumptions, and
+            // the core says which of its own lines conflict; the why view (`y`) shows it
+            // beside the revisions, as `specmend why` does.
+            stage("finding the lines that conflict".into());
+            let d = session.diagnose(crate::diagnosis::Options::default())?;
+            analysis.why = Some(Why::new(d, None));
+        }
         if analysis.report.realizable {
             let solved = session.solve()?;
             let controller = Controller::new(solved.loaded, solved.game, solved.solution);

@@ -335,7 +335,7 @@ impl Controller {
             None => {
                 let outputs: Vec<String> = (0..game.variables.len())
                     .filter(|&v| game.variables[v].owner == Owner::Sys)
-                    .map(|v| format!("{}={}", game.variables[v].name, values[v]))
+                    .map(|v| game.value_text(v, values[v]))
                     .collect();
                 (String::new(), Vec::new(), None, Some(outputs.join(" ")))
             }

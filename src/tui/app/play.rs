@@ -239,13 +239,13 @@ pub fn command_label(
     let set: Vec<String> = vars
         .iter()
         .zip(command)
-        .filter(|(_, x)| **x != 0)
+        .filter(|(v, x)| **x != 0 || loaded.game.labels.contains_key(v))
         .map(|(&v, &x)| {
             let name = &loaded.game.variables[v].name;
-            if loaded.game.variables[v].domain == 2 {
+            if loaded.game.variables[v].domain == 2 && !loaded.game.labels.contains_key(&v) {
                 name.clone()
             } else {
-                format!("{name}={x}")
+                loaded.game.value_text(v, x)
             }
         })
         .collect();

@@ -18,9 +18,13 @@ impl App {
     }
 
     /// A new analysis is on screen: the why view opens (on the core's first line) when it
-    /// has a diagnosis, and closes when it has none.
+    /// has a diagnosis and no revisions to decide on (with revisions it waits for `y`), and
+    /// closes when it has none.
     pub(super) fn show_why_of_new_analysis(&mut self) {
-        let diagnosed = self.analysis.as_ref().is_some_and(|a| a.why.is_some());
+        let diagnosed = self
+            .analysis
+            .as_ref()
+            .is_some_and(|a| a.why.is_some() && a.proposals.is_empty());
         self.why = diagnosed.then_some(0);
         if diagnosed {
             self.cursor = None;
