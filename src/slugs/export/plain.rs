@@ -52,6 +52,9 @@ pub struct Slugsin {
     pub notes: Vec<String>,
 }
 
+/// The comment over the goal `true` of a side without goals, on step B.
+const NO_GOAL: &str = "no goal: true (on step B)";
+
 /// One exported variable: a slugs input or output and its bits.
 struct Slot {
     /// The name in comments.
@@ -215,7 +218,7 @@ fn phased(game: &Game, motion: &Motion) -> Result<Slugsin, ExportError> {
     }
     let free = Formula::is_in(cell, false, motion.free_cells.clone());
     w.formula(
-        "the robot starts in a free cell",
+        "the start cell is a free cell",
         &free,
         Section::EnvInit,
         same,
@@ -361,7 +364,7 @@ fn phased(game: &Game, motion: &Motion) -> Result<Slugsin, ExportError> {
     }
     if env_goals.is_empty() && !motion.progress {
         w.formula_split(
-            "no goal: true (on step B)",
+            NO_GOAL,
             &b,
             &Formula::constant(true),
             Section::EnvLiveness,
@@ -381,7 +384,7 @@ fn phased(game: &Game, motion: &Motion) -> Result<Slugsin, ExportError> {
     }
     if game.sys_liveness.is_empty() {
         w.formula_split(
-            "no goal: true (on step B)",
+            NO_GOAL,
             &b,
             &Formula::constant(true),
             Section::SysLiveness,
