@@ -9,7 +9,7 @@ mod external;
 
 use specmend::check::{DEFAULT_NODE_BUDGET, check_game};
 use specmend::slugs::export::slugsin;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
 /// Verdict and initial positions of `text` read as `name` (its extension picks the reader).
@@ -98,23 +98,9 @@ fn spectra_integers_and_enumerations_keep_their_verdicts() {
 /// The Spectra benchmarks (the smallest files), when the corpus is present.
 #[test]
 fn the_spectra_benchmarks_keep_their_verdicts_through_the_export() {
-    let root = external::path("spectra");
-    if !root.is_dir() {
-        eprintln!("skipped: no Spectra corpus at {}", root.display());
+    let Some(mut files) = external::spectra_files() else {
         return;
-    }
-    let mut files: Vec<PathBuf> = Vec::new();
-    let mut stack = vec![root];
-    while let Some(dir) = stack.pop() {
-        for entry in std::fs::read_dir(&dir).unwrap().flatten() {
-            let p = entry.path();
-            if p.is_dir() && p.file_name().is_some_and(|n| n != "patterns") {
-                stack.push(p);
-            } else if p.extension().is_some_and(|e| e == "spectra") {
-                files.push(p);
-            }
-        }
-    }
+    };
     // The 25 smallest (a debug build solves each game twice).
     files.sort_by_key(|f| {
         (

@@ -107,24 +107,9 @@ fn bad_spectra_is_a_located_error() {
 /// it.
 #[test]
 fn the_spectra_benchmarks_are_read_and_agree_with_their_folders() {
-    let root = external::path("spectra");
-    if !root.is_dir() {
-        eprintln!("skipped: no Spectra corpus at {}", root.display());
+    let Some(files) = external::spectra_files() else {
         return;
-    }
-    let mut files = Vec::new();
-    let mut stack = vec![root.clone()];
-    while let Some(dir) = stack.pop() {
-        for entry in std::fs::read_dir(&dir).unwrap().flatten() {
-            let p = entry.path();
-            if p.is_dir() && p.file_name().is_some_and(|n| n != "patterns") {
-                stack.push(p);
-            } else if p.extension().is_some_and(|e| e == "spectra") {
-                files.push(p);
-            }
-        }
-    }
-    files.sort();
+    };
     let mut read = Vec::new();
     let mut refused = Vec::new();
     for file in &files {

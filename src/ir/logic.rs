@@ -381,3 +381,23 @@ impl Game {
         }
     }
 }
+
+/// Calls `visit(var, primed)` for every `In` leaf of a formula DAG (each shared node once).
+pub fn for_each_leaf(root: &F, mut visit: impl FnMut(VarId, bool)) {
+    let mut seen: std::collections::HashSet<*const Formula> = std::collections::HashSet::new();
+    let mut stack: Vec<&F> = vec![root];
+    while let Some(f) = stack.pop() {
+        if !seen.insert(F::as_ptr(f)) {
+            continue;
+        }
+        match &**f {
+            Formula::Const(_) => {}
+            Formula::In { var, primed, .. } => visit(*var, *primed),
+            Formula::Not(a) => stack.push(a),
+            Formula::And(a, b) | Formula::Or(a, b) | Formula::Xor(a, b) | Formula::Iff(a, b) => {
+                stack.push(a);
+                stack.push(b);
+            }
+        }
+    }
+}

@@ -47,8 +47,8 @@ pub use plain::{Slugsin, slugsin};
 pub use starts::StartCount;
 
 use super::lines::Section;
-use super::motion::{MAX_COMMAND_BITS, MAX_STATE_BITS, for_each_leaf};
-use crate::ir::logic::{self, F, Formula, Game, Motion, Owner, Part, VarId};
+use super::motion::{MAX_COMMAND_BITS, MAX_STATE_BITS};
+use crate::ir::logic::{self, F, Formula, Game, Motion, Owner, Part, VarId, for_each_leaf};
 use crate::slugs::dddmp;
 use names::{Taken, bit_names, bits_read};
 use print::{Printer, Role};

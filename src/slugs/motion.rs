@@ -88,7 +88,9 @@
 use super::SlugsError;
 use super::lines::Section;
 use super::report::Fault;
-use crate::ir::logic::{F, Formula, Game, InitRule, Motion, MoveTable, Owner, VarId, Variable};
+use crate::ir::logic::{
+    F, Formula, Game, InitRule, Motion, MoveTable, Owner, VarId, Variable, for_each_leaf,
+};
 use crate::slugs::dddmp::{self, DddmpBdd, EnumerateError, Span};
 use std::collections::{BTreeMap, HashMap, HashSet};
 
@@ -294,26 +296,6 @@ impl MotionDecls {
             1,
             "this formula uses a variable its section does not allow",
         ))
-    }
-}
-
-/// Calls `visit(var, primed)` for every `In` leaf of a formula DAG (each shared node once).
-pub(super) fn for_each_leaf(root: &F, mut visit: impl FnMut(VarId, bool)) {
-    let mut seen: HashSet<*const Formula> = HashSet::new();
-    let mut stack: Vec<&F> = vec![root];
-    while let Some(f) = stack.pop() {
-        if !seen.insert(F::as_ptr(f)) {
-            continue;
-        }
-        match &**f {
-            Formula::Const(_) => {}
-            Formula::In { var, primed, .. } => visit(*var, *primed),
-            Formula::Not(a) => stack.push(a),
-            Formula::And(a, b) | Formula::Or(a, b) | Formula::Xor(a, b) | Formula::Iff(a, b) => {
-                stack.push(a);
-                stack.push(b);
-            }
-        }
     }
 }
 

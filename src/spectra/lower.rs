@@ -15,7 +15,8 @@ use super::Fault;
 use super::ast::{At, Constraint, Decl, Expr, Kind, Module, Op, Side, Temporal, Type};
 use super::values::{self, Val, all, and, any, not, or};
 use crate::ir::logic::{
-    F, Formula, Game, InitRule, Labels, Origin, Origins, Owner, Part, Section, VarId, Variable,
+    self, F, Formula, Game, InitRule, Labels, Origin, Origins, Owner, Part, Section, VarId,
+    Variable,
 };
 use std::collections::HashMap;
 use std::sync::Arc;
@@ -1098,27 +1099,12 @@ fn assign(f: &F, var: VarId, value: u32) -> F {
 
 /// The variables among those `wanted` picks whose current value `f` reads, in first-read order.
 fn reads(f: &F, wanted: impl Fn(VarId) -> bool) -> Vec<VarId> {
-    let mut seen = std::collections::HashSet::new();
     let mut found = Vec::new();
-    let mut stack = vec![f.clone()];
-    while let Some(g) = stack.pop() {
-        if !seen.insert(Arc::as_ptr(&g) as usize) {
-            continue;
+    logic::for_each_leaf(f, |var, primed| {
+        if !primed && wanted(var) && !found.contains(&var) {
+            found.push(var);
         }
-        match &*g {
-            Formula::Const(_) => {}
-            Formula::In { var, primed, .. } => {
-                if !*primed && wanted(*var) && !found.contains(var) {
-                    found.push(*var);
-                }
-            }
-            Formula::Not(a) => stack.push(a.clone()),
-            Formula::And(a, b) | Formula::Or(a, b) | Formula::Xor(a, b) | Formula::Iff(a, b) => {
-                stack.push(a.clone());
-                stack.push(b.clone());
-            }
-        }
-    }
+    });
     found
 }
 
@@ -1127,27 +1113,13 @@ fn mentions_next(f: &F) -> bool {
     first_next(f, |_| true).is_some()
 }
 
-/// The first variable whose next-state copy `f` reads among those `wanted` picks.
+/// A variable whose next-state copy `f` reads among those `wanted` picks.
 fn first_next(f: &F, wanted: impl Fn(VarId) -> bool) -> Option<VarId> {
-    let mut seen = std::collections::HashSet::new();
-    let mut stack = vec![f.clone()];
-    while let Some(g) = stack.pop() {
-        if !seen.insert(Arc::as_ptr(&g) as usize) {
-            continue;
+    let mut found = None;
+    logic::for_each_leaf(f, |var, primed| {
+        if found.is_none() && primed && wanted(var) {
+            found = Some(var);
         }
-        match &*g {
-            Formula::Const(_) => {}
-            Formula::In { var, primed, .. } => {
-                if *primed && wanted(*var) {
-                    return Some(*var);
-                }
-            }
-            Formula::Not(a) => stack.push(a.clone()),
-            Formula::And(a, b) | Formula::Or(a, b) | Formula::Xor(a, b) | Formula::Iff(a, b) => {
-                stack.push(a.clone());
-                stack.push(b.clone());
-            }
-        }
-    }
-    None
+    });
+    found
 }

@@ -31,3 +31,34 @@ pub fn absent(sub: &str) -> bool {
     let _ = writeln!(std::io::stderr(), "skipped: {why}");
     true
 }
+
+/// Every `.spectra` file of the corpus's Spectra folders but the pattern libraries
+/// (`patterns/`), sorted; `None` (said on stderr) when the folder is absent, on CI too: the
+/// issue asks for a green run with and without it.
+#[allow(dead_code)] // used by the Spectra tests only
+pub fn spectra_files() -> Option<Vec<PathBuf>> {
+    let root = path("spectra");
+    if !root.is_dir() {
+        use std::io::Write;
+        let _ = writeln!(
+            std::io::stderr(),
+            "skipped: no Spectra corpus at {}",
+            root.display()
+        );
+        return None;
+    }
+    let mut files = Vec::new();
+    let mut stack = vec![root];
+    while let Some(dir) = stack.pop() {
+        for entry in std::fs::read_dir(&dir).ok()?.flatten() {
+            let p = entry.path();
+            if p.is_dir() && p.file_name().is_some_and(|n| n != "patterns") {
+                stack.push(p);
+            } else if p.extension().is_some_and(|e| e == "spectra") {
+                files.push(p);
+            }
+        }
+    }
+    files.sort();
+    Some(files)
+}

@@ -576,7 +576,7 @@ impl<'s> Writer<'s> {
         place: Place,
     ) -> Result<(), ExportError> {
         let mut bad = None;
-        super::super::motion::for_each_leaf(f, |var, primed| {
+        logic::for_each_leaf(f, |var, primed| {
             let (slot, primed) = place(var, primed);
             let owner = if self.slots[slot].input {
                 Owner::Env
