@@ -1,13 +1,15 @@
 //! The BDD variable order and the binary encoding of every game variable.
 //!
-//! Order (deliberate, see README "Variable order"): the game's variables in the order given
-//! by [`crate::game::order`] (TOML tasks: inputs, then the command `u`, then the cell `y`;
-//! slugs files: the FORCE heuristic over their formulas), each variable's bits least
-//! significant first, and every bit's current copy immediately followed by its next copy. Interleaving keeps `v ↔ v'` relations
-//! (frame conditions, `y' = y + 1` moves) linear in size, and makes renaming a current-state
-//! BDD to the next state an order-preserving relabelling ([`Encoding::prime`]).
+//! Order (deliberate, see README "Variable order"): the bits in the order given by
+//! [`crate::game::order`] (TOML tasks: the command `u`, the cell `y`, then the inputs, each
+//! variable's bits least significant first; slugs and Spectra files: the FORCE heuristic over
+//! their formulas), and every bit's current copy immediately followed by its next copy.
+//! Interleaving keeps `v ↔ v'` relations (frame conditions, `y' = y + 1` moves) linear in
+//! size, and makes renaming a current-state BDD to the next state an order-preserving
+//! relabelling ([`Encoding::prime`]).
 
 use crate::game::GameError;
+use crate::game::order::Bit;
 use crate::ir::logic::{Owner, Variable};
 use biodivine_lib_bdd::{
     Bdd, BddNode, BddPointer, BddVariable, BddVariableSet, BddVariableSetBuilder,
@@ -71,41 +73,47 @@ pub fn bits_for(domain: u32) -> usize {
 }
 
 impl Encoding {
-    /// Allocates the bits of `variables` in the documented order.
+    /// Allocates the bits of `variables` in `order` (each bit of every variable once; see
+    /// [`crate::game::order`]), every current bit followed by its next copy.
     ///
     /// # Errors
     /// More than 65535 BDD variables.
-    pub fn new(variables: &[Variable], order: &[usize]) -> Result<Self, GameError> {
+    pub fn new(variables: &[Variable], order: &[Bit]) -> Result<Self, GameError> {
         let total: usize = variables.iter().map(|v| 2 * bits_for(v.domain)).sum();
         if total > usize::from(u16::MAX) {
             return Err(GameError::TooManyVariables(total));
         }
         let mut builder = BddVariableSetBuilder::new();
-        let mut slots: Vec<Option<VarBits>> = vec![None; variables.len()];
-        for &index in order {
-            let v = &variables[index];
-            let n = bits_for(v.domain);
-            let mut current = Vec::with_capacity(n);
-            let mut next = Vec::with_capacity(n);
-            for bit in 0..n {
-                // The library's own names, never the user's: they only need to be unique,
-                // and a user's name may hold characters the library refuses (a slugs name
-                // is any token without whitespace, `a=b` included). Nothing reads them back.
-                current.push(builder.make_variable(&format!("v{index}_{bit}")));
-                next.push(builder.make_variable(&format!("v{index}_{bit}'")));
-            }
-            slots[index] = Some(VarBits {
-                owner: v.owner,
-                domain: v.domain,
-                current,
-                next,
-            });
+        let mut placed: Vec<Vec<Option<(BddVariable, BddVariable)>>> = variables
+            .iter()
+            .map(|v| vec![None; bits_for(v.domain)])
+            .collect();
+        for &(index, bit) in order {
+            // The library's own names, never the user's: they only need to be unique, and a
+            // user's name may hold characters the library refuses (a slugs name is any token
+            // without whitespace, `a=b` included). Nothing reads them back.
+            let current = builder.make_variable(&format!("v{index}_{bit}"));
+            let next = builder.make_variable(&format!("v{index}_{bit}'"));
+            placed[index][bit] = Some((current, next));
         }
+        let slots: Vec<Option<VarBits>> = placed
+            .into_iter()
+            .zip(variables)
+            .map(|(bits, v)| {
+                // `order` lists every bit; a variable with a missing one gets none.
+                let pairs: Option<Vec<(BddVariable, BddVariable)>> = bits.into_iter().collect();
+                pairs.map(|pairs| VarBits {
+                    owner: v.owner,
+                    domain: v.domain,
+                    current: pairs.iter().map(|p| p.0).collect(),
+                    next: pairs.iter().map(|p| p.1).collect(),
+                })
+            })
+            .collect();
         let vars: Vec<VarBits> = slots
             .into_iter()
             .zip(variables)
             .map(|(slot, v)| {
-                // `order` lists every variable; a missing one would get no bits.
                 slot.unwrap_or(VarBits {
                     owner: v.owner,
                     domain: 1,

@@ -1,5 +1,5 @@
-//! A static variable order for games without a robot (slugs files), where the declaration
-//! order often puts related variables far apart (inputs first, then outputs).
+//! A static variable order for games without a robot (slugs and Spectra files), where the
+//! declaration order often puts related variables far apart (inputs first, then outputs).
 //!
 //! biodivine-lib-bdd has no dynamic reordering (slugs relies on CUDD's sifting), so the order
 //! is chosen once, before any BDD is built, with the FORCE heuristic (Aloul, Markov, Sakallah,
@@ -35,16 +35,28 @@
 //! smaller relation and the faster solve (5x3_1_0errors: 8,381 nodes against 11,107, 55 ms
 //! against 93 ms).
 
+use crate::game::encoding::bits_for;
 use crate::ir::logic::{F, Formula, Game, Owner, VarId};
 use std::collections::{HashMap, HashSet};
+
+/// One BDD bit of a game variable: the variable and the bit's place, least significant first.
+pub type Bit = (VarId, usize);
 
 /// The orders worth trying for a game, best guess first: [`SymbolicGame`] compiles the
 /// safety relations in each and keeps the one with the fewest nodes (a measured choice where
 /// the heuristics disagree: weighted FORCE with formulas or with their conjuncts as
 /// hyperedges, and unweighted FORCE with formulas). Robot games and tiny games have one.
 ///
+/// A game whose variables have several values each (a Spectra file: `Int(0..4)`, an
+/// enumeration) gets the same three over single bits as well: one variable's bits may then
+/// part, as a slugs integer's `x@0 x@1` never do, and two variables' bits may interleave
+/// (`mLeft@0 mRight@0 mLeft@1 mRight@1`). Spectra's `AirportShuttle_158` (36 variables,
+/// 54 bits) had a 46,384-node `ρs` in the best variable-level order and was past 120 s; the
+/// same game exported to slugs, whose reader makes every bit a Boolean of its own, took
+/// 6.7 s with 26,978 nodes.
+///
 /// [`SymbolicGame`]: crate::game::SymbolicGame
-pub fn candidate_orders(game: &Game) -> Vec<Vec<VarId>> {
+pub fn candidate_orders(game: &Game) -> Vec<Vec<Bit>> {
     let declared: Vec<VarId> = (0..game.variables.len()).collect();
     if game.motion.is_some() {
         // Robot games: the command and the cell first, the environment's inputs last. The
@@ -55,64 +67,138 @@ pub fn candidate_orders(game: &Game) -> Vec<Vec<VarId>> {
         let owner = |v: &VarId| game.variables[*v].owner == Owner::Env;
         let mut order: Vec<VarId> = declared.iter().copied().filter(|v| !owner(v)).collect();
         order.extend(declared.iter().copied().filter(owner));
-        return vec![order];
+        return vec![bits_of(game, &order)];
     }
     if game.variables.len() < 3 {
-        return vec![declared];
+        return vec![bits_of(game, &declared)];
     }
-    let groups = Groups::of(game);
-    // Blocks: pairs of integers compared or added with each other are interleaved bit by bit
-    // (`robx@0 obsx@0 robx@1 obsx@1 …`): a comparison or sum of two n-bit numbers is O(n)
-    // nodes interleaved and O(2^n) in consecutive blocks.
-    let partner = match std::env::var("SPECMEND_ORDER").as_deref() {
-        Ok("groups") => vec![None; groups.members.len()],
-        Ok("declared") => return vec![declared],
-        _ => pair_up(game, &groups.group_of, &groups.members),
-    };
-    let blocks = Blocks::of(&groups, &partner);
-    let mut orders: Vec<Vec<VarId>> = Vec::new();
-    // The weighted orders first; the unweighted one is FORCE as published, which still suits
-    // the factory files best (see the module doc).
-    let whole = groups.edges(game, false);
-    let split = groups.edges(game, true);
-    for (edges, weighted) in [(&whole, true), (&split, true), (&whole, false)] {
-        let order = blocks.force_order(edges, weighted);
-        if crate::game::trace() {
-            let names: Vec<&str> = order
-                .iter()
-                .map(|&v| game.variables[v].name.as_str())
+    let mut groupings = vec![Groups::of(game, Grouping::ByName)];
+    if game.variables.iter().any(|v| bits_for(v.domain) > 1) {
+        groupings.push(Groups::of(game, Grouping::ByBit));
+    }
+    let mut orders: Vec<Vec<Bit>> = Vec::new();
+    for groups in &groupings {
+        // Blocks: pairs of integers compared or added with each other are interleaved bit by
+        // bit (`robx@0 obsx@0 robx@1 obsx@1 …`): a comparison or sum of two n-bit numbers is
+        // O(n) nodes interleaved and O(2^n) in consecutive blocks.
+        let partner = match std::env::var("SPECMEND_ORDER").as_deref() {
+            Ok("groups") => vec![None; groups.members.len()],
+            Ok("declared") => return vec![bits_of(game, &declared)],
+            _ => pair_up(game, groups),
+        };
+        let blocks = Blocks::of(groups, &partner);
+        // The weighted orders first; the unweighted one is FORCE as published, which still
+        // suits the factory files best (see the module doc).
+        let whole = groups.edges(game, false);
+        let split = groups.edges(game, true);
+        for (edges, weighted) in [(&whole, true), (&split, true), (&whole, false)] {
+            let order: Vec<Bit> = blocks
+                .force_order(edges, weighted)
+                .into_iter()
+                .map(|unit| groups.bits[unit])
                 .collect();
-            eprintln!("candidate variable order: {}", names.join(" "));
-        }
-        if !orders.contains(&order) {
-            orders.push(order);
+            if crate::game::trace() {
+                let names: Vec<String> = order
+                    .iter()
+                    .map(|&(v, bit)| format!("{}:{bit}", game.variables[v].name))
+                    .collect();
+                eprintln!("candidate variable order: {}", names.join(" "));
+            }
+            if !orders.contains(&order) {
+                orders.push(order);
+            }
         }
     }
     orders
 }
 
-/// The variable groups: one slugs integer (its bits `x@0.0.5`, `x@1`, …) or one Boolean, in
-/// declaration order of their first bit.
+/// The bits of `variables` in that order, each variable's least significant first.
+fn bits_of(game: &Game, variables: &[VarId]) -> Vec<Bit> {
+    variables
+        .iter()
+        .flat_map(|&v| (0..bits_for(game.variables[v].domain)).map(move |bit| (v, bit)))
+        .collect()
+}
+
+/// What moves as one in FORCE before pairing.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Grouping {
+    /// Every bit of one variable, and the Booleans of one slugs integer (`x@0.0.5`, `x@1`,
+    /// …) together.
+    ByName,
+    /// Every bit alone.
+    ByBit,
+}
+
+/// The bits of a game ("units") and their groups, in declaration order of each group's
+/// first bit.
 struct Groups {
+    /// Every bit of the game, in declaration order.
+    bits: Vec<Bit>,
+    /// `first_unit[v]`: the unit of variable `v`'s bit 0 (its bits are consecutive units).
+    first_unit: Vec<usize>,
+    /// The group of each unit.
     group_of: Vec<usize>,
-    members: Vec<Vec<VarId>>,
+    /// The units of each group, least significant first.
+    members: Vec<Vec<usize>>,
 }
 
 impl Groups {
-    fn of(game: &Game) -> Groups {
-        let mut group_of = Vec::with_capacity(game.variables.len());
+    fn of(game: &Game, grouping: Grouping) -> Groups {
+        let mut bits = Vec::new();
+        let mut first_unit = Vec::with_capacity(game.variables.len());
+        let mut group_of = Vec::new();
         let mut names: HashMap<&str, usize> = HashMap::new();
-        let mut members: Vec<Vec<VarId>> = Vec::new();
+        let mut members: Vec<Vec<usize>> = Vec::new();
         for (id, v) in game.variables.iter().enumerate() {
+            first_unit.push(bits.len());
             let base = v.name.split('@').next().unwrap_or(&v.name);
-            let g = *names.entry(base).or_insert_with(|| {
-                members.push(Vec::new());
-                members.len() - 1
-            });
-            members[g].push(id);
-            group_of.push(g);
+            let named = match grouping {
+                Grouping::ByName => Some(*names.entry(base).or_insert_with(|| {
+                    members.push(Vec::new());
+                    members.len() - 1
+                })),
+                Grouping::ByBit => None,
+            };
+            for bit in 0..bits_for(v.domain) {
+                let unit = bits.len();
+                bits.push((id, bit));
+                let g = named.unwrap_or_else(|| {
+                    members.push(Vec::new());
+                    members.len() - 1
+                });
+                members[g].push(unit);
+                group_of.push(g);
+            }
         }
-        Groups { group_of, members }
+        Groups {
+            bits,
+            first_unit,
+            group_of,
+            members,
+        }
+    }
+
+    /// The units whose value `var ∈ values` depends on: a bit matters when flipping it turns a
+    /// value of the domain in the set into one of the domain outside it (values beyond the
+    /// domain are don't-cares, as in slugs' domain lines).
+    fn units_read(&self, game: &Game, var: VarId, values: &[u32]) -> Vec<usize> {
+        let domain = game.variables[var].domain;
+        let n = bits_for(domain);
+        let first = self.first_unit[var];
+        if domain > 4096 {
+            return (first..first + n).collect();
+        }
+        let member = |v: u32| values.binary_search(&v).is_ok();
+        (0..n)
+            .filter(|&bit| {
+                (0..domain).any(|v| {
+                    let w = v ^ (1 << bit);
+                    w < domain && member(v) != member(w)
+                })
+            })
+            .map(|bit| first + bit)
+            .collect()
     }
 
     /// The hyperedges over groups: one per formula, or with `split`, one per top-level
@@ -123,9 +209,10 @@ impl Groups {
             for f in list {
                 let parts = if split { conjuncts(f) } else { vec![f.clone()] };
                 for part in parts {
-                    let mut groups: Vec<usize> = support(&part)
+                    let mut groups: Vec<usize> = self
+                        .support(game, &part)
                         .into_iter()
-                        .map(|v| self.group_of[v])
+                        .map(|u| self.group_of[u])
                         .collect();
                     groups.sort_unstable();
                     groups.dedup();
@@ -137,38 +224,66 @@ impl Groups {
         }
         edges
     }
+
+    /// The units a formula reads (iterative walk over the DAG).
+    fn support(&self, game: &Game, root: &F) -> HashSet<usize> {
+        let mut seen: HashSet<*const Formula> = HashSet::new();
+        let mut out = HashSet::new();
+        let mut stack = vec![root];
+        while let Some(f) = stack.pop() {
+            if !seen.insert(F::as_ptr(f)) {
+                continue;
+            }
+            match &**f {
+                Formula::Const(_) => {}
+                Formula::In { var, values, .. } => {
+                    out.extend(self.units_read(game, *var, values));
+                }
+                Formula::Not(a) => stack.push(a),
+                Formula::And(a, b)
+                | Formula::Or(a, b)
+                | Formula::Xor(a, b)
+                | Formula::Iff(a, b) => {
+                    stack.push(a);
+                    stack.push(b);
+                }
+            }
+        }
+        out
+    }
 }
 
 /// Groups with their interleaved partners merged: the units FORCE moves.
 struct Blocks {
     block_of: Vec<usize>,
-    bits: Vec<Vec<VarId>>,
+    /// The units of each block, in order.
+    units: Vec<Vec<usize>>,
 }
 
 impl Blocks {
     fn of(groups: &Groups, partner: &[Option<usize>]) -> Blocks {
         let members = &groups.members;
         let mut block_of = vec![usize::MAX; members.len()];
-        let mut bits: Vec<Vec<VarId>> = Vec::new();
+        let mut units: Vec<Vec<usize>> = Vec::new();
         for g in 0..members.len() {
             if block_of[g] != usize::MAX {
                 continue;
             }
             let block = match partner[g] {
                 Some(h) => {
-                    block_of[h] = bits.len();
+                    block_of[h] = units.len();
                     interleave(&members[g], &members[h])
                 }
                 None => members[g].clone(),
             };
-            block_of[g] = bits.len();
-            bits.push(block);
+            block_of[g] = units.len();
+            units.push(block);
         }
-        Blocks { block_of, bits }
+        Blocks { block_of, units }
     }
 
-    /// FORCE over the blocks with `edges` (over groups), flattened to variables.
-    fn force_order(&self, edges: &[Vec<usize>], weighted: bool) -> Vec<VarId> {
+    /// FORCE over the blocks with `edges` (over groups), flattened to units.
+    fn force_order(&self, edges: &[Vec<usize>], weighted: bool) -> Vec<usize> {
         let block_edges: Vec<Vec<usize>> = edges
             .iter()
             .map(|e| {
@@ -179,15 +294,15 @@ impl Blocks {
             })
             .filter(|b| b.len() > 1)
             .collect();
-        force(self.bits.len(), &block_edges, weighted)
+        force(self.units.len(), &block_edges, weighted)
             .into_iter()
-            .flat_map(|b| self.bits[b].clone())
+            .flat_map(|b| self.units[b].clone())
             .collect()
     }
 }
 
 /// `a@0 b@0 a@1 b@1 …`, the longer one's extra bits last.
-fn interleave(a: &[VarId], b: &[VarId]) -> Vec<VarId> {
+fn interleave(a: &[usize], b: &[usize]) -> Vec<usize> {
     let mut out = Vec::with_capacity(a.len() + b.len());
     for i in 0..a.len().max(b.len()) {
         out.extend(a.get(i));
@@ -230,7 +345,8 @@ impl Reach {
 /// Pairs of multi-bit groups to interleave: the number of formula nodes whose support is
 /// exactly the two groups is their affinity; a greedy maximum-weight matching over groups
 /// of similar width picks the pairs.
-fn pair_up(game: &Game, group_of: &[usize], members: &[Vec<VarId>]) -> Vec<Option<usize>> {
+fn pair_up(game: &Game, groups: &Groups) -> Vec<Option<usize>> {
+    let members = &groups.members;
     let mut reach: HashMap<*const Formula, Reach> = HashMap::new();
     let mut affinity: HashMap<(usize, usize), usize> = HashMap::new();
     for list in formula_lists(game) {
@@ -262,9 +378,16 @@ fn pair_up(game: &Game, group_of: &[usize], members: &[Vec<VarId>]) -> Vec<Optio
                     // Primed occurrences count as a group of their own, so only comparisons
                     // between current values (`robx < obsx`) pair two groups; relations with
                     // next values (`y' = y + x'`) are left to FORCE.
-                    Formula::In { var, primed, .. } => {
-                        Reach::One(2 * group_of[*var] + usize::from(*primed))
-                    }
+                    Formula::In {
+                        var,
+                        values,
+                        primed,
+                    } => groups.units_read(game, *var, values).into_iter().fold(
+                        Reach::None,
+                        |acc, u| {
+                            acc.join(Reach::One(2 * groups.group_of[u] + usize::from(*primed)))
+                        },
+                    ),
                     _ => children
                         .iter()
                         .fold(Reach::None, |acc, c| acc.join(reach[&F::as_ptr(c)])),
@@ -333,30 +456,6 @@ fn conjuncts(root: &F) -> Vec<F> {
                 stack.push(a.clone());
             }
             _ => out.push(f),
-        }
-    }
-    out
-}
-
-/// The variables a formula mentions (iterative walk over the DAG).
-fn support(root: &F) -> HashSet<VarId> {
-    let mut seen: HashSet<*const Formula> = HashSet::new();
-    let mut out = HashSet::new();
-    let mut stack = vec![root];
-    while let Some(f) = stack.pop() {
-        if !seen.insert(F::as_ptr(f)) {
-            continue;
-        }
-        match &**f {
-            Formula::Const(_) => {}
-            Formula::In { var, .. } => {
-                out.insert(*var);
-            }
-            Formula::Not(a) => stack.push(a),
-            Formula::And(a, b) | Formula::Or(a, b) | Formula::Xor(a, b) | Formula::Iff(a, b) => {
-                stack.push(a);
-                stack.push(b);
-            }
         }
     }
     out

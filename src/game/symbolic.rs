@@ -401,7 +401,7 @@ impl Safety {
     /// outgrows it, or when the clusters' total does not stay below it.
     fn compile(
         game: &Game,
-        order: &[usize],
+        order: &[crate::game::order::Bit],
         ops: &Ops,
         limit: Option<usize>,
     ) -> Result<Safety, GameError> {
