@@ -55,6 +55,8 @@ pub struct Constraint {
     pub temporal: Temporal,
     pub expr: Expr,
     pub at: At,
+    /// The constraint as written, whitespace collapsed (what a core quotes).
+    pub text: String,
 }
 
 /// A top-level declaration.

@@ -73,13 +73,17 @@ struct Lowering {
     variables: Vec<Variable>,
     /// The value names of the enumerations and integers declared.
     labels: Labels,
-    sections: HashMap<Section, Vec<(F, Source)>>,
+    /// Each formula with the line it is reported at; `None` for what the reader adds (a
+    /// past-time variable's own constraints, a pattern's bookkeeping), which no core or
+    /// revision names.
+    sections: HashMap<Section, Vec<(F, Option<Source>)>>,
     /// Past-time operators already given a variable, by (expression address, primed).
     past: HashMap<(usize, bool), F>,
     /// Instances made so far of each pattern (for fresh names).
     instances: HashMap<String, usize>,
-    /// The line being lowered (what auxiliary constraints are reported at).
-    current: Source,
+    /// The line being lowered (what its formulas are reported at), `None` while lowering
+    /// what the reader adds.
+    current: Option<Source>,
     /// Pattern bodies instantiated so far, kept to the end: [`Self::past`] keys operators by
     /// address, which a freed body could hand to another.
     kept: Vec<Vec<Constraint>>,
@@ -104,10 +108,7 @@ pub fn lower(module: &Module) -> Result<Game, Fault> {
         sections: HashMap::new(),
         past: HashMap::new(),
         instances: HashMap::new(),
-        current: Source {
-            line: 1,
-            text: String::new(),
-        },
+        current: None,
         kept: Vec::new(),
         kept_exprs: Vec::new(),
     };
@@ -121,12 +122,14 @@ pub fn lower(module: &Module) -> Result<Game, Fault> {
     }
     // A monitor's constraints may use any variable, monitors declared after it too.
     for decl in &module.decls {
-        if let Decl::Monitor { name, body, at, .. } = decl {
-            l.current = Source {
-                line: at.line,
-                text: format!("monitor {name}"),
-            };
+        if let Decl::Monitor { name, body, .. } = decl {
+            // Each constraint is reported at its own line inside the monitor (a monitor
+            // that cannot always move is found by the line that stops it).
             for c in body {
+                l.current = Some(Source {
+                    line: c.at.line,
+                    text: format!("monitor {name}: {}", c.text),
+                });
                 l.constraint(Kind::Guarantee, c, &Scope::new())?;
             }
         }
@@ -139,13 +142,13 @@ pub fn lower(module: &Module) -> Result<Game, Fault> {
             text,
         } = decl
         {
-            l.current = Source {
+            l.current = Some(Source {
                 line: constraint.at.line,
                 text: match label {
                     Some(label) => format!("{label}: {text}"),
                     None => text.clone(),
                 },
-            };
+            });
             l.rule(*kind, constraint)?;
         }
     }
@@ -399,8 +402,16 @@ impl Lowering {
                 temporal: c.temporal,
                 expr: substitute(&c.expr, params, args),
                 at: c.at,
+                text: c.text.clone(),
             })
             .collect();
+        // A pattern with a `GF` is that goal: its other constraints only keep its local
+        // variables (Dwyer's patterns are monitors of one value each step), so they are the
+        // reader's, and the instantiating line is reported once, for the goal.
+        let has_goal = body
+            .iter()
+            .any(|c| c.temporal == Temporal::AlwaysEventually);
+        let line = self.current.clone();
         let mut locals = self.syms.clone();
         for (ty, var, _) in vars {
             let (t, dims) = self.resolve(ty)?;
@@ -409,12 +420,16 @@ impl Lowering {
         }
         let outer = std::mem::replace(&mut self.syms, locals);
         let result = substituted.iter().try_for_each(|c| {
-            let side = match c.temporal {
-                Temporal::AlwaysEventually => kind,
-                _ => Kind::Guarantee,
+            let goal = c.temporal == Temporal::AlwaysEventually;
+            let side = if goal { kind } else { Kind::Guarantee };
+            self.current = if goal || !has_goal {
+                line.clone()
+            } else {
+                None
             };
             self.constraint(side, c, &Scope::new())
         });
+        self.current = line;
         self.syms = outer;
         self.kept.push(substituted);
         result
@@ -762,12 +777,16 @@ impl Lowering {
             Owner::Sys,
         ));
         let (now, next) = (Formula::bit(n, false), Formula::bit(n, true));
-        self.push(Section::SysInit, Formula::iff(now.clone(), init));
+        // The variable's own constraints are the reader's (always total: one value each
+        // step), reported through the line that reads it, never as lines of their own.
         let held = match keep {
             Some(a_next) => or(step, and(a_next, now.clone())),
             None => step,
         };
+        let line = self.current.take();
+        self.push(Section::SysInit, Formula::iff(now.clone(), init));
         self.push(Section::SysSafety, Formula::iff(next, held));
+        self.current = line;
         if shared {
             self.past.insert(key, now.clone());
         }
@@ -804,13 +823,15 @@ impl Lowering {
                     Section::EnvLiveness => game.env_liveness.push(f),
                     Section::SysLiveness => game.sys_liveness.push(f),
                 }
-                game.origins.insert(
-                    Part { section, index },
-                    Origin {
-                        line: source.line,
-                        text: source.text,
-                    },
-                );
+                if let Some(source) = source {
+                    game.origins.insert(
+                        Part { section, index },
+                        Origin {
+                            line: source.line,
+                            text: source.text,
+                        },
+                    );
+                }
             }
         }
         // Each variable's next value stays in its type, a constraint of its owner (as Spectra

@@ -317,18 +317,14 @@ impl<'t> Parser<'t> {
                     }
                     _ => None,
                 };
-                let start = self.tokens[self.next].offset;
                 let constraint = self.constraint()?;
-                let end = self.tokens[self.next].offset;
-                let text = self.source[start..end]
-                    .split_whitespace()
-                    .collect::<Vec<_>>();
                 self.sym(";")?;
+                let text = constraint.text.clone();
                 out.push(Decl::Rule {
                     kind,
                     label,
                     constraint,
-                    text: text.join(" "),
+                    text,
                 });
             }
             _ => {
@@ -361,6 +357,7 @@ impl<'t> Parser<'t> {
 
     fn constraint(&mut self) -> Result<Constraint, Fault> {
         let at = self.here();
+        let start = self.tokens[self.next].offset;
         let temporal = if self.eat_word("GF") || self.eat_word("alwEv") {
             Temporal::AlwaysEventually
         } else if self.eat_word("G") || self.eat_word("alw") || self.eat_word("trans") {
@@ -370,7 +367,17 @@ impl<'t> Parser<'t> {
             Temporal::Initial
         };
         let expr = self.expr()?;
-        Ok(Constraint { temporal, expr, at })
+        let end = self.tokens[self.next].offset;
+        let text = self.source[start..end]
+            .split_whitespace()
+            .collect::<Vec<_>>()
+            .join(" ");
+        Ok(Constraint {
+            temporal,
+            expr,
+            at,
+            text,
+        })
     }
 
     fn ty(&mut self) -> Result<Type, Fault> {
