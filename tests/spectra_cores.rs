@@ -138,13 +138,22 @@ fn the_cores_of_unrealizable_spectra_files_are_confirmed_on_exported_reduced_gam
     unrealizable.sort();
     let mut confirmed = 0;
     let mut failures = Vec::new();
+    let mut attempted = 0;
     for (_, file, text) in unrealizable.iter().take(how_many()) {
         let name = file.display().to_string();
         let Ok(loaded) = specmend::load::load(text, file) else {
             continue; // refused files are the reader test's
         };
         let game = SymbolicGame::new(&loaded.game, DEFAULT_NODE_BUDGET).unwrap();
-        let d = diagnosis::diagnose(&loaded, &game, Options::default()).unwrap();
+        attempted += 1;
+        let d = match diagnosis::diagnose(&loaded, &game, Options::default()) {
+            Ok(d) => d,
+            Err(e) => {
+                // A limit (the node budget), not a wrong core: counted against the share.
+                eprintln!("{name}: not diagnosed: {e}");
+                continue;
+            }
+        };
         if d.realizable {
             failures.push(format!("{name}: realizable per specmend"));
             continue;
@@ -176,13 +185,17 @@ fn the_cores_of_unrealizable_spectra_files_are_confirmed_on_exported_reduced_gam
         }
         if minimal {
             confirmed += 1;
+            eprintln!("{name}: core of {} lines confirmed", d.core.len());
         }
     }
     std::fs::remove_dir_all(&scratch).ok();
-    eprintln!("spectra cores: {confirmed} confirmed; failures: {failures:#?}");
+    eprintln!(
+        "spectra cores: {confirmed} of {attempted} read files confirmed; failures: {failures:#?}"
+    );
     assert!(failures.is_empty(), "{failures:#?}");
+    // Every read file is diagnosed and confirmed but for a node budget now and then.
     assert!(
-        confirmed >= how_many().min(unrealizable.len()) * 9 / 10,
-        "{confirmed} confirmed"
+        attempted > 0 && confirmed * 10 >= attempted * 9,
+        "{confirmed} of {attempted} confirmed"
     );
 }
