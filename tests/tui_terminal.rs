@@ -760,7 +760,9 @@ fn a_spectra_benchmark_is_read_in_the_terminal() {
     );
     t.keys("y");
     let why = t.wait_for("┌ why: unrealizable; the environment is to blame");
-    assert!(words(&why).contains("core (14 lines)"), "{why}");
+    // Twelve lines, each once: the past-time variable of line 54 (`Y(moveMode = …)`) is the
+    // reader's, not a line of its own.
+    assert!(words(&why).contains("core (12 lines)"), "{why}");
     // The core's first lines are the file's own guarantees, by line number.
     assert!(
         words(&why).contains("line 14 SYS_TRANS #1 G((state = Q0 & moveMode = FWD &"),
