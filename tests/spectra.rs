@@ -67,6 +67,43 @@ fn a_spectra_game_and_its_structuredslugs_twin_agree() {
     }
 }
 
+/// A parametric constraint (`gar G1{Int(0..2) i}: …`, as Spectra's `amba_parametric`
+/// writes them, with its `forall j in Int(a..b) .`) is one copy per value: the same verdict and positions as the copies written
+/// out by hand; and a core names the copies by their values (`G1{i=0}`), at the line.
+#[test]
+fn a_parametric_constraint_is_one_copy_per_value() {
+    let head = "module P\nenv boolean[3] req;\nsys boolean[3] grant;\n";
+    // `in Int(a..b)`, the quantifier as `amba_parametric` writes it: `!(grant[0] & grant[1])`.
+    let exclusive = "gar excl: G forall j in Int(0..0) . !(grant[j] & grant[j + 1]);\n";
+    for (env, realizable) in [("asm G !(req[0] & req[1]);\n", true), ("", false)] {
+        let parametric =
+            format!("{head}{env}gar G1{{Int(0..2) i}}: G req[i] -> next(grant[i]);\n{exclusive}");
+        let copies: String = (0..3)
+            .map(|i| format!("gar G1_{i}: G req[{i}] -> next(grant[{i}]);\n"))
+            .collect();
+        let by_hand = format!("{head}{env}{copies}{exclusive}");
+        let a = verdict(&write("parametric.spectra", &parametric));
+        let b = verdict(&write("by_hand.spectra", &by_hand));
+        assert_eq!(a, b, "parametric {a:?}, by hand {b:?}");
+        assert_eq!(a.0, realizable, "{parametric}");
+        if !realizable {
+            let path = write("parametric.spectra", &parametric);
+            let loaded = specmend::load::load(&parametric, &path).unwrap();
+            let game =
+                specmend::game::SymbolicGame::new(&loaded.game, DEFAULT_NODE_BUDGET).unwrap();
+            let d = specmend::diagnosis::diagnose(&loaded, &game, Default::default()).unwrap();
+            let quoted: Vec<&str> = d.core.iter().map(|l| l.formula.as_str()).collect();
+            assert!(
+                quoted.iter().any(|q| q.starts_with("G1{i=0}: "))
+                    && quoted.iter().any(|q| q.starts_with("G1{i=1}: "))
+                    && !quoted.iter().any(|q| q.starts_with("G1{i=2}: ")),
+                "{quoted:?}"
+            );
+            assert!(d.core.iter().all(|l| l.line != 0));
+        }
+    }
+}
+
 /// Errors name the file, line and column, in the file they are in (an imported one too),
 /// and constructs beyond GR(1) are refused by name.
 #[test]

@@ -104,6 +104,9 @@ pub enum Decl {
     Rule {
         kind: Kind,
         label: Option<String>,
+        /// A parametric constraint's parameters (`asm A10{Int(0..N) i}: …`): the constraint
+        /// stands for one copy per value of each.
+        params: Vec<(Type, String, At)>,
         constraint: Constraint,
         text: String,
     },

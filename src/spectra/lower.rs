@@ -138,18 +138,41 @@ pub fn lower(module: &Module) -> Result<Game, Fault> {
         if let Decl::Rule {
             kind,
             label,
+            params,
             constraint,
             text,
         } = decl
         {
-            l.current = Some(Source {
-                line: constraint.at.line,
-                text: match label {
-                    Some(label) => format!("{label}: {text}"),
-                    None => text.clone(),
-                },
-            });
-            l.rule(*kind, constraint)?;
+            for binding in l.bindings(params)? {
+                let names: Vec<String> = params.iter().map(|(_, n, _)| n.clone()).collect();
+                let values: Vec<Expr> = binding
+                    .iter()
+                    .map(|&v| Expr::Number(v, constraint.at))
+                    .collect();
+                let copy = Constraint {
+                    expr: substitute(&constraint.expr, &names, &values),
+                    ..constraint.clone()
+                };
+                // Each copy of a parametric constraint is named by its values (`A10{i=2}`).
+                let which: Vec<String> = names
+                    .iter()
+                    .zip(&binding)
+                    .map(|(n, v)| format!("{n}={v}"))
+                    .collect();
+                let label = match (label, which.is_empty()) {
+                    (Some(label), true) => Some(label.clone()),
+                    (Some(label), false) => Some(format!("{label}{{{}}}", which.join(", "))),
+                    (None, _) => None,
+                };
+                l.current = Some(Source {
+                    line: constraint.at.line,
+                    text: match label {
+                        Some(label) => format!("{label}: {text}"),
+                        None => text.clone(),
+                    },
+                });
+                l.rule(*kind, &copy)?;
+            }
         }
     }
     Ok(l.into_game())
@@ -352,6 +375,40 @@ impl Lowering {
             .value(e, &Scope::new(), false)?
             .constant()
             .ok_or_else(|| Fault::at(at.line, at.column, "expected a constant number"))
+    }
+
+    /// Every assignment of values to a parametric constraint's parameters, in order (one,
+    /// empty, for a constraint without parameters). A parameter is an `Int(a..b)`.
+    fn bindings(&self, params: &[(Type, String, At)]) -> Result<Vec<Vec<i64>>, Fault> {
+        let mut out: Vec<Vec<i64>> = vec![vec![]];
+        for (ty, _, at) in params {
+            let Type::Int(lo, hi) = ty else {
+                return Err(Fault::at(
+                    at.line,
+                    at.column,
+                    "a parameter of a parametric constraint is read only as an `Int(a..b)`",
+                ));
+            };
+            let (lo, hi) = (self.number(lo)?, self.number(hi)?);
+            if hi < lo || hi - lo >= 4096 || out.len() * ((hi - lo + 1) as usize) > 4096 {
+                return Err(Fault::at(
+                    at.line,
+                    at.column,
+                    "a parametric constraint of more than 4,096 copies (or an empty range)",
+                ));
+            }
+            out = out
+                .into_iter()
+                .flat_map(|b| {
+                    (lo..=hi).map(move |v| {
+                        let mut b = b.clone();
+                        b.push(v);
+                        b
+                    })
+                })
+                .collect();
+        }
+        Ok(out)
     }
 
     fn push(&mut self, section: Section, f: F) {

@@ -308,11 +308,30 @@ impl<'t> Parser<'t> {
                 } else {
                     Kind::Guarantee
                 };
+                let mut params = Vec::new();
                 let label = match (self.peek(), self.peek_at(1)) {
                     (Tok::Name(n), Tok::Sym(":")) if !is_keyword(n) => {
                         let n = n.clone();
                         self.bump();
                         self.bump();
+                        Some(n)
+                    }
+                    (Tok::Name(n), Tok::Sym("{")) if !is_keyword(n) => {
+                        // `asm A10{Int(0..N) i, …}: …`, a parametric constraint.
+                        let n = n.clone();
+                        self.bump();
+                        self.bump();
+                        loop {
+                            let at = self.here();
+                            let ty = self.ty()?;
+                            let name = self.name("the parameter's name")?;
+                            params.push((ty, name, at));
+                            if !self.eat_sym(",") {
+                                break;
+                            }
+                        }
+                        self.sym("}")?;
+                        self.sym(":")?;
                         Some(n)
                     }
                     _ => None,
@@ -323,6 +342,7 @@ impl<'t> Parser<'t> {
                 out.push(Decl::Rule {
                     kind,
                     label,
+                    params,
                     constraint,
                     text,
                 });
@@ -648,11 +668,18 @@ impl<'t> Parser<'t> {
                     {
                         let var = self.name("the quantified variable")?;
                         self.bump();
-                        self.sym("{")?;
+                        // `in {a..b}` or, as `amba_parametric` writes it, `in Int(a..b)`.
+                        let close = if self.eat_word("Int") {
+                            self.sym("(")?;
+                            ")"
+                        } else {
+                            self.sym("{")?;
+                            "}"
+                        };
                         let from = self.additive()?;
                         self.sym("..")?;
                         let to = self.additive()?;
-                        self.sym("}")?;
+                        self.sym(close)?;
                         self.sym(".")?;
                         let body = self.expr()?;
                         return Ok(Expr::Quantified {
