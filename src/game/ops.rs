@@ -17,6 +17,9 @@ use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 pub struct Control {
     cancelled: Arc<AtomicBool>,
     steps: Arc<AtomicU64>,
+    /// A probe's budget of predecessor steps: once past it, every operation fails as
+    /// cancelled ([`Self::probing`]).
+    step_limit: Option<u64>,
 }
 
 impl Control {
@@ -30,9 +33,22 @@ impl Control {
         self.cancelled.store(true, Ordering::Relaxed);
     }
 
-    /// [`Self::cancel`] was called.
+    /// [`Self::cancel`] was called (or a probe's steps are spent).
     pub fn is_cancelled(&self) -> bool {
         self.cancelled.load(Ordering::Relaxed)
+            || self
+                .step_limit
+                .is_some_and(|limit| self.steps.load(Ordering::Relaxed) > limit)
+    }
+
+    /// The same job's token for a probe of `steps` predecessor steps: cancelling the job
+    /// cancels the probe, and the probe's steps are counted apart.
+    pub fn probing(&self, steps: u64) -> Control {
+        Control {
+            cancelled: Arc::clone(&self.cancelled),
+            steps: Arc::default(),
+            step_limit: Some(steps),
+        }
     }
 
     /// Counts one predecessor step (a progress signal, not a measurement).

@@ -109,6 +109,13 @@ pub fn candidate_orders(game: &Game) -> Vec<Vec<Bit>> {
             }
         }
     }
+    if groupings.len() > 1 {
+        // And the order the author wrote (Spectra solves in it), last.
+        let written = bits_of(game, &declared);
+        if !orders.contains(&written) {
+            orders.push(written);
+        }
+    }
     orders
 }
 

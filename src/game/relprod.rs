@@ -21,6 +21,17 @@ use std::hash::{BuildHasherDefault, Hasher};
 /// recursion here is two frames per variable).
 pub const MAX_RECURSIVE_VARS: u16 = 4096;
 
+thread_local! {
+    /// The products' work on this thread so far: the recursive steps they memoised.
+    static WORK: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
+}
+
+/// The work of every product run on this thread so far, a measure of time that does not
+/// depend on the machine or its load (an order probe compares candidates by it).
+pub fn work_done() -> u64 {
+    WORK.with(std::cell::Cell::get)
+}
+
 /// `∃ vars. a ∧ b`, or `None` when more than `limit` nodes were built.
 pub fn and_exists(a: &Bdd, b: &Bdd, vars: &[BddVariable], limit: usize) -> Option<Bdd> {
     Product::new(a, b, false, vars, limit).run()
@@ -73,8 +84,9 @@ impl<'a> Product<'a> {
     }
 
     fn run(mut self) -> Option<Bdd> {
-        let root = self.product(self.a.root_pointer(), self.b.root_pointer())?;
-        Some(self.finish(root))
+        let root = self.product(self.a.root_pointer(), self.b.root_pointer());
+        WORK.with(|w| w.set(w.get() + (self.products.len() + self.unions.len()) as u64));
+        Some(self.finish(root?))
     }
 
     /// `∃V. a[f] ∧ b[g]` as a node of the store.

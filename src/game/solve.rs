@@ -30,6 +30,24 @@ impl SymbolicGame {
             .map(|(solution, _)| solution)
     }
 
+    /// The work of the first goal's first pass of eq. (5) (`Z` every position), on this
+    /// thread, up to the step budget of the game's [`Control`] (a probe's): how an order
+    /// compares with another on the fixpoint itself, not on the size of its relations.
+    ///
+    /// # Errors
+    /// The node budget, or the job's cancellation.
+    pub(crate) fn probe(&self, job: &crate::game::ops::Control) -> Result<u64, GameError> {
+        let start = crate::game::relprod::work_done();
+        let z = self.enc.set.mk_true();
+        let z_next = self.enc.prime(&z);
+        match self.goal_pass(&self.objective(), 0, &z, &z_next, None, None) {
+            Ok(_) => {}
+            Err(GameError::Cancelled) if !job.is_cancelled() => {}
+            Err(e) => return Err(e),
+        }
+        Ok(crate::game::relprod::work_done() - start)
+    }
+
     /// The system's objective of eq. (5): its goals against the environment's assumptions,
     /// the environment choosing the inputs.
     fn objective(&self) -> Objective {

@@ -128,13 +128,59 @@ impl SymbolicGame {
     /// # Errors
     /// The node budget, cancellation, or too many variables.
     pub fn with_ops(game: &Game, ops: Ops) -> Result<Self, GameError> {
+        let mut candidates = Safety::close(game, &ops)?.into_iter();
+        let Some(first) = candidates.next() else {
+            unreachable!("Safety::close returns a candidate or an error")
+        };
+        let rest: Vec<Safety> = candidates.collect();
+        if rest.is_empty() {
+            return Self::build(game, ops, first);
+        }
+        // Several orders with relations of about the same size: the one whose fixpoint
+        // starts with the least work is kept (measured, not timed: the same on any
+        // machine, so the same order every run).
+        let mut best: Option<(u64, SymbolicGame)> = None;
+        for safety in std::iter::once(first).chain(rest) {
+            let probing = Ops {
+                control: ops.control.probing(PROBE_STEPS),
+                ..ops.clone()
+            };
+            let candidate = match Self::build(game, probing, safety) {
+                Ok(g) => g,
+                Err(GameError::NodeBudget { .. }) if best.is_some() => continue,
+                Err(e) => return Err(e),
+            };
+            let work = match candidate.probe(&ops.control) {
+                Ok(work) => work,
+                Err(GameError::NodeBudget { .. }) => u64::MAX,
+                Err(e) => return Err(e),
+            };
+            if crate::game::trace() {
+                eprintln!(
+                    "candidate order: {} relation nodes, probe work {work}",
+                    candidate.relation_nodes
+                );
+            }
+            if best.as_ref().is_none_or(|(w, _)| work < *w) {
+                best = Some((work, candidate));
+            }
+        }
+        let Some((_, mut chosen)) = best else {
+            unreachable!("the first candidate is built or its error returned")
+        };
+        chosen.ops = ops;
+        Ok(chosen)
+    }
+
+    /// The game in the encoding and relations of `safety`.
+    fn build(game: &Game, ops: Ops, safety: Safety) -> Result<Self, GameError> {
         let Safety {
             enc,
             rho_e_list,
             rho_s_list,
             rho_e_parts,
             rho_s_parts,
-        } = Safety::smallest(game, &ops)?;
+        } = safety;
         let mut fc = FormulaCompiler::new(
             &enc,
             Ops {
@@ -350,6 +396,18 @@ impl SymbolicGame {
     }
 }
 
+/// Candidate orders whose relations are within this factor of the smallest are probed
+/// ([`SymbolicGame::with_ops`]): relation size alone picked, on Spectra's SelfParkingSmartCar
+/// 947, a 1,738-node order whose fixpoint took 1.9 s over the declared order's 2,720 nodes
+/// and 0.7 s.
+const PROBE_FACTOR: (usize, usize) = (5, 4);
+
+/// At most this many candidates are probed, the smallest.
+const MAX_PROBED: usize = 4;
+
+/// The predecessor steps of a probe: enough for the first rings of the first goal.
+const PROBE_STEPS: u64 = 12;
+
 /// The encoding and the compiled safety relations of one variable order.
 struct Safety {
     enc: Encoding,
@@ -360,35 +418,44 @@ struct Safety {
 }
 
 impl Safety {
-    /// The safety relations in the order of [`crate::game::order::candidate_orders`] whose
-    /// clustered relations have the fewest nodes (the first on ties). A later candidate stops
-    /// compiling as soon as it outgrows the best total so far, so a bad candidate costs about
-    /// as much as the good one.
+    /// The safety relations in the orders of [`crate::game::order::candidate_orders`] whose
+    /// clustered relations have at most [`PROBE_FACTOR`] (5/4) times the fewest nodes, smallest
+    /// first (the earlier candidate on ties). A later candidate stops compiling as soon as
+    /// it outgrows that bound, so a bad candidate costs about as much as a good one.
     ///
     /// # Errors
     /// The node budget in every candidate, cancellation, or too many variables.
-    fn smallest(game: &Game, ops: &Ops) -> Result<Safety, GameError> {
+    fn close(game: &Game, ops: &Ops) -> Result<Vec<Safety>, GameError> {
+        let mut kept: Vec<Safety> = Vec::new();
         // Before any candidate: none fits (`candidate_orders` always has one).
-        let mut best: Result<Safety, GameError> = Err(GameError::NodeBudget {
+        let mut failure = GameError::NodeBudget {
             what: "the safety formulas".into(),
             budget: ops.budget,
-        });
+        };
         for order in crate::game::order::candidate_orders(game) {
-            let limit = best.as_ref().ok().map(Safety::nodes);
+            let limit = kept
+                .first()
+                .map(|s| s.nodes() * PROBE_FACTOR.0 / PROBE_FACTOR.1 + 1);
             match Safety::compile(game, &order, ops, limit) {
                 // Under a limit, `compile` fails rather than return a candidate as large.
                 Ok(safety) => {
                     if crate::game::trace() {
                         eprintln!("candidate order: {} relation nodes", safety.nodes());
                     }
-                    best = Ok(safety);
+                    kept.push(safety);
+                    kept.sort_by_key(Safety::nodes);
+                    let bound = kept[0].nodes() * PROBE_FACTOR.0 / PROBE_FACTOR.1;
+                    kept.retain(|s| s.nodes() <= bound);
+                    kept.truncate(MAX_PROBED);
                 }
-                Err(GameError::NodeBudget { .. }) if best.is_ok() => {}
-                Err(e @ GameError::NodeBudget { .. }) => best = Err(e),
+                Err(e @ GameError::NodeBudget { .. }) => failure = e,
                 Err(e) => return Err(e),
             }
         }
-        best
+        if kept.is_empty() {
+            return Err(failure);
+        }
+        Ok(kept)
     }
 
     /// The clustered relations' nodes, by which candidates compare.
@@ -435,7 +502,7 @@ impl Safety {
             rho_e_parts,
             rho_s_parts,
         };
-        // A later candidate must be strictly smaller: the first wins ties.
+        // A later candidate must be strictly under the limit.
         if limit.is_some_and(|l| safety.nodes() >= l) {
             return Err(GameError::NodeBudget {
                 what: within.what.into(),
