@@ -56,7 +56,9 @@ while read -r file; do
   total=$((total + 1))
   case $file in
     *unrealizable*) want=unrealizable;;
-    */realizable/*|*all_realizable*|*/SYNTECH15/*) want=realizable;;
+    # SYNTECH15's top level has no verdict in its name (8 of its files are unrealizable
+    # for specmend and slugs alike).
+    */realizable/*|*all_realizable*) want=realizable;;
     *) want=-;;
   esac
   run "$specmend" check "$file"

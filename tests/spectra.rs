@@ -182,7 +182,9 @@ fn the_spectra_benchmarks_are_read_and_agree_with_their_folders() {
         let name = file.display().to_string();
         let want = if name.contains("unrealizable") {
             false
-        } else if name.contains("realizable") || name.contains("/SYNTECH15/") {
+        } else if name.contains("realizable") {
+            // SYNTECH15's top level names no verdict: 8 of its files are unrealizable for
+            // specmend and slugs alike, so it is no referee.
             true
         } else {
             continue;
