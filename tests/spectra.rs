@@ -99,7 +99,18 @@ fn a_parametric_constraint_is_one_copy_per_value() {
                     && !quoted.iter().any(|q| q.starts_with("G1{i=2}: ")),
                 "{quoted:?}"
             );
-            assert!(d.core.iter().all(|l| l.line != 0));
+            // Every copy at the parametric line itself (the fourth: no assumption here).
+            assert!(
+                d.core
+                    .iter()
+                    .filter(|l| l.formula.starts_with("G1{"))
+                    .all(|l| l.line == 4),
+                "{:?}",
+                d.core
+                    .iter()
+                    .map(|l| (l.line, &l.formula))
+                    .collect::<Vec<_>>()
+            );
         }
     }
 }

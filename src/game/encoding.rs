@@ -96,30 +96,26 @@ impl Encoding {
             let next = builder.make_variable(&format!("v{index}_{bit}'"));
             placed[index][bit] = Some((current, next));
         }
-        let slots: Vec<Option<VarBits>> = placed
+        // `order` lists every bit; a variable with a missing one gets none.
+        let vars: Vec<VarBits> = placed
             .into_iter()
             .zip(variables)
             .map(|(bits, v)| {
-                // `order` lists every bit; a variable with a missing one gets none.
                 let pairs: Option<Vec<(BddVariable, BddVariable)>> = bits.into_iter().collect();
-                pairs.map(|pairs| VarBits {
-                    owner: v.owner,
-                    domain: v.domain,
-                    current: pairs.iter().map(|p| p.0).collect(),
-                    next: pairs.iter().map(|p| p.1).collect(),
-                })
-            })
-            .collect();
-        let vars: Vec<VarBits> = slots
-            .into_iter()
-            .zip(variables)
-            .map(|(slot, v)| {
-                slot.unwrap_or(VarBits {
-                    owner: v.owner,
-                    domain: 1,
-                    current: vec![],
-                    next: vec![],
-                })
+                match pairs {
+                    Some(pairs) => VarBits {
+                        owner: v.owner,
+                        domain: v.domain,
+                        current: pairs.iter().map(|p| p.0).collect(),
+                        next: pairs.iter().map(|p| p.1).collect(),
+                    },
+                    None => VarBits {
+                        owner: v.owner,
+                        domain: 1,
+                        current: vec![],
+                        next: vec![],
+                    },
+                }
             })
             .collect();
         let set = builder.build();

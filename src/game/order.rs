@@ -43,15 +43,16 @@ use std::collections::{HashMap, HashSet};
 pub type Bit = (VarId, usize);
 
 /// The orders worth trying for a game, best guess first: [`SymbolicGame`] compiles the
-/// safety relations in each and keeps the one with the fewest nodes (a measured choice where
-/// the heuristics disagree: weighted FORCE with formulas or with their conjuncts as
-/// hyperedges, and unweighted FORCE with formulas). Robot games and tiny games have one.
+/// safety relations in each, and among those with about the fewest nodes keeps the one whose
+/// fixpoint starts with the least work (a measured choice where the heuristics disagree:
+/// weighted FORCE with formulas or with their conjuncts as hyperedges, and unweighted FORCE
+/// with formulas). Robot games and tiny games have one.
 ///
 /// A game whose variables have several values each (a Spectra file: `Int(0..4)`, an
 /// enumeration) gets the same three over single bits as well: one variable's bits may then
 /// part, as a slugs integer's `x@0 x@1` never do, and two variables' bits may interleave
 /// (`mLeft@0 mRight@0 mLeft@1 mRight@1`). Spectra's `AirportShuttle_158` (36 variables,
-/// 54 bits) had a 46,384-node `ρs` in the best variable-level order and was past 120 s; the
+/// 54 bits) had 46,384 relation nodes in the best variable-level order and was past 120 s; the
 /// same game exported to slugs, whose reader makes every bit a Boolean of its own, took
 /// 6.7 s with 26,978 nodes.
 ///

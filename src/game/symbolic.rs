@@ -128,48 +128,50 @@ impl SymbolicGame {
     /// # Errors
     /// The node budget, cancellation, or too many variables.
     pub fn with_ops(game: &Game, ops: Ops) -> Result<Self, GameError> {
-        let mut candidates = Safety::close(game, &ops)?.into_iter();
-        let Some(first) = candidates.next() else {
-            unreachable!("Safety::close returns a candidate or an error")
-        };
-        let rest: Vec<Safety> = candidates.collect();
-        if rest.is_empty() {
-            return Self::build(game, ops, first);
+        let (smallest, others) = Safety::close(game, &ops)?;
+        if others.is_empty() {
+            return Self::build(game, ops, smallest);
         }
         // Several orders with relations of about the same size: the one whose fixpoint
-        // starts with the least work is kept (measured, not timed: the same on any
-        // machine, so the same order every run).
-        let mut best: Option<(u64, SymbolicGame)> = None;
-        for safety in std::iter::once(first).chain(rest) {
-            let probing = Ops {
-                control: ops.control.probing(PROBE_STEPS),
-                ..ops.clone()
-            };
-            let candidate = match Self::build(game, probing, safety) {
+        // starts with the least work is kept (counted, not timed: the same on any machine,
+        // so the same order every run). The smallest is built first, so its errors are the
+        // game's; a later candidate past the node budget is only left out.
+        // Each candidate its own step count.
+        let probing = || Ops {
+            control: ops.control.probing(PROBE_STEPS),
+            ..ops.clone()
+        };
+        let mut best = Self::build(game, probing(), smallest)?;
+        let mut best_work = best.probe_work(&ops.control)?;
+        for safety in others {
+            let candidate = match Self::build(game, probing(), safety) {
                 Ok(g) => g,
-                Err(GameError::NodeBudget { .. }) if best.is_some() => continue,
+                Err(GameError::NodeBudget { .. }) => continue,
                 Err(e) => return Err(e),
             };
-            let work = match candidate.probe(&ops.control) {
-                Ok(work) => work,
-                Err(GameError::NodeBudget { .. }) => u64::MAX,
-                Err(e) => return Err(e),
-            };
-            if crate::game::trace() {
-                eprintln!(
-                    "candidate order: {} relation nodes, probe work {work}",
-                    candidate.relation_nodes
-                );
-            }
-            if best.as_ref().is_none_or(|(w, _)| work < *w) {
-                best = Some((work, candidate));
+            let work = candidate.probe_work(&ops.control)?;
+            if work < best_work {
+                (best, best_work) = (candidate, work);
             }
         }
-        let Some((_, mut chosen)) = best else {
-            unreachable!("the first candidate is built or its error returned")
+        best.ops = ops;
+        Ok(best)
+    }
+
+    /// [`Self::probe`], a probe past the node budget counting as the most work.
+    fn probe_work(&self, job: &crate::game::ops::Control) -> Result<u64, GameError> {
+        let work = match self.probe(job) {
+            Ok(work) => work,
+            Err(GameError::NodeBudget { .. }) => u64::MAX,
+            Err(e) => return Err(e),
         };
-        chosen.ops = ops;
-        Ok(chosen)
+        if crate::game::trace() {
+            eprintln!(
+                "candidate order: {} relation nodes, probe work {work}",
+                self.relation_nodes
+            );
+        }
+        Ok(work)
     }
 
     /// The game in the encoding and relations of `safety`.
@@ -402,6 +404,11 @@ impl SymbolicGame {
 /// and 0.7 s.
 const PROBE_FACTOR: (usize, usize) = (5, 4);
 
+/// The most relation nodes a candidate may have to be probed beside one of `smallest`.
+fn close_to(smallest: usize) -> usize {
+    smallest * PROBE_FACTOR.0 / PROBE_FACTOR.1
+}
+
 /// At most this many candidates are probed, the smallest.
 const MAX_PROBED: usize = 4;
 
@@ -419,13 +426,13 @@ struct Safety {
 
 impl Safety {
     /// The safety relations in the orders of [`crate::game::order::candidate_orders`] whose
-    /// clustered relations have at most [`PROBE_FACTOR`] (5/4) times the fewest nodes, smallest
-    /// first (the earlier candidate on ties). A later candidate stops compiling as soon as
+    /// clustered relations have at most [`PROBE_FACTOR`] (5/4) times the fewest nodes: the
+    /// smallest (the earlier candidate on ties) and the others, smallest first. A later candidate stops compiling as soon as
     /// it outgrows that bound, so a bad candidate costs about as much as a good one.
     ///
     /// # Errors
     /// The node budget in every candidate, cancellation, or too many variables.
-    fn close(game: &Game, ops: &Ops) -> Result<Vec<Safety>, GameError> {
+    fn close(game: &Game, ops: &Ops) -> Result<(Safety, Vec<Safety>), GameError> {
         let mut kept: Vec<Safety> = Vec::new();
         // Before any candidate: none fits (`candidate_orders` always has one).
         let mut failure = GameError::NodeBudget {
@@ -433,9 +440,7 @@ impl Safety {
             budget: ops.budget,
         };
         for order in crate::game::order::candidate_orders(game) {
-            let limit = kept
-                .first()
-                .map(|s| s.nodes() * PROBE_FACTOR.0 / PROBE_FACTOR.1 + 1);
+            let limit = kept.first().map(|s| close_to(s.nodes()) + 1);
             match Safety::compile(game, &order, ops, limit) {
                 // Under a limit, `compile` fails rather than return a candidate as large.
                 Ok(safety) => {
@@ -444,7 +449,7 @@ impl Safety {
                     }
                     kept.push(safety);
                     kept.sort_by_key(Safety::nodes);
-                    let bound = kept[0].nodes() * PROBE_FACTOR.0 / PROBE_FACTOR.1;
+                    let bound = close_to(kept[0].nodes());
                     kept.retain(|s| s.nodes() <= bound);
                     kept.truncate(MAX_PROBED);
                 }
@@ -452,10 +457,11 @@ impl Safety {
                 Err(e) => return Err(e),
             }
         }
-        if kept.is_empty() {
-            return Err(failure);
+        let mut kept = kept.into_iter();
+        match kept.next() {
+            Some(smallest) => Ok((smallest, kept.collect())),
+            None => Err(failure),
         }
-        Ok(kept)
     }
 
     /// The clustered relations' nodes, by which candidates compare.

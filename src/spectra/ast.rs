@@ -100,7 +100,7 @@ pub enum Decl {
         body: Vec<Constraint>,
         at: At,
     },
-    /// An assumption or guarantee, with its text as written (whitespace collapsed).
+    /// An assumption or guarantee (its text as written is its constraint's).
     Rule {
         kind: Kind,
         label: Option<String>,
@@ -108,7 +108,6 @@ pub enum Decl {
         /// stands for one copy per value of each.
         params: Vec<(Type, String, At)>,
         constraint: Constraint,
-        text: String,
     },
 }
 

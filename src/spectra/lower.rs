@@ -140,11 +140,11 @@ pub fn lower(module: &Module) -> Result<Game, Fault> {
             label,
             params,
             constraint,
-            text,
         } = decl
         {
+            let text = &constraint.text;
+            let names: Vec<String> = params.iter().map(|(_, n, _)| n.clone()).collect();
             for binding in l.bindings(params)? {
-                let names: Vec<String> = params.iter().map(|(_, n, _)| n.clone()).collect();
                 let values: Vec<Expr> = binding
                     .iter()
                     .map(|&v| Expr::Number(v, constraint.at))

@@ -338,13 +338,11 @@ impl<'t> Parser<'t> {
                 };
                 let constraint = self.constraint()?;
                 self.sym(";")?;
-                let text = constraint.text.clone();
                 out.push(Decl::Rule {
                     kind,
                     label,
                     params,
                     constraint,
-                    text,
                 });
             }
             _ => {
