@@ -21,8 +21,10 @@ impl SymbolicGame {
     }
 
     /// The system's and the abstraction's half of [`Self::cpre`]:
-    /// `∃u'. avail ∧ ∀y' ∈ δa. ρs ∧ T` (slugs: `∃u'. ρs ∧ T`), over `(v, x')`.
-    /// Without an abstraction it distributes over `∨` of targets, which the fixpoint uses.
+    /// `∃u'. avail ∧ ∀y' ∈ δa. ρs ∧ T` (slugs: `∃u'. ρs ∧ T`, or the same cut to the
+    /// environment's moves, `∃u'. ρe ∧ ρs ∧ T`, where [`SymbolicGame::joint_relation`]
+    /// pays), over `(v, x')`. Without an abstraction it distributes over `∨` of targets,
+    /// which the fixpoint uses.
     ///
     /// # Errors
     /// The node budget.
@@ -34,7 +36,10 @@ impl SymbolicGame {
                 let abstraction = ops.imp_for_all(&m.delta, target, &self.y_next)?;
                 ops.and_exists(&m.avail_safe, &abstraction, &self.u_next)
             }
-            None => self.rho_s_parts.and_exists(target, ops),
+            None => match &self.joint_parts {
+                Some(joint) => joint.and_exists(target, ops),
+                None => self.rho_s_parts.and_exists(target, ops),
+            },
         }
     }
 

@@ -102,6 +102,11 @@ impl Partitioned {
         ops.and_all(self.parts.clone(), one)
     }
 
+    /// The clusters, in order.
+    pub fn parts(&self) -> &[Bdd] {
+        &self.parts
+    }
+
     pub fn nodes(&self) -> usize {
         self.parts.iter().map(Bdd::size).sum()
     }

@@ -70,6 +70,9 @@ impl SymbolicGame {
                 )?);
             }
         }
+        if g.motion.is_none() && (touches(Section::EnvSafety) || touches(Section::SysSafety)) {
+            g.joint_parts = Self::joint_relation(&g.rho_e_parts, &g.rho_s_parts, &g.u_next, ops)?;
+        }
         if touches(Section::EnvLiveness) {
             let count = self.env_goal_count;
             let mut live = keep(Section::EnvLiveness, &self.env_live[..count]);

@@ -77,8 +77,11 @@ pub struct SymbolicGame {
     pub ops: Ops,
     /// `ρe` as parts scheduled for quantifying `x'`.
     pub rho_e_parts: Partitioned,
-    /// `ρs` as parts scheduled for quantifying `u'` (used when there is no abstraction).
+    /// `ρs` as parts scheduled for quantifying `u'`.
     pub rho_s_parts: Partitioned,
+    /// Without an abstraction, and where it pays, `ρe ∧ ρs` scheduled for quantifying `u'`:
+    /// the relation of the system step ([`Self::joint_relation`]).
+    pub joint_parts: Option<Partitioned>,
     pub env_live: Vec<Bdd>,
     pub sys_live: Vec<Bdd>,
     pub env_init: Bdd,
@@ -130,7 +133,7 @@ impl SymbolicGame {
     pub fn with_ops(game: &Game, ops: Ops) -> Result<Self, GameError> {
         let (smallest, others) = Safety::close(game, &ops)?;
         if others.is_empty() {
-            return Self::build(game, ops, smallest);
+            return Self::build(game, ops, smallest)?.with_joint_parts();
         }
         // Several orders with relations of about the same size: the one whose fixpoint
         // starts with the least work is kept (counted, not timed: the same on any machine,
@@ -155,7 +158,25 @@ impl SymbolicGame {
             }
         }
         best.ops = ops;
-        Ok(best)
+        best.with_joint_parts()
+    }
+
+    /// This game with its system step's relation [`Self::joint_relation`] when it has no
+    /// abstraction. Only the chosen order's is built: the probe compares orders on `ρs`
+    /// alone, which keeps a probe as cheap as before.
+    ///
+    /// # Errors
+    /// The node budget.
+    fn with_joint_parts(mut self) -> Result<Self, GameError> {
+        if self.motion.is_none() {
+            self.joint_parts = Self::joint_relation(
+                &self.rho_e_parts,
+                &self.rho_s_parts,
+                &self.u_next,
+                &self.ops,
+            )?;
+        }
+        Ok(self)
     }
 
     /// [`Self::probe`], a probe past the node budget counting as the most work.
@@ -272,6 +293,8 @@ impl SymbolicGame {
             ops,
             rho_e_parts,
             rho_s_parts,
+            // Built for the chosen order only ([`Self::with_ops`]).
+            joint_parts: None,
             env_live,
             sys_live,
             env_init,
@@ -323,6 +346,7 @@ impl SymbolicGame {
         let env_liveness = compile_all(&mut fc, &extension.env_liveness)?;
         drop(fc);
         let mut g = self.clone();
+        let safety_grows = !env_safety.is_empty() || !sys_safety.is_empty();
         if !env_safety.is_empty() {
             g.rho_e_list.extend(env_safety);
             g.rho_e_parts = Partitioned::new(g.rho_e_list.clone(), &g.x_next, ops)?;
@@ -359,12 +383,71 @@ impl SymbolicGame {
             g.env_goal_count = count + extension.env_liveness.len();
             g.env_live = live;
         }
+        if g.motion.is_none() && safety_grows {
+            g.joint_parts = Self::joint_relation(&g.rho_e_parts, &g.rho_s_parts, &g.u_next, ops)?;
+        }
         g.relation_nodes = g.rho_e_parts.nodes().max(g.rho_s_parts.nodes()).max(
             g.motion
                 .as_ref()
                 .map_or(0, |m| m.delta.size().max(m.avail_safe.size())),
         );
         Ok(g)
+    }
+
+    /// `ρe ∧ ρs` as one BDD scheduled for quantifying `u'`, the relation of the system step
+    /// of a game without an abstraction, when it pays. `ρe` does not read `u'`, so
+    /// `ρe ∧ ∃u'. ρs ∧ T = ∃u'. ρe ∧ ρs ∧ T`, and the environment's step `∀x'. ρe → S` (or
+    /// `∃x'. ρe ∧ S`) is the same whether or not `S` is cut to `ρe`: the same predecessor,
+    /// whose product never builds `S` at next inputs the environment may not choose. On
+    /// GenBuf (`specs_G20woef1`: `ρe` 28k nodes, `ρs` 38k, joint 65k) the system step's
+    /// result falls from 12–40k nodes to 3k and the fixpoint from 34 s to 3.4 s.
+    ///
+    /// It pays only as one BDD (the same cut made by a first product with `ρe`'s clusters
+    /// costs what it saves) and only when `ρe` is no larger than `ρs`: where the
+    /// environment's relation dominates, the cut makes every `S` about as large as `ρe` and
+    /// the environment's step squares it (slugs' factory files, `ρe` 48,775 nodes against
+    /// `ρs` 83: 0.1 s to 8 s). `None` then, or when the conjunction outgrows twice the two
+    /// relations.
+    ///
+    /// # Errors
+    /// The node budget's other errors (cancellation).
+    pub(super) fn joint_relation(
+        rho_e_parts: &Partitioned,
+        rho_s_parts: &Partitioned,
+        u_next: &[BddVariable],
+        ops: &Ops,
+    ) -> Result<Option<Partitioned>, GameError> {
+        if rho_e_parts.nodes() > rho_s_parts.nodes() {
+            return Ok(None);
+        }
+        let separate = rho_e_parts.nodes() + rho_s_parts.nodes();
+        let within = Ops {
+            budget: (2 * separate).min(ops.budget),
+            ..ops.clone()
+        };
+        let parts: Vec<&Bdd> = rho_e_parts
+            .parts()
+            .iter()
+            .chain(rho_s_parts.parts())
+            .collect();
+        let Some((first, rest)) = parts.split_first() else {
+            return Ok(None);
+        };
+        let mut joint = (*first).clone();
+        for part in rest {
+            joint = match within.and(&joint, part) {
+                Ok(joint) => joint,
+                Err(GameError::NodeBudget { .. }) => return Ok(None),
+                Err(e) => return Err(e),
+            };
+        }
+        if crate::game::trace() {
+            eprintln!(
+                "joint relation {} nodes (separate {separate})",
+                joint.size()
+            );
+        }
+        Partitioned::new(vec![joint], u_next, ops).map(Some)
     }
 
     /// `ρe` as one BDD (built on demand: it can be far larger than its parts).
