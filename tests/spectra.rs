@@ -67,6 +67,58 @@ fn a_spectra_game_and_its_structuredslugs_twin_agree() {
     }
 }
 
+/// A Spectra `counter` is the monitor Spectra's translation makes of it: against a
+/// structuredslugs twin that writes each step out by hand (the counter an output, every
+/// allowed move listed), the same verdict and positions for each of `overflow: keep`,
+/// `modulo` and the default `false`, with and without a `reset` the environment controls.
+/// Stepping always (`G go`), only `modulo` visits both 0 and 3 forever; a free `reset`
+/// keeps the counter from 3. (The range is a power of two: slugs counts the unused values
+/// of a narrower one among its positions, Spectra does not.)
+#[test]
+fn a_spectra_counter_is_its_translation() {
+    // (overflow clause, the twin's moves at 3 on an increment, reset?, realizable)
+    let cases = [
+        ("overflow: modulo;", "| (c = 3 & c' = 0)", false, true),
+        ("overflow: keep;", "| (c = 3 & c' = 3)", false, false),
+        ("", "", false, false),
+        ("overflow: modulo;", "| (c = 3 & c' = 0)", true, false),
+    ];
+    for (i, (overflow, wrap, reset, realizable)) in cases.into_iter().enumerate() {
+        let (reset_clause, reset_env, reset_trans) = if reset {
+            ("reset: clear;", "env boolean clear;\n", "clear -> c' = 0\n")
+        } else {
+            ("", "", "")
+        };
+        let idle = if reset { "!tick & !clear" } else { "!tick" };
+        let spectra = format!(
+            "module Count\n\
+             env boolean tick;\n{reset_env}\
+             sys boolean go;\n\
+             counter c(0..3) {{ c = 0; inc: go & tick; dec: !go & tick; {reset_clause} {overflow} }}\n\
+             gar G go;\n\
+             gar GF c = 0;\n\
+             gar GF c = 3;\n\
+             asm GF tick;\n"
+        );
+        let clear_input = if reset { "clear\n" } else { "" };
+        let slugs = format!(
+            "[INPUT]\ntick\n{clear_input}\n[OUTPUT]\ngo\nc:0...3\n\n\
+             [SYS_INIT]\nc = 0\n\n\
+             [SYS_TRANS]\n\
+             (go & tick) -> ((c = 0 & c' = 1) | (c = 1 & c' = 2) | (c = 2 & c' = 3) {wrap})\n\
+             (!go & tick) -> ((c = 1 & c' = 0) | (c = 2 & c' = 1) | (c = 3 & c' = 2))\n\
+             {reset_trans}\
+             {idle} -> c' = c\n\
+             go\n\n\
+             [SYS_LIVENESS]\nc = 0\nc = 3\n\n[ENV_LIVENESS]\ntick\n"
+        );
+        let a = verdict(&write(&format!("count{i}.spectra"), &spectra));
+        let b = verdict(&write(&format!("count{i}.structuredslugs"), &slugs));
+        assert_eq!(a, b, "case {i}: spectra {a:?}, structuredslugs {b:?}");
+        assert_eq!(a.0, realizable, "case {i}");
+    }
+}
+
 /// A parametric constraint (`gar G1{Int(0..2) i}: …`, as Spectra's `amba_parametric`
 /// writes them, with its `forall j in Int(a..b) .`) is one copy per value: the same verdict and positions as the copies written
 /// out by hand; and a core names the copies by their values (`G1{i=0}`), at the line.
@@ -131,6 +183,11 @@ fn bad_spectra_is_a_located_error() {
             "no variable, define or value",
         ),
         ("module M\nweight w: 1 TRUE;\n", 2, "beyond GR(1)"),
+        (
+            "module M\nenv boolean p;\ncounter c(0..3) {\n  inc: p;\n  inc: !p;\n}\n",
+            5,
+            "one `inc:` clause",
+        ),
         (
             "import \"missing.spectra\"\nmodule M\nsys boolean a;\n",
             1,

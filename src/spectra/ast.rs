@@ -99,6 +99,8 @@ pub enum Decl {
         name: String,
         body: Vec<Constraint>,
         at: At,
+        /// `monitor` or `counter`, for the text a constraint is reported with.
+        keyword: &'static str,
     },
     /// An assumption or guarantee (its text as written is its constraint's).
     Rule {

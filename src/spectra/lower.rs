@@ -6,7 +6,8 @@
 //! - `PREV(e)` / `Y(e)`: `p` with `ini !p` and `G next(p) <-> e`;
 //! - `a SINCE b`: `s` with `ini s <-> b` and `G next(s) <-> (next(b) | next(a) & s)`;
 //!   `TRIGGERED`, `H` and `O` through it;
-//! - a `monitor`: its variable, its constraints as guarantees;
+//! - a `monitor`: its variable, its constraints as guarantees; a `counter` is parsed as the
+//!   monitor its semantics spell out (see the parser's `counter` module);
 //! - a `pattern` instantiated by an assumption or guarantee: fresh copies of its `var`s, its
 //!   initial and safety constraints as guarantees (they only track the pattern's automaton),
 //!   its `GF` constraints on the side of the line that instantiates it.
@@ -122,13 +123,19 @@ pub fn lower(module: &Module) -> Result<Game, Fault> {
     }
     // A monitor's constraints may use any variable, monitors declared after it too.
     for decl in &module.decls {
-        if let Decl::Monitor { name, body, .. } = decl {
+        if let Decl::Monitor {
+            name,
+            body,
+            keyword,
+            ..
+        } = decl
+        {
             // Each constraint is reported at its own line inside the monitor (a monitor
             // that cannot always move is found by the line that stops it).
             for c in body {
                 l.current = Some(Source {
                     line: c.at.line,
-                    text: format!("monitor {name}: {}", c.text),
+                    text: format!("{keyword} {name}: {}", c.text),
                 });
                 l.constraint(Kind::Guarantee, c, &Scope::new())?;
             }

@@ -2,22 +2,20 @@
 //! imports and declarations, and expressions with Spectra's precedence (loosest first):
 //! `->`/`implies` (right-associative), `<->`/`iff`, `|`/`or`/`xor`, `&`/`and`, comparisons,
 //! `+ -`, `* / mod`, `SINCE`/`TRIGGERED`, then the unary `! - next PREV Y H O`.
-//! Constructs beyond GR(1) (`weight`, `counter`, regular expressions) are refused at their
-//! keyword, never skipped.
+//! Constructs beyond GR(1) (`weight`, regular expressions) are refused at their keyword, never
+//! skipped; a `counter` is read as the monitor Spectra translates it to ([`counter`]).
 
 use super::Fault;
 use super::ast::{At, Constraint, Decl, Expr, Kind, Module, Op, Side, Temporal, Type};
 use super::lexer::{Tok, Token};
 
+mod counter;
+
 /// Declarations that are beyond what specmend reads, and why.
-const REFUSED: [(&str, &str); 3] = [
+const REFUSED: [(&str, &str); 2] = [
     (
         "weight",
         "`weight` declarations are Spectra's quantitative extension (energy games), beyond GR(1)",
-    ),
-    (
-        "counter",
-        "`counter` declarations are not read yet; write the counter as an `aux` Int variable with guarantees",
     ),
     (
         "regexp",
@@ -299,7 +297,17 @@ impl<'t> Parser<'t> {
                 let name = self.name("the monitor's name")?;
                 self.sym("{")?;
                 let body = self.block()?;
-                out.push(Decl::Monitor { ty, name, body, at });
+                out.push(Decl::Monitor {
+                    ty,
+                    name,
+                    body,
+                    at,
+                    keyword: "monitor",
+                });
+            }
+            "counter" => {
+                self.bump();
+                out.push(self.counter(at)?);
             }
             "asm" | "assumption" | "gar" | "guarantee" => {
                 self.bump();
@@ -808,10 +816,49 @@ mod tests {
     }
 
     #[test]
+    fn a_counter_is_a_monitor_with_its_translation() {
+        let m = module(
+            "module M\nenv boolean p;\ncounter c(0..3) { c = 0; inc: p; reset: !p; overflow: keep; }",
+        )
+        .unwrap();
+        let Decl::Monitor {
+            ty, body, keyword, ..
+        } = &m.decls[1]
+        else {
+            panic!("{:?}", m.decls[1]);
+        };
+        assert_eq!(*keyword, "counter");
+        assert!(matches!(ty, Type::Int(..)));
+        // The initial clause, `inc`, `reset`, and the step that keeps the value.
+        let kinds: Vec<_> = body.iter().map(|c| (c.temporal, c.text.as_str())).collect();
+        assert_eq!(
+            kinds,
+            [
+                (Temporal::Initial, "c = 0"),
+                (Temporal::Always, "inc: p"),
+                (Temporal::Always, "reset: !p"),
+                (Temporal::Always, "keeps its value unless inc, dec or reset"),
+            ]
+        );
+    }
+
+    #[test]
     fn refusals_and_errors_are_located() {
         let e = module("module M\nweight w: 1 x;").unwrap_err();
         assert_eq!((e.line, e.column), (2, 1));
         assert!(e.message.contains("beyond GR(1)"), "{}", e.message);
+        let e = module("module M\ncounter c(0..3) {\n  overflow: keep;\n  overflow: wrap;\n}")
+            .unwrap_err();
+        assert_eq!(e.line, 4);
+        assert!(
+            e.message.contains("expected `keep`, `modulo` or `false`"),
+            "{}",
+            e.message
+        );
+        let e =
+            module("module M\ncounter c(0..3) {\n  reset: TRUE;\n  reset: FALSE;\n}").unwrap_err();
+        assert_eq!((e.line, e.column), (4, 3));
+        assert!(e.message.contains("one `reset:` clause"), "{}", e.message);
         let e = module("module M\nsys boolean a\ngar a;").unwrap_err();
         assert_eq!(e.line, 3);
         assert!(e.message.contains("expected `;`"), "{}", e.message);
