@@ -15,6 +15,51 @@ use std::collections::HashSet;
 /// Largest BDD a cluster of parts may grow to before a new cluster starts.
 const CLUSTER_NODES: usize = 50_000;
 
+/// Parts conjoined in order into clusters of at most [`CLUSTER_NODES`] nodes: each part
+/// joins the last cluster unless that outgrows the bound, when it starts the next one.
+///
+/// A left fold reads the growing cluster again at every part (316 GenBuf lines, 0.16–0.55 s
+/// per candidate order), so the parts go in by runs of [`RUN`], each conjoined on its own
+/// first: a run that fits joins in one step, one that does not goes in part by part. A
+/// conjunction is one BDD whatever the order it is built in, so the clusters are the fold's
+/// unless a run fits where one of its prefixes would not.
+fn cluster(parts: Vec<Bdd>, ops: &Ops) -> Vec<Bdd> {
+    let small = Ops {
+        budget: CLUSTER_NODES.min(ops.budget),
+        ..ops.clone()
+    };
+    let parts: Vec<Bdd> = parts.into_iter().filter(|p| !p.is_true()).collect();
+    let mut clusters: Vec<Bdd> = Vec::new();
+    for run in parts.chunks(RUN) {
+        if let Some(last) = clusters.last_mut()
+            && let Some(merged) = conjoin(run, &small).and_then(|r| small.and(last, &r).ok())
+        {
+            *last = merged;
+            continue;
+        }
+        for part in run {
+            if let Some(last) = clusters.last_mut()
+                && let Ok(merged) = small.and(last, part)
+            {
+                *last = merged;
+                continue;
+            }
+            clusters.push(part.clone());
+        }
+    }
+    clusters
+}
+
+/// Parts taken together by [`cluster`].
+const RUN: usize = 16;
+
+/// `∧ run` under `small`'s budget, or `None`.
+fn conjoin(run: &[Bdd], small: &Ops) -> Option<Bdd> {
+    let (first, rest) = run.split_first()?;
+    rest.iter()
+        .try_fold(first.clone(), |acc, part| small.and(&acc, part).ok())
+}
+
 /// A conjunction kept as clustered parts, with the schedule for quantifying one variable set.
 #[derive(Clone)]
 pub struct Partitioned {
@@ -31,23 +76,7 @@ impl Partitioned {
     /// # Errors
     /// The node budget.
     pub fn new(parts: Vec<Bdd>, vars: &[BddVariable], ops: &Ops) -> Result<Self, GameError> {
-        let mut clusters: Vec<Bdd> = Vec::new();
-        for part in parts {
-            if part.is_true() {
-                continue;
-            }
-            if let Some(last) = clusters.last_mut() {
-                let small = Ops {
-                    budget: CLUSTER_NODES.min(ops.budget),
-                    ..ops.clone()
-                };
-                if let Ok(merged) = small.and(last, &part) {
-                    *last = merged;
-                    continue;
-                }
-            }
-            clusters.push(part);
-        }
+        let clusters = cluster(parts, ops);
         let supports: Vec<HashSet<BddVariable>> = clusters.iter().map(Bdd::support_set).collect();
         let mut first = Vec::new();
         let mut after = vec![Vec::new(); clusters.len()];
