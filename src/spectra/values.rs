@@ -134,8 +134,9 @@ pub fn arithmetic(op: Op, a: &[(i64, F)], b: &[(i64, F)], at: At) -> Result<Vec<
             ),
         ));
     }
-    let mut merged: BTreeMap<i64, Vec<F>> = BTreeMap::new();
-    for (x, fx) in a {
+    // By result value, then by case of `a`: the cases of `b` that give it.
+    let mut merged: BTreeMap<i64, BTreeMap<usize, Vec<F>>> = BTreeMap::new();
+    for (i, (x, _)) in a.iter().enumerate() {
         for (y, fy) in b {
             let value = match op {
                 Op::Add => x.checked_add(*y),
@@ -151,11 +152,22 @@ pub fn arithmetic(op: Op, a: &[(i64, F)], b: &[(i64, F)], at: At) -> Result<Vec<
                 merged
                     .entry(v)
                     .or_default()
-                    .push(and(fx.clone(), fy.clone()));
+                    .entry(i)
+                    .or_default()
+                    .push(fy.clone());
             }
         }
     }
-    Ok(merged.into_iter().map(|(v, fs)| (v, any(fs))).collect())
+    Ok(merged
+        .into_iter()
+        .map(|(v, by_a)| {
+            let terms = by_a
+                .into_iter()
+                .map(|(i, fys)| and(a[i].1.clone(), either(fys)))
+                .collect();
+            (v, any(terms))
+        })
+        .collect())
 }
 
 /// `a op b` for a comparison of two integers.
@@ -168,15 +180,46 @@ pub fn compare(op: Op, a: &[(i64, F)], b: &[(i64, F)]) -> F {
         Op::Gt => x > y,
         _ => x >= y,
     };
-    let mut terms = Vec::new();
-    for (x, fx) in a {
-        for (y, fy) in b {
-            if holds(*x, *y) {
-                terms.push(and(fx.clone(), fy.clone()));
-            }
+    let terms = a
+        .iter()
+        .filter_map(|(x, fx)| {
+            let fys: Vec<F> = b
+                .iter()
+                .filter(|(y, _)| holds(*x, *y))
+                .map(|(_, fy)| fy.clone())
+                .collect();
+            (!fys.is_empty()).then(|| and(fx.clone(), either(fys)))
+        })
+        .collect();
+    any(terms)
+}
+
+/// The disjunction of some cases of one value, its atoms on one variable (`v = 3`, `v = 5`,
+/// the cases of a variable) merged into one (`v ∈ {3, 5}`): comparing two `Int(0..255)`
+/// variables is then 256 terms, not the 32,640 pairs of values (Spectra's `ConvoyCar`
+/// files: 2.5 s to compile their relations, slugs 0.13 s).
+fn either(cases: Vec<F>) -> F {
+    let mut atoms: BTreeMap<(usize, bool), Vec<u32>> = BTreeMap::new();
+    let mut rest = Vec::new();
+    for f in cases {
+        match &*f {
+            Formula::In {
+                var,
+                primed,
+                values,
+            } => atoms
+                .entry((*var, *primed))
+                .or_default()
+                .extend(values.iter().copied()),
+            _ => rest.push(f),
         }
     }
-    any(terms)
+    rest.extend(
+        atoms
+            .into_iter()
+            .map(|((var, primed), values)| Formula::is_in(var, primed, values)),
+    );
+    any(rest)
 }
 
 #[cfg(test)]
@@ -216,5 +259,50 @@ mod tests {
             (0..4).filter(|&k| eval(&even, k)).collect::<Vec<_>>(),
             vec![0, 2]
         );
+    }
+
+    /// Values of variables 0 and 1 (`x`, `y`) in `f`.
+    fn eval2(f: &F, x: u32, y: u32) -> bool {
+        match &**f {
+            Formula::Const(v) => *v,
+            Formula::In { var, values, .. } => values.contains(if *var == 0 { &x } else { &y }),
+            Formula::Not(a) => !eval2(a, x, y),
+            Formula::And(a, b) => eval2(a, x, y) && eval2(b, x, y),
+            Formula::Or(a, b) => eval2(a, x, y) || eval2(b, x, y),
+            Formula::Xor(a, b) => eval2(a, x, y) != eval2(b, x, y),
+            Formula::Iff(a, b) => eval2(a, x, y) == eval2(b, x, y),
+        }
+    }
+
+    fn conjunctions(f: &F) -> usize {
+        match &**f {
+            Formula::Const(_) | Formula::In { .. } => 0,
+            Formula::Not(a) => conjunctions(a),
+            Formula::And(a, b) => 1 + conjunctions(a) + conjunctions(b),
+            Formula::Or(a, b) | Formula::Xor(a, b) | Formula::Iff(a, b) => {
+                conjunctions(a) + conjunctions(b)
+            }
+        }
+    }
+
+    /// Two variables of 0..=255 compare in one term per value of the first (the second's
+    /// values merged into one atom), and mean what they say on every pair; so does their
+    /// difference.
+    #[test]
+    fn comparing_two_variables_is_one_term_per_value() {
+        let var = |v: usize| -> Vec<(i64, F)> {
+            (0..256)
+                .map(|k| (k, Formula::is_in(v, false, vec![k as u32])))
+                .collect()
+        };
+        let (x, y) = (var(0), var(1));
+        let greater = compare(Op::Gt, &x, &y);
+        assert!(conjunctions(&greater) <= 256, "{}", conjunctions(&greater));
+        let diff = arithmetic(Op::Sub, &x, &y, At::default()).unwrap();
+        let one = compare(Op::Eq, &diff, &[(1, Formula::constant(true))]);
+        for (a, b) in [(0, 0), (1, 0), (0, 1), (200, 3), (255, 254), (17, 17)] {
+            assert_eq!(eval2(&greater, a, b), a > b, "{a} > {b}");
+            assert_eq!(eval2(&one, a, b), a == b + 1, "{a} - {b} = 1");
+        }
     }
 }
