@@ -50,7 +50,7 @@ pub fn draw(frame: &mut Frame<'_>, app: &App, area: Rect) {
     let Some(a) = app.analysis.as_ref().filter(|a| a.workspace.is_some()) else {
         let text = if app.analysis.is_some() {
             // A message, not a map: wrapped to the panel.
-            "(a slugs file has no workspace)"
+            "(no workspace: the game is over variables, not cells; each step shows their values beside this panel)"
         } else {
             "synthesizing…"
         };
