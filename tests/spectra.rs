@@ -119,6 +119,50 @@ fn a_spectra_counter_is_its_translation() {
     }
 }
 
+/// Every past-time operator written is its own variable, however the file is reached: a
+/// file of guarantees that each read `Y(…)` of a different value (as SYNTECH15's
+/// `HumanoidLTL_556` does) gets one `past#` variable per operator, and the same game by two
+/// spellings of its path. (Operators keyed by address shared variables between lines, and
+/// which ones depended on the path: `HumanoidLTL_556` was unrealizable by one path and
+/// realizable by another.)
+#[test]
+fn each_past_operator_is_its_own_variable() {
+    let mut text = String::from(
+        "module M\nenv boolean blocked;\nsys {FWD, BWD, LEFT, RIGHT} mode;\nsys {A, B, C} motor;\n",
+    );
+    let values = ["FWD", "BWD", "LEFT", "RIGHT"];
+    let mut operators = 0;
+    for (i, a) in values.iter().enumerate() {
+        for b in &values[i + 1..] {
+            text.push_str(&format!(
+                "guarantee\n  G ((Y(mode = {a}) & mode = {b}) <-> (motor = A));\n\
+                 guarantee\n  G (Y(Y(mode = {b})) -> !(mode = {a}));\n"
+            ));
+            operators += 3;
+        }
+    }
+    text.push_str("guarantee\n  GF motor = B;\n");
+    let first = write("past.spectra", &text);
+    let dir = first.parent().unwrap();
+    let second = dir
+        .join(".")
+        .join("..")
+        .join(dir.file_name().unwrap())
+        .join("past.spectra");
+    let load = |path: &Path| specmend::load::load(&text, path).unwrap().game;
+    let (a, b) = (load(&first), load(&second));
+    let past = |g: &specmend::ir::logic::Game| -> Vec<String> {
+        g.variables
+            .iter()
+            .filter(|v| v.name.starts_with("past#"))
+            .map(|v| v.name.clone())
+            .collect()
+    };
+    assert_eq!(past(&a).len(), operators, "{:?}", past(&a));
+    assert_eq!(past(&a), past(&b));
+    assert_eq!(format!("{:?}", a.sys_safety), format!("{:?}", b.sys_safety));
+}
+
 /// A parametric constraint (`gar G1{Int(0..2) i}: …`, as Spectra's `amba_parametric`
 /// writes them, with its `forall j in Int(a..b) .`) is one copy per value: the same verdict and positions as the copies written
 /// out by hand; and a core names the copies by their values (`G1{i=0}`), at the line.

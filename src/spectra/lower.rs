@@ -78,20 +78,18 @@ struct Lowering {
     /// past-time variable's own constraints, a pattern's bookkeeping), which no core or
     /// revision names.
     sections: HashMap<Section, Vec<(F, Option<Source>)>>,
-    /// Past-time operators already given a variable, by (expression address, primed).
-    past: HashMap<(usize, bool), F>,
+    /// Past-time operators already given a variable, by (the expression as written, with
+    /// its position, primed): the same operator at the same place, reached again through a
+    /// define, gets the same variable, and two operators never share one. (Keys by address
+    /// were reused by later temporaries, a parametric copy or a substituted line, and gave
+    /// one line's `Y(…)` the variable of another's: HumanoidLTL_556's verdict depended on
+    /// the path it was opened by.)
+    past: HashMap<(String, bool), F>,
     /// Instances made so far of each pattern (for fresh names).
     instances: HashMap<String, usize>,
     /// The line being lowered (what its formulas are reported at), `None` while lowering
     /// what the reader adds.
     current: Option<Source>,
-    /// Pattern bodies instantiated so far, kept to the end: [`Self::past`] keys operators by
-    /// address, which a freed body could hand to another.
-    kept: Vec<Vec<Constraint>>,
-    /// Predicate bodies with their arguments substituted, kept to the end likewise (boxed:
-    /// a `Vec<Expr>` would move them as it grows, and the keys are their addresses).
-    #[allow(clippy::vec_box)]
-    kept_exprs: Vec<Box<Expr>>,
 }
 
 /// Local names: predicate and pattern parameters, quantified variables.
@@ -110,8 +108,6 @@ pub fn lower(module: &Module) -> Result<Game, Fault> {
         past: HashMap::new(),
         instances: HashMap::new(),
         current: None,
-        kept: Vec::new(),
-        kept_exprs: Vec::new(),
     };
     // Names first (types, defines, predicates, patterns may be used before they are
     // written, as Spectra links them), then the variables and monitors that use them.
@@ -375,8 +371,6 @@ impl Lowering {
             past: HashMap::new(),
             instances: HashMap::new(),
             current: self.current.clone(),
-            kept: Vec::new(),
-            kept_exprs: Vec::new(),
         };
         scratch
             .value(e, &Scope::new(), false)?
@@ -495,7 +489,6 @@ impl Lowering {
         });
         self.current = line;
         self.syms = outer;
-        self.kept.push(substituted);
         result
     }
 
@@ -706,14 +699,11 @@ impl Lowering {
                     ));
                 }
                 // A predicate is a macro, as in Spectra: its arguments are substituted for its
-                // parameters (an array argument too, so `tasks[0]` names its element). The
-                // body is kept to the end ([`Self::past`] keys operators by address).
+                // parameters (an array argument too, so `tasks[0]` names its element).
                 let names: Vec<String> = params.iter().map(|(_, p)| p.clone()).collect();
                 let args: Vec<Expr> = args.iter().map(|a| bound(a, scope)).collect();
-                let body = Box::new(substitute(&body, &names, &args));
-                let value = self.value(&body, scope, primed);
-                self.kept_exprs.push(body);
-                value?
+                let body = substitute(&body, &names, &args);
+                self.value(&body, scope, primed)?
             }
             Expr::Not(a, at) => Val::Bool(not(self.value(a, scope, primed)?.boolean(*at)?)),
             Expr::Neg(a, at) => match self.value(a, scope, primed)? {
@@ -816,7 +806,7 @@ impl Lowering {
         parts: impl FnOnce(&mut Self) -> Result<(F, F, Option<F>), Fault>,
     ) -> Result<Val, Fault> {
         // Inside a predicate the operator depends on the arguments: one variable per use.
-        let key = (e as *const Expr as usize, primed);
+        let key = (format!("{e:?}"), primed);
         if shared && let Some(f) = self.past.get(&key) {
             return Ok(Val::Bool(f.clone()));
         }
