@@ -56,7 +56,7 @@ while read -r file; do
   total=$((total + 1))
   case $file in
     *unrealizable*) want=unrealizable;;
-    # SYNTECH15's top level has no verdict in its name (8 of its files are unrealizable
+    # SYNTECH15's top level has no verdict in its name (its 61 files are all realizable
     # for specmend and slugs alike).
     */realizable/*|*all_realizable*) want=realizable;;
     *) want=-;;

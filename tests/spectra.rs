@@ -295,8 +295,9 @@ fn the_spectra_benchmarks_are_read_and_agree_with_their_folders() {
         let want = if name.contains("unrealizable") {
             false
         } else if name.contains("realizable") {
-            // SYNTECH15's top level names no verdict: 8 of its files are unrealizable for
-            // specmend and slugs alike, so it is no referee.
+            // SYNTECH15's top level names no verdict, so it is no referee (its 61 files are
+            // all realizable for specmend and for slugs on the exports, the 8 `_fixed` ones
+            // since past-time operators stopped sharing variables).
             true
         } else {
             continue;
