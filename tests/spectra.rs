@@ -31,6 +31,15 @@ fn verdict(path: &Path) -> (bool, f64) {
     (report.realizable, report.positions)
 }
 
+/// The verdict and positions of one game written as `NAME.spectra` and as
+/// `NAME.structuredslugs`, which must be the same.
+fn twins(name: &str, spectra: &str, slugs: &str) -> (bool, f64) {
+    let a = verdict(&write(&format!("{name}.spectra"), spectra));
+    let b = verdict(&write(&format!("{name}.structuredslugs"), slugs));
+    assert_eq!(a, b, "{name}: spectra {a:?}, structuredslugs {b:?}");
+    a
+}
+
 /// A counter the system keeps in step with an input the environment sets infinitely often,
 /// as Spectra (an `Int` range, `next`, arithmetic, an enumeration, `PREV` and a pattern with
 /// its own variable, used by an assumption) and as structuredslugs (integers, the past and
@@ -60,10 +69,8 @@ fn a_spectra_game_and_its_structuredslugs_twin_agree() {
              mode <-> prev\nprev' <-> tick\ns' <-> tick\n\n\
              [SYS_LIVENESS]\nc = 3\n\n[ENV_LIVENESS]\ns\n"
         );
-        let a = verdict(&write(&format!("counter{top}.spectra"), &spectra));
-        let b = verdict(&write(&format!("counter{top}.structuredslugs"), &slugs));
-        assert_eq!(a, b, "top {top}: spectra {a:?}, structuredslugs {b:?}");
-        assert_eq!(a.0, realizable, "top {top}");
+        let (won, _) = twins(&format!("counter{top}"), &spectra, &slugs);
+        assert_eq!(won, realizable, "top {top}");
     }
 }
 
@@ -112,10 +119,8 @@ fn a_spectra_counter_is_its_translation() {
              go\n\n\
              [SYS_LIVENESS]\nc = 0\nc = 3\n\n[ENV_LIVENESS]\ntick\n"
         );
-        let a = verdict(&write(&format!("count{i}.spectra"), &spectra));
-        let b = verdict(&write(&format!("count{i}.structuredslugs"), &slugs));
-        assert_eq!(a, b, "case {i}: spectra {a:?}, structuredslugs {b:?}");
-        assert_eq!(a.0, realizable, "case {i}");
+        let (won, _) = twins(&format!("count{i}"), &spectra, &slugs);
+        assert_eq!(won, realizable, "case {i}");
     }
 }
 

@@ -2,7 +2,7 @@
 //! with the place it starts, before any name is resolved.
 
 /// Where something starts in its file (1-based line and character column).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub struct At {
     pub line: usize,
     pub column: usize,
@@ -114,7 +114,7 @@ pub enum Decl {
 }
 
 /// Binary operators, loosest first.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Op {
     Iff,
     Implies,
@@ -139,7 +139,9 @@ pub enum Op {
 }
 
 /// An expression as written.
-#[derive(Clone, Debug, PartialEq)]
+/// `Eq` and `Hash` compare the expression as written, positions included (the lowering keys
+/// past-time operators by it).
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub enum Expr {
     Bool(bool, At),
     Number(i64, At),

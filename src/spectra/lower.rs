@@ -80,11 +80,12 @@ struct Lowering {
     sections: HashMap<Section, Vec<(F, Option<Source>)>>,
     /// Past-time operators already given a variable, by (the expression as written, with
     /// its position, primed): the same operator at the same place, reached again through a
-    /// define, gets the same variable, and two operators never share one. (Keys by address
+    /// define or a predicate called with the same arguments, gets the same variable, and two
+    /// operators never share one. (Keys by address
     /// were reused by later temporaries, a parametric copy or a substituted line, and gave
     /// one line's `Y(…)` the variable of another's: HumanoidLTL_556's verdict depended on
     /// the path it was opened by.)
-    past: HashMap<(String, bool), F>,
+    past: HashMap<(Expr, bool), F>,
     /// Instances made so far of each pattern (for fresh names).
     instances: HashMap<String, usize>,
     /// The line being lowered (what its formulas are reported at), `None` while lowering
@@ -805,9 +806,9 @@ impl Lowering {
         at: At,
         parts: impl FnOnce(&mut Self) -> Result<(F, F, Option<F>), Fault>,
     ) -> Result<Val, Fault> {
-        // Inside a predicate the operator depends on the arguments: one variable per use.
-        let key = (format!("{e:?}"), primed);
-        if shared && let Some(f) = self.past.get(&key) {
+        // Under a quantifier the operator depends on the bound values: one variable per use.
+        let key = shared.then(|| (e.clone(), primed));
+        if let Some(f) = key.as_ref().and_then(|k| self.past.get(k)) {
             return Ok(Val::Bool(f.clone()));
         }
         if primed {
@@ -841,7 +842,7 @@ impl Lowering {
         self.push(Section::SysInit, Formula::iff(now.clone(), init));
         self.push(Section::SysSafety, Formula::iff(next, held));
         self.current = line;
-        if shared {
+        if let Some(key) = key {
             self.past.insert(key, now.clone());
         }
         Ok(Val::Bool(now))

@@ -393,17 +393,22 @@ impl<'t> Parser<'t> {
             Temporal::Initial
         };
         let expr = self.expr()?;
-        let end = self.tokens[self.next].offset;
-        let text = self.source[start..end]
-            .split_whitespace()
-            .collect::<Vec<_>>()
-            .join(" ");
         Ok(Constraint {
             temporal,
             expr,
             at,
-            text,
+            text: self.text_from(start),
         })
+    }
+
+    /// The source from byte `start` to the next token, whitespace collapsed: a constraint's
+    /// text as reported.
+    fn text_from(&self, start: usize) -> String {
+        let end = self.tokens[self.next].offset;
+        self.source[start..end]
+            .split_whitespace()
+            .collect::<Vec<_>>()
+            .join(" ")
     }
 
     fn ty(&mut self) -> Result<Type, Fault> {

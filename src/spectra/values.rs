@@ -226,16 +226,9 @@ fn either(cases: Vec<F>) -> F {
 mod tests {
     use super::*;
 
+    /// `f` with every variable at `x` (the tests of one variable).
     fn eval(f: &F, x: u32) -> bool {
-        match &**f {
-            Formula::Const(v) => *v,
-            Formula::In { values, .. } => values.contains(&x),
-            Formula::Not(a) => !eval(a, x),
-            Formula::And(a, b) => eval(a, x) && eval(b, x),
-            Formula::Or(a, b) => eval(a, x) || eval(b, x),
-            Formula::Xor(a, b) => eval(a, x) != eval(b, x),
-            Formula::Iff(a, b) => eval(a, x) == eval(b, x),
-        }
+        eval2(f, x, x)
     }
 
     /// `x + 1 = 3` over `x ∈ 0..3` holds at `x = 2` only; `x + 1` at the top of the range

@@ -162,15 +162,6 @@ impl Parser<'_> {
         }
         Ok(())
     }
-
-    /// The source from byte `start` to the next token, whitespace collapsed.
-    fn text_from(&self, start: usize) -> String {
-        let end = self.tokens[self.next].offset;
-        self.source[start..end]
-            .split_whitespace()
-            .collect::<Vec<_>>()
-            .join(" ")
-    }
 }
 
 impl Counter {
@@ -193,29 +184,15 @@ impl Counter {
             text: c.text.clone(),
         };
         if let Some(inc) = &self.inc {
-            let moved = self.next_is(self.shifted(Op::Add, inc.at), inc.at);
-            let wrapped = self.wrap(
-                self.overflow.unwrap_or(Wrap::Forbid),
-                &self.hi,
-                &self.lo,
-                inc.at,
-            );
             out.push(step(
                 inc,
-                implies(&inc.expr, or(moved, wrapped, inc.at), inc.at),
+                self.moves(inc, Op::Add, self.overflow, &self.hi, &self.lo),
             ));
         }
         if let Some(dec) = &self.dec {
-            let moved = self.next_is(self.shifted(Op::Sub, dec.at), dec.at);
-            let wrapped = self.wrap(
-                self.underflow.unwrap_or(Wrap::Forbid),
-                &self.lo,
-                &self.hi,
-                dec.at,
-            );
             out.push(step(
                 dec,
-                implies(&dec.expr, or(moved, wrapped, dec.at), dec.at),
+                self.moves(dec, Op::Sub, self.underflow, &self.lo, &self.hi),
             ));
         }
         if let Some(reset) = &self.reset {
@@ -257,6 +234,14 @@ impl Counter {
             Box::new(Expr::Number(1, at)),
             at,
         )
+    }
+
+    /// `inc: p` (`op` `+`) or `dec: p` (`-`): `p -> (next(c) = c op 1 | past the bound)`,
+    /// where a step past `bound` does what `wrap` says (Spectra's default: nothing).
+    fn moves(&self, c: &Clause, op: Op, wrap: Option<Wrap>, bound: &Expr, other: &Expr) -> Expr {
+        let moved = self.next_is(self.shifted(op, c.at), c.at);
+        let wrapped = self.wrap(wrap.unwrap_or(Wrap::Forbid), bound, other, c.at);
+        implies(&c.expr, or(moved, wrapped, c.at), c.at)
     }
 
     /// What a step past `bound` may do instead: `c = bound & next(c) = bound` (keep) or
