@@ -495,6 +495,23 @@ fn controllers_replay_under_the_referee_semantics() {
             );
         }
     }
+    // Safety games (the system's goal `true`): their passes take one predecessor step each,
+    // and the controller reads that step's set as its only ring.
+    let mut safety = 0;
+    for seed in 0..MAX_SEEDS {
+        if safety >= WANT_GENERATED / 2 {
+            break;
+        }
+        let mut task = random_task(seed + 1_000_000);
+        task.sys.liveness = vec![referee::formula::Formula::Const(true)];
+        let text = task.to_toml();
+        if tally
+            .run(&format!("safety seed {seed}"), &task, &text)
+            .is_some()
+        {
+            safety += 1;
+        }
+    }
     let mut known = 0;
     for k in referee::known::all() {
         let text = k.task.to_toml();
@@ -518,7 +535,7 @@ fn controllers_replay_under_the_referee_semantics() {
     }
     println!(
         "controller replay: {} controllers replayed ({generated} generated from {seeds} seeds, \
-         {known} known tasks, {from_specs} from specs/ {:?}), {} states, {} transitions; \
+         {safety} safety games, {known} known tasks, {from_specs} from specs/ {:?}), {} states, {} transitions; \
          {mutations} mutations, {} undetected; {} failures; skipped specs: {skipped:?}",
         tally.controllers,
         files.iter().map(|f| &f.0).collect::<Vec<_>>(),
@@ -543,6 +560,10 @@ fn controllers_replay_under_the_referee_semantics() {
     assert!(
         generated >= WANT_GENERATED,
         "only {generated} realizable generated specs in {seeds} seeds"
+    );
+    assert!(
+        safety >= WANT_GENERATED / 2,
+        "only {safety} realizable safety games in {MAX_SEEDS} seeds"
     );
     assert!(
         mutations >= 2 * WANT_GENERATED,

@@ -5,7 +5,8 @@ mod referee;
 
 use std::path::Path;
 
-use referee::generator::random_task;
+use referee::formula::Formula;
+use referee::generator::{Task, random_task};
 use referee::solver::{Verdict, solve};
 
 const SPECS: u64 = 1500;
@@ -74,10 +75,31 @@ fn engine_on_known_tasks() {
 
 #[test]
 fn engine_agrees_with_referee() {
+    agree_with_referee("specs", (0..SPECS).map(|seed| (seed, random_task(seed))));
+}
+
+/// Safety games (the system's only goal `true`, the environment's assumptions kept): the
+/// fixpoint takes each pass of such a goal in one predecessor step, not by its general loop.
+#[test]
+fn engine_agrees_with_referee_on_safety_games() {
+    let safety = (0..SAFETY_SPECS).map(|seed| {
+        let mut task = random_task(seed + 1_000_000);
+        task.sys.liveness = vec![Formula::Const(true)];
+        (seed + 1_000_000, task)
+    });
+    agree_with_referee("safety games", safety);
+}
+
+const SAFETY_SPECS: u64 = 600;
+
+/// Engine and referee on every task: the same realizability and vacuity, and both verdicts
+/// (and vacuity) among them.
+fn agree_with_referee(what: &str, tasks: impl Iterator<Item = (u64, Task)>) {
     let mut counts = Counts::default();
     let mut mismatches = Vec::new();
-    for seed in 0..SPECS {
-        let task = random_task(seed);
+    let mut total = 0;
+    for (seed, task) in tasks {
+        total += 1;
         let text = task.to_toml();
         let expected = solve(&task);
         counts.add(&expected);
@@ -104,7 +126,7 @@ fn engine_agrees_with_referee() {
         }
     }
     println!(
-        "cross-check on {SPECS} specs: {} realizable, {} unrealizable ({} without initial \
+        "cross-check on {total} {what}: {} realizable, {} unrealizable ({} without initial \
          positions), {} vacuous, {} mismatches",
         counts.realizable,
         counts.unrealizable,
@@ -120,7 +142,7 @@ fn engine_agrees_with_referee() {
         "{} mismatches (first ones printed above)",
         mismatches.len()
     );
-    counts.assert_mixed(SPECS as usize);
+    counts.assert_mixed(total);
 }
 
 /// Debugging aid: `REFEREE_SEED=57 cargo test --test cross_check show_generated -- --ignored

@@ -264,6 +264,9 @@ impl SymbolicGame {
     ) -> Result<GoalPass, GameError> {
         let ops = &self.ops;
         let not_je = &objective.not_fair;
+        if objective.goals[i].is_true() {
+            return self.safety_pass(objective, i, z, z_next);
+        }
         let mut cpre_calls = 0;
         let goal = ops.and(&objective.goals[i], z_next)?;
         let empty = self.enc.set.mk_false();
@@ -350,6 +353,47 @@ impl SymbolicGame {
             last_xs,
             cpre_calls,
         })
+    }
+
+    /// [`Self::goal_pass`] for a goal that always holds (`G_i = true`, a spec without system
+    /// liveness): the target `(Z') ∨ Y' ∨ (¬A_j ∧ X')` is `Z'` whatever `Y` and `X` are,
+    /// since both lie in `Z`. So `μY` and every `νX` are the one step `Pre(Z') ∧ Z`, and the
+    /// general loop would only confirm it: one call for the ring, one per `j` to see `Y` stay
+    /// (and one more per `X` that already holds). The moving-obstacle files, safety games
+    /// whose `Z` shrinks one ring per pass, halve their predecessor steps.
+    fn safety_pass(
+        &self,
+        objective: &Objective,
+        i: usize,
+        z: &Bdd,
+        z_next: &Bdd,
+    ) -> Result<GoalPass, GameError> {
+        let before_inputs = self.predecessor(objective.inputs, z_next)?;
+        let x = self.ops.and(&before_inputs, z)?;
+        if trace() {
+            eprintln!("pre (goal {i}, safety): X {} nodes", x.size());
+        }
+        let goals_j = objective.not_fair.len();
+        let mut ring_xs = vec![self.enc.set.mk_false(); goals_j];
+        ring_xs[0] = x.clone();
+        Ok(GoalPass {
+            y: x.clone(),
+            rings: vec![x.clone()],
+            xs_of_rings: vec![ring_xs],
+            xs_of_steps: vec![x.clone()],
+            last_xs: vec![x; goals_j],
+            cpre_calls: 1,
+        })
+    }
+
+    /// `CPre(target)` for the adversarial environment, `∃x'. ρe ∧ (system step)` for the
+    /// cooperative one.
+    fn predecessor(&self, inputs: Inputs, target: &Bdd) -> Result<Bdd, GameError> {
+        let system = self.system_step(target)?;
+        match inputs {
+            Inputs::Adversarial => self.environment_step(&system),
+            Inputs::Cooperative => self.rho_e_parts.and_exists(&system, &self.ops),
+        }
     }
 
     /// Where the environment can force all its liveness assumptions while keeping its safety:
