@@ -23,8 +23,9 @@ pub struct CheckReport {
     /// Number of positions (valid current-state valuations) in the game.
     #[serde(serialize_with = "crate::game::count::serialize")]
     pub positions: f64,
-    /// Node count of the winning region's BDD.
-    pub winning_region_nodes: usize,
+    /// Node count of the winning region's BDD; `None` when `check` stopped before the
+    /// fixpoint ended, as soon as no initial position was left (unrealizable).
+    pub winning_region_nodes: Option<usize>,
     /// Node count of the largest transition-relation BDD.
     pub relation_nodes: usize,
     /// Warnings about the file, rendered.
@@ -67,7 +68,11 @@ pub const DEFAULT_NODE_BUDGET: usize = 20_000_000;
 /// # Errors
 /// The node budget.
 pub fn check_game(game: &Game, node_budget: usize) -> Result<CheckReport, GameError> {
-    Ok(solved(game, node_budget)?.0)
+    let started = Instant::now();
+    let symbolic = SymbolicGame::new(game, node_budget)?;
+    let mut report = report(game, &symbolic, Solve::VerdictOnly)?.0;
+    report.time_ms = started.elapsed().as_secs_f64() * 1000.0;
+    Ok(report)
 }
 
 /// [`check_game`], keeping the solved game for strategy extraction and revisions.
@@ -94,8 +99,35 @@ pub fn solve(
     game: &Game,
     symbolic: &SymbolicGame,
 ) -> Result<(CheckReport, crate::game::Solution), GameError> {
+    report(game, symbolic, Solve::Whole)
+}
+
+/// How much of the fixpoint a report needs.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Solve {
+    /// The winning region and the rings, for strategies and revisions.
+    Whole,
+    /// The verdict and its counts: an unrealizable game may stop as soon as no initial
+    /// position is left ([`SymbolicGame::solve_for_verdict`]).
+    VerdictOnly,
+}
+
+/// [`solve`], or with `need` the verdict alone.
+fn report(
+    game: &Game,
+    symbolic: &SymbolicGame,
+    need: Solve,
+) -> Result<(CheckReport, crate::game::Solution), GameError> {
     let started = Instant::now();
-    let solution = symbolic.solve()?;
+    // The paper code's initial test reads the winning region itself.
+    let paper_code = match (&game.motion, game.init_rule) {
+        (Some(m), crate::ir::logic::InitRule::Slugs) => m.no_command.is_none(),
+        _ => false,
+    };
+    let (solution, complete) = match need {
+        Solve::VerdictOnly if !paper_code => symbolic.solve_for_verdict()?,
+        _ => (symbolic.solve()?, true),
+    };
     let solved_at = started.elapsed();
     let verdict = symbolic.initial_verdict(&solution.win)?;
     let vacuous = if verdict.realizable {
@@ -117,7 +149,7 @@ pub fn solve(
         initial_positions: verdict.initial_positions,
         winning_initial: verdict.winning_initial,
         positions: symbolic.count_current(&symbolic.valid),
-        winning_region_nodes: solution.win.size(),
+        winning_region_nodes: complete.then(|| solution.win.size()),
         relation_nodes: symbolic.relation_nodes,
         warnings: Vec::new(),
         assumptions: game
@@ -127,11 +159,9 @@ pub fn solve(
             .map(|_| vec![PROGRESS_ASSUMPTION.to_string()])
             .unwrap_or_default(),
         abstraction: abstraction_summary(game, symbolic),
-        paper_code_verdict: match (&game.motion, game.init_rule) {
-            (Some(m), crate::ir::logic::InitRule::Slugs) if m.no_command.is_none() => {
-                Some(symbolic.paper_code_verdict(&solution.win)?)
-            }
-            _ => None,
+        paper_code_verdict: match paper_code {
+            true => Some(symbolic.paper_code_verdict(&solution.win)?),
+            false => None,
         },
         time_ms: started.elapsed().as_secs_f64() * 1000.0,
     };

@@ -104,8 +104,15 @@ fn agree_with_referee(what: &str, tasks: impl Iterator<Item = (u64, Task)>) {
         let expected = solve(&task);
         counts.add(&expected);
         let got = specmend::check::check_source(&text, Path::new("generated.toml"));
+        // The counts too: `check` may stop an unrealizable game early, and must still count
+        // the winning initial positions exactly.
         let got = match got {
-            Ok(r) => (r.realizable, r.vacuous),
+            Ok(r) => (
+                r.realizable,
+                r.vacuous,
+                r.initial_positions as usize,
+                r.winning_initial as usize,
+            ),
             Err(e) => {
                 mismatches.push(format!(
                     "seed {seed}: engine error: {e}\nreferee: {expected:?}\n{text}"
@@ -113,14 +120,16 @@ fn agree_with_referee(what: &str, tasks: impl Iterator<Item = (u64, Task)>) {
                 continue;
             }
         };
-        if got != (expected.realizable, expected.vacuous) {
+        let want = (
+            expected.realizable,
+            expected.vacuous,
+            expected.initial,
+            expected.winning_initial,
+        );
+        if got != want {
             mismatches.push(format!(
-                "seed {seed}: engine (realizable, vacuous) = {got:?}, referee = ({}, {}) \
-                 [{} initial positions, {} winning, {} reachable positions]\n{text}",
-                expected.realizable,
-                expected.vacuous,
-                expected.initial,
-                expected.winning_initial,
+                "seed {seed}: engine (realizable, vacuous, initial, winning) = {got:?}, \
+                 referee = {want:?} [{} reachable positions]\n{text}",
                 expected.positions
             ));
         }

@@ -209,12 +209,15 @@ pub fn render(name: &str, r: &CheckReport) -> String {
         (false, _) if no_start(r) => format!("unrealizable: {}", no_start_sentence(name)),
         (false, _) => "unrealizable".to_string(),
     };
+    let region = match r.winning_region_nodes {
+        Some(nodes) => format!("winning region {nodes}"),
+        None => "winning region not computed (no initial position was left)".to_string(),
+    };
     let mut out = format!(
-        "{name}: {verdict}\n  initial positions: {} ({} winning)\n  positions: {}\n  BDD nodes: winning region {}, largest relation {}\n",
+        "{name}: {verdict}\n  initial positions: {} ({} winning)\n  positions: {}\n  BDD nodes: {region}, largest relation {}\n",
         count(r.initial_positions),
         count(r.winning_initial),
         count(r.positions),
-        r.winning_region_nodes,
         r.relation_nodes,
     );
     if let Some(a) = &r.abstraction {
