@@ -34,6 +34,7 @@ pub mod order;
 pub mod partition;
 mod relprod;
 mod restrict;
+mod sift;
 pub mod solve;
 pub mod starts;
 pub mod symbolic;

@@ -1,8 +1,9 @@
 //! A static variable order for games without a robot (slugs and Spectra files), where the
 //! declaration order often puts related variables far apart (inputs first, then outputs).
 //!
-//! biodivine-lib-bdd has no dynamic reordering (slugs relies on CUDD's sifting), so the order
-//! is chosen once, before any BDD is built, with the FORCE heuristic (Aloul, Markov, Sakallah,
+//! biodivine-lib-bdd has no dynamic reordering (slugs relies on CUDD's sifting), so a first
+//! order is chosen before any BDD is built (and later sifted once, `game::sift`),
+//! with the FORCE heuristic (Aloul, Markov, Sakallah,
 //! "FORCE: a fast and easy-to-implement variable-ordering heuristic", GLSVLSI 2003): each
 //! formula is a hyperedge over the variable groups it mentions; groups move to the mean centre
 //! of their hyperedges until the total span stops shrinking. A group is one slugs integer

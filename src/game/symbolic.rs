@@ -132,7 +132,7 @@ impl SymbolicGame {
     /// The node budget, cancellation, or too many variables.
     pub fn with_ops(game: &Game, ops: Ops) -> Result<Self, GameError> {
         let (smallest, others) = Safety::close(game, &ops)?;
-        if others.is_empty() {
+        if others.is_empty() && !sifts(game) {
             return Self::build(game, ops, smallest)?.with_joint_parts();
         }
         // Several orders with relations of about the same size: the one whose fixpoint
@@ -158,8 +158,75 @@ impl SymbolicGame {
                 (best, best_work) = (candidate, work);
             }
         }
+        if sifts(game)
+            && let Some(order) = best.sifted_order()
+        {
+            let sifted = Safety::compile(game, &order, &ops, None)
+                .and_then(|safety| Self::build(game, probing(), safety))
+                .and_then(Self::with_joint_parts);
+            match sifted {
+                Ok(candidate) => {
+                    // By a margin: a probe's first steps are a sample, and the moving
+                    // obstacles' sifted order probes 2% lighter yet solves 60% slower.
+                    let work = candidate.probe_work(&ops.control)?;
+                    if work.saturating_mul(SIFT_MARGIN.1) < best_work.saturating_mul(SIFT_MARGIN.0)
+                    {
+                        best = candidate;
+                    }
+                }
+                Err(GameError::NodeBudget { .. }) => {}
+                Err(e) => return Err(e),
+            }
+        }
         best.ops = ops;
         Ok(best)
+    }
+
+    /// The order block sifting finds for this game's relations, goals and initial
+    /// positions, starting from its own ([`crate::game::sift`]): each bit with its primed
+    /// copy moves as one block. `None` when it is the order the game has.
+    fn sifted_order(&self) -> Option<Vec<crate::game::order::Bit>> {
+        let mut block_of: Vec<Option<(usize, usize)>> =
+            vec![None; usize::from(self.enc.num_vars())];
+        let mut blocks: Vec<Vec<u16>> = Vec::new();
+        for (v, bits) in self.enc.vars.iter().enumerate() {
+            for (bit, (c, n)) in bits.current.iter().zip(&bits.next).enumerate() {
+                if n.to_index() != c.to_index() + 1 {
+                    return None;
+                }
+                block_of[c.to_index()] = Some((v, bit));
+                blocks.push(vec![c.to_index() as u16, n.to_index() as u16]);
+            }
+        }
+        if blocks.iter().map(Vec::len).sum::<usize>() != usize::from(self.enc.num_vars()) {
+            return None;
+        }
+        blocks.sort();
+        let system = self.joint_parts.as_ref().unwrap_or(&self.rho_s_parts);
+        let live: Vec<&Bdd> = (self.rho_e_parts.parts().iter())
+            .chain(system.parts())
+            .chain(&self.env_live)
+            .chain(&self.sys_live)
+            .chain([&self.init, &self.valid])
+            .collect();
+        let started = std::time::Instant::now();
+        let mut forest = crate::game::sift::Forest::new(&live);
+        let before = forest.size();
+        let sifted = crate::game::sift::sift(&mut forest, blocks.clone(), SIFT_GROWTH);
+        if crate::game::trace() {
+            eprintln!(
+                "sifting: {before} -> {} nodes in {:?}",
+                forest.size(),
+                started.elapsed()
+            );
+        }
+        if sifted == blocks {
+            return None;
+        }
+        sifted
+            .iter()
+            .map(|block| block_of[usize::from(block[0])])
+            .collect()
     }
 
     /// This game with its system step's relation [`Self::joint_relation`] when it has no
@@ -501,6 +568,21 @@ const MAX_PROBED: usize = 4;
 const PROBE_STEPS: u64 = 12;
 
 /// The encoding and the compiled safety relations of one variable order.
+/// How far sifting lets the table grow past the best it has seen before it turns back.
+const SIFT_GROWTH: f64 = 1.2;
+
+/// The sifted order replaces the probed one when its probe needs at most this fraction
+/// (4/5) of the work.
+const SIFT_MARGIN: (u64, u64) = (4, 5);
+
+/// Games large enough for an order found by sifting to be worth a probe: no robot (its
+/// order is fixed), and relations of some size.
+fn sifts(game: &Game) -> bool {
+    game.motion.is_none()
+        && game.variables.len() >= 3
+        && std::env::var_os("SPECMEND_NO_SIFT").is_none()
+}
+
 struct Safety {
     enc: Encoding,
     rho_e_list: Vec<Bdd>,
