@@ -24,6 +24,33 @@ pub const MAX_RECURSIVE_VARS: u16 = 4096;
 thread_local! {
     /// The products' work on this thread so far: the recursive steps they memoised.
     static WORK: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
+    /// The largest product result on this thread since [`reset_peak`].
+    static PEAK: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+
+thread_local! {
+    /// The [`work_done`] past which a product on this thread gives up (as past its node
+    /// limit): a probe of a candidate order that cannot win stops there.
+    static WORK_CAP: std::cell::Cell<u64> = const { std::cell::Cell::new(u64::MAX) };
+}
+
+/// Runs `f` with the products on this thread giving up past `work` more work.
+pub fn with_work_cap<T>(work: u64, f: impl FnOnce() -> T) -> T {
+    let cap = work_done().saturating_add(work);
+    let saved = WORK_CAP.with(|c| c.replace(cap));
+    let result = f();
+    WORK_CAP.with(|c| c.set(saved));
+    result
+}
+
+/// Starts [`peak`] afresh.
+pub fn reset_peak() {
+    PEAK.with(|p| p.set(0));
+}
+
+/// The largest result (in nodes) of a product on this thread since [`reset_peak`].
+pub fn peak() -> usize {
+    PEAK.with(std::cell::Cell::get)
 }
 
 /// The work of every product run on this thread so far, a measure of time that does not
@@ -55,6 +82,8 @@ struct Product<'a> {
     products: FastMap<(u32, u32), u32>,
     unions: FastMap<(u32, u32), u32>,
     limit: usize,
+    /// Memoised steps this product may take before it gives up ([`with_work_cap`]).
+    allowance: usize,
     num_vars: u16,
 }
 
@@ -79,6 +108,12 @@ impl<'a> Product<'a> {
             products: FastMap::with_capacity_and_hasher(capacity, Default::default()),
             unions: FastMap::default(),
             limit,
+            allowance: usize::try_from(
+                WORK_CAP
+                    .with(std::cell::Cell::get)
+                    .saturating_sub(work_done()),
+            )
+            .unwrap_or(usize::MAX),
             num_vars,
         }
     }
@@ -86,7 +121,9 @@ impl<'a> Product<'a> {
     fn run(mut self) -> Option<Bdd> {
         let root = self.product(self.a.root_pointer(), self.b.root_pointer());
         WORK.with(|w| w.set(w.get() + (self.products.len() + self.unions.len()) as u64));
-        Some(self.finish(root?))
+        let result = self.finish(root?);
+        PEAK.with(|p| p.set(p.get().max(result.size())));
+        Some(result)
     }
 
     /// `∃V. a[f] ∧ b[g]` as a node of the store.
@@ -120,6 +157,9 @@ impl<'a> Product<'a> {
             self.node(var, low, high)?
         };
         self.products.insert(key, result);
+        if self.products.len() > self.allowance {
+            return None;
+        }
         Some(result)
     }
 
@@ -238,7 +278,7 @@ fn index(p: BddPointer) -> u32 {
 /// FxHash (rustc's hasher): keys here are small integers, for which SipHash costs more than
 /// the product itself.
 #[derive(Default)]
-struct FxHasher(u64);
+pub(super) struct FxHasher(u64);
 
 impl Hasher for FxHasher {
     fn write(&mut self, bytes: &[u8]) {
@@ -269,7 +309,8 @@ impl FxHasher {
     }
 }
 
-type FastMap<K, V> = HashMap<K, V, BuildHasherDefault<FxHasher>>;
+/// A hash map with [`FxHasher`], for maps keyed by node indices.
+pub(super) type FastMap<K, V> = HashMap<K, V, BuildHasherDefault<FxHasher>>;
 
 #[cfg(test)]
 mod tests {
@@ -333,6 +374,13 @@ mod tests {
             .iter()
             .fold(set.mk_false(), |acc, v| acc.xor(&set.mk_var(*v)));
         assert_eq!(and_exists(&parity, &t, &[], 3), None);
+        assert_eq!(and_exists(&parity, &t, &[], 100), Some(parity.clone()));
+        // A work cap stops a product as the node limit does, and only inside its scope.
+        assert_eq!(with_work_cap(2, || and_exists(&parity, &t, &[], 100)), None);
+        assert_eq!(
+            with_work_cap(1_000, || and_exists(&parity, &t, &[], 100)),
+            Some(parity.clone())
+        );
         assert_eq!(and_exists(&parity, &t, &[], 100), Some(parity));
     }
 }

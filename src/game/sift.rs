@@ -11,8 +11,8 @@
 //! in place (its parents keep pointing at it), one that does not moves down unchanged, and
 //! the nodes of `b` no one points at any more are freed. The total stays exact throughout.
 
+use crate::game::relprod::FastMap;
 use biodivine_lib_bdd::{Bdd, BddPointer};
-use std::collections::HashMap;
 
 /// A node of the table: its variable, children and how many edges and roots point at it.
 #[derive(Clone, Copy)]
@@ -27,13 +27,15 @@ struct Node {
 pub struct Forest {
     nodes: Vec<Node>,
     /// Per variable: `(low, high) → node`.
-    unique: Vec<HashMap<(u32, u32), u32>>,
+    unique: Vec<FastMap<(u32, u32), u32>>,
     free: Vec<u32>,
     /// `var_at[level]` and its inverse.
     var_at: Vec<u16>,
     level_of: Vec<u16>,
     /// Live inner nodes.
     live: usize,
+    /// Nodes rewritten or moved by swaps so far.
+    work: usize,
 }
 
 const TERMINALS: u32 = 2;
@@ -50,7 +52,8 @@ impl Forest {
         };
         let mut forest = Forest {
             nodes: vec![terminal, terminal],
-            unique: vec![HashMap::new(); usize::from(num_vars)],
+            unique: vec![FastMap::default(); usize::from(num_vars)],
+            work: 0,
             free: Vec::new(),
             var_at: (0..num_vars).collect(),
             level_of: (0..num_vars).collect(),
@@ -137,6 +140,12 @@ impl Forest {
 
     /// Drops one reference to `node`, freeing it (and what only it held) at zero.
     fn release(&mut self, node: u32) {
+        if node < TERMINALS || self.nodes[node as usize].refs > 1 {
+            if node >= TERMINALS {
+                self.nodes[node as usize].refs -= 1;
+            }
+            return;
+        }
         let mut stack = vec![node];
         while let Some(n) = stack.pop() {
             if n < TERMINALS {
@@ -172,6 +181,7 @@ impl Forest {
             .iter()
             .map(|(&(low, high), &node)| (node, low, high))
             .collect();
+        self.work += upper.len();
         for (node, f0, f1) in upper {
             let tests_b = |n: u32| n >= TERMINALS && self.nodes[n as usize].var == b;
             if !tests_b(f0) && !tests_b(f1) {
@@ -226,7 +236,17 @@ impl Forest {
 /// level order) one after another: each moves to every position it can reach while the
 /// table stays within `max_growth` of the best seen, and stays at the best. Returns the
 /// blocks in their new order.
-pub fn sift(forest: &mut Forest, mut blocks: Vec<Vec<u16>>, max_growth: f64) -> Vec<Vec<u16>> {
+///
+/// The sifting stops after `work` times the table's starting size in nodes swapped (the
+/// largest blocks, which go first, are where it gains most): a fixpoint that takes a second
+/// must not wait a second for its order.
+pub fn sift(
+    forest: &mut Forest,
+    mut blocks: Vec<Vec<u16>>,
+    max_growth: f64,
+    work: usize,
+) -> Vec<Vec<u16>> {
+    let budget = forest.size().saturating_mul(work);
     // The largest blocks (by nodes at their levels) first, as Rudell sifts.
     let mut by_size: Vec<Vec<u16>> = blocks.clone();
     let count = |forest: &Forest, block: &[u16]| -> usize {
@@ -237,6 +257,9 @@ pub fn sift(forest: &mut Forest, mut blocks: Vec<Vec<u16>>, max_growth: f64) -> 
     };
     by_size.sort_by_key(|b| std::cmp::Reverse(count(forest, b)));
     for block in by_size {
+        if forest.work > budget {
+            break;
+        }
         let Some(mut at) = blocks.iter().position(|b| *b == block) else {
             continue;
         };
@@ -295,7 +318,7 @@ mod tests {
         let mut forest = Forest::new(&[&f]);
         let start = forest.size();
         let blocks: Vec<Vec<u16>> = (0..8).map(|v| vec![v]).collect();
-        sift(&mut forest, blocks, 2.0);
+        sift(&mut forest, blocks, 2.0, usize::MAX);
         assert!(forest.is_ordered());
         assert!(
             start > 20 && forest.size() == 8,
@@ -351,7 +374,7 @@ mod tests {
                 roots
             };
             let blocks: Vec<Vec<u16>> = (0..n).map(|v| vec![v]).collect();
-            sift(&mut forest, blocks, 1.5);
+            sift(&mut forest, blocks, 1.5, usize::MAX);
             assert!(forest.is_ordered());
             assert!(forest.size() <= start, "{} > {start}", forest.size());
             for x in 0..(1u32 << n) {

@@ -57,12 +57,15 @@ impl SymbolicGame {
 
     /// The work of the first goal's first pass of eq. (5) (`Z` every position), on this
     /// thread, up to the step budget of the game's [`Control`] (a probe's): how an order
-    /// compares with another on the fixpoint itself, not on the size of its relations.
+    /// compares with another on the fixpoint itself, not on the size of its relations. With
+    /// the largest set a step built. (The goals' chained passes, which would also sample a
+    /// safety game's later passes, cost cinderella n6c1_14 seconds per candidate.)
     ///
     /// # Errors
     /// The node budget, or the job's cancellation.
-    pub(crate) fn probe(&self, job: &crate::game::ops::Control) -> Result<u64, GameError> {
+    pub(crate) fn probe(&self, job: &crate::game::ops::Control) -> Result<Probe, GameError> {
         let start = crate::game::relprod::work_done();
+        crate::game::relprod::reset_peak();
         let z = self.enc.set.mk_true();
         let z_next = self.enc.prime(&z);
         match self.goal_pass(&self.objective(), 0, &z, &z_next, None, None) {
@@ -70,7 +73,10 @@ impl SymbolicGame {
             Err(GameError::Cancelled) if !job.is_cancelled() => {}
             Err(e) => return Err(e),
         }
-        Ok(crate::game::relprod::work_done() - start)
+        Ok(Probe {
+            work: crate::game::relprod::work_done() - start,
+            peak: crate::game::relprod::peak(),
+        })
     }
 
     /// The system's objective of eq. (5): its goals against the environment's assumptions,
@@ -609,6 +615,15 @@ pub(crate) enum Inputs {
     Adversarial,
     /// The two players together ([`SymbolicGame::cooperative_win`]: `∃x'. ρe ∧ …`).
     Cooperative,
+}
+
+/// What a [`SymbolicGame::probe`] measured.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Probe {
+    /// The relational products' work.
+    pub work: u64,
+    /// The largest result of a product, in nodes.
+    pub peak: usize,
 }
 
 /// Where a fixpoint may start instead of at the top and the bottom

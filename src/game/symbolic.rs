@@ -7,6 +7,7 @@ use crate::game::formula::FormulaCompiler;
 use crate::game::motion;
 use crate::game::ops::Ops;
 use crate::game::partition::Partitioned;
+use crate::game::solve::Probe;
 use crate::ir::logic::{F, Game, InitRule, Owner};
 use biodivine_lib_bdd::{Bdd, BddVariable};
 
@@ -132,7 +133,8 @@ impl SymbolicGame {
     /// The node budget, cancellation, or too many variables.
     pub fn with_ops(game: &Game, ops: Ops) -> Result<Self, GameError> {
         let (smallest, others) = Safety::close(game, &ops)?;
-        if others.is_empty() && !sifts(game) {
+        let small = smallest.nodes() <= SIFT_SMALL;
+        if others.is_empty() && !(sifts(game) && small) {
             return Self::build(game, ops, smallest)?.with_joint_parts();
         }
         // Several orders with relations of about the same size: the one whose fixpoint
@@ -145,7 +147,7 @@ impl SymbolicGame {
             ..ops.clone()
         };
         let mut best = Self::build(game, probing(), smallest)?.with_joint_parts()?;
-        let mut best_work = best.probe_work(&ops.control)?;
+        let mut best_probe = best.probe_work(&ops.control)?;
         for safety in others {
             let candidate =
                 match Self::build(game, probing(), safety).and_then(Self::with_joint_parts) {
@@ -153,12 +155,13 @@ impl SymbolicGame {
                     Err(GameError::NodeBudget { .. }) => continue,
                     Err(e) => return Err(e),
                 };
-            let work = candidate.probe_work(&ops.control)?;
-            if work < best_work {
-                (best, best_work) = (candidate, work);
+            let probe = candidate.probe_work(&ops.control)?;
+            if probe.work < best_probe.work {
+                (best, best_probe) = (candidate, probe);
             }
         }
         if sifts(game)
+            && worth_sifting(&best_probe, small)
             && let Some(order) = best.sifted_order()
         {
             let sifted = Safety::compile(game, &order, &ops, None)
@@ -168,9 +171,18 @@ impl SymbolicGame {
                 Ok(candidate) => {
                     // By a margin: a probe's first steps are a sample, and the moving
                     // obstacles' sifted order probes 2% lighter yet solves 60% slower.
-                    let work = candidate.probe_work(&ops.control)?;
-                    if work.saturating_mul(SIFT_MARGIN.1) < best_work.saturating_mul(SIFT_MARGIN.0)
-                    {
+                    // Its probe stops once it cannot win by the margin; after a long probe
+                    // the margin is wider, so a losing candidate costs at most half of one.
+                    let (num, den) = match best_probe.work >= SIFT_PROBE_WORK {
+                        true => SIFT_MARGIN_LONG,
+                        false => SIFT_MARGIN,
+                    };
+                    let cap = best_probe.work / den * num;
+                    let work = crate::game::relprod::with_work_cap(cap, || {
+                        candidate.probe_work(&ops.control)
+                    })?
+                    .work;
+                    if work < cap {
                         best = candidate;
                     }
                 }
@@ -212,7 +224,7 @@ impl SymbolicGame {
         let started = std::time::Instant::now();
         let mut forest = crate::game::sift::Forest::new(&live);
         let before = forest.size();
-        let sifted = crate::game::sift::sift(&mut forest, blocks.clone(), SIFT_GROWTH);
+        let sifted = crate::game::sift::sift(&mut forest, blocks.clone(), SIFT_GROWTH, SIFT_WORK);
         if crate::game::trace() {
             eprintln!(
                 "sifting: {before} -> {} nodes in {:?}",
@@ -249,19 +261,22 @@ impl SymbolicGame {
     }
 
     /// [`Self::probe`], a probe past the node budget counting as the most work.
-    fn probe_work(&self, job: &crate::game::ops::Control) -> Result<u64, GameError> {
-        let work = match self.probe(job) {
-            Ok(work) => work,
-            Err(GameError::NodeBudget { .. }) => u64::MAX,
+    fn probe_work(&self, job: &crate::game::ops::Control) -> Result<Probe, GameError> {
+        let probe = match self.probe(job) {
+            Ok(probe) => probe,
+            Err(GameError::NodeBudget { .. }) => Probe {
+                work: u64::MAX,
+                peak: usize::MAX,
+            },
             Err(e) => return Err(e),
         };
         if crate::game::trace() {
             eprintln!(
-                "candidate order: {} relation nodes, probe work {work}",
-                self.relation_nodes
+                "candidate order: {} relation nodes, probe work {}, largest step {} nodes",
+                self.relation_nodes, probe.work, probe.peak
             );
         }
-        Ok(work)
+        Ok(probe)
     }
 
     /// The game in the encoding and relations of `safety`.
@@ -571,9 +586,31 @@ const PROBE_STEPS: u64 = 12;
 /// How far sifting lets the table grow past the best it has seen before it turns back.
 const SIFT_GROWTH: f64 = 1.2;
 
+/// Sifting swaps at most this many times the table's nodes.
+const SIFT_WORK: usize = 400;
+
+/// Whether sifting pays: the relations are small (at most [`SIFT_SMALL`] nodes: it takes
+/// milliseconds; cinderella, whose fixpoint sets blow up later), or the first pass's probe
+/// did [`SIFT_PROBE_WORK`] work (a long solve: GenBuf). A factory file's 46,000–96,000
+/// relation nodes sift in a quarter second for no gain on a solve of one (5x5_2_0 0.62 s →
+/// 1.57 s with sifting always on), and a game with one candidate order and large relations
+/// is not even probed (its probe would be about its whole solve: factory 5x4_1_0 0.26 s →
+/// 0.40 s). `SPECMEND_SIFT=1` sifts every probed game (for measurements).
+fn worth_sifting(probe: &Probe, small: bool) -> bool {
+    std::env::var_os("SPECMEND_SIFT").is_some() || small || probe.work >= SIFT_PROBE_WORK
+}
+
+const SIFT_SMALL: usize = 8_000;
+const SIFT_PROBE_WORK: u64 = 1_000_000;
+
 /// The sifted order replaces the probed one when its probe needs at most this fraction
 /// (4/5) of the work.
 const SIFT_MARGIN: (u64, u64) = (4, 5);
+
+/// The same after a probe of [`SIFT_PROBE_WORK`] or more: at most half (Elevator_55's sifted
+/// order probes at a tenth, GenBuf `G20wst1`'s at a fiftieth; a roboticarm order that loses
+/// stops at half of its probe instead of four fifths).
+const SIFT_MARGIN_LONG: (u64, u64) = (1, 2);
 
 /// Games large enough for an order found by sifting to be worth a probe: no robot (its
 /// order is fixed), and relations of some size.
