@@ -15,12 +15,15 @@
 #   --unknown        only corpus files slugs did not decide in its 200 s (verdicts.tsv)
 #   --no-corpus      skip the slugs corpus (only --extra files and the factory unicycle)
 #   --no-factory     skip the factory unicycle rows
+#   --memory-cap G   pass --memory-cap G (GiB) to both sides' check (the unknown files' 8 GiB)
 #
-# Prints a Markdown table: slugs s, before s, after s, after/before, after/slugs, the verdicts
-# (a verdict that differs between the two sides is marked DIFFERENT), then geometric means.
+# Prints a Markdown table: slugs s, before s, after s, after/before, after/slugs, the peak
+# memory of each side (MiB, the largest over its runs; GNU time), the verdicts (a verdict that
+# differs between the two sides is marked DIFFERENT), then geometric means.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 base=4a1281f filter=. limit=200 runs=3 extra="" slugs="" corpus=1 factory=1 max_slugs="" unknown=0
+cap=()
 while (($#)); do
   case $1 in
     --base) base=$2; shift 2;;
@@ -33,6 +36,7 @@ while (($#)); do
     --unknown) unknown=1; shift;;
     --no-corpus) corpus=0; shift;;
     --no-factory) factory=0; shift;;
+    --memory-cap) cap=(--memory-cap "$2"); shift 2;;
     *) echo "unknown option $1" >&2; exit 2;;
   esac
 done
@@ -76,18 +80,28 @@ if [[ -n $extra ]]; then
     < <(find "$extra" -type f \( -name '*.slugsin' -o -name '*.structuredslugs' \) | sort)
 fi
 
-# One timed run: prints "SECONDS VERDICT" (verdict: the exit code's meaning, or timeout).
+# One timed run: prints "SECONDS VERDICT PEAK_KB" (verdict: the exit code's meaning, or
+# timeout; peak resident memory from GNU time, 0 without it).
+timer=""
+[[ -x /usr/bin/time ]] && timer=/usr/bin/time
 run() {
-  local start end code
+  local start end code peak=0 mem
+  mem=$(mktemp)
   start=$(date +%s.%N)
   set +e
-  timeout "$limit" "$@" >/dev/null 2>&1
+  if [[ -n $timer ]]; then
+    "$timer" -f %M -o "$mem" timeout "$limit" "$@" >/dev/null 2>&1
+  else
+    timeout "$limit" "$@" >/dev/null 2>&1
+  fi
   code=$?
   set -e
   end=$(date +%s.%N)
+  [[ -n $timer ]] && peak=$(grep -Eo '^[0-9]+$' "$mem" | tail -1)
+  rm -f "$mem"
   local verdict
   case $code in 0) verdict=realizable;; 1) verdict=unrealizable;; 124) verdict=timeout;; *) verdict="error$code";; esac
-  echo "$(echo "$end - $start" | bc) $verdict"
+  echo "$(echo "$end - $start" | bc) $verdict ${peak:-0}"
 }
 
 median() { sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
@@ -118,10 +132,10 @@ run_slugs() {
 log_sum_ab=0 n_ab=0 log_sum_as=0 n_as=0
 row() { # name, slugs seconds ('' unknown), command args...
   local name=$1 slugs_s=$2; shift 2
-  local tb=() ta=() vb="" va=""
+  local tb=() ta=() vb="" va="" pb=0 pa=0 s v p
   for ((k = 0; k < runs; k++)); do
-    read -r s v < <(run "$before" "$@"); tb+=("$s"); vb=$v
-    read -r s v < <(run "$after" "$@"); ta+=("$s"); va=$v
+    read -r s v p < <(run "$before" "$@"); tb+=("$s"); vb=$v; ((p > pb)) && pb=$p
+    read -r s v p < <(run "$after" "$@"); ta+=("$s"); va=$v; ((p > pa)) && pa=$p
     [[ $vb == timeout && $va == timeout ]] && break
     # Long rows are timed once: their ratio does not need a median to be read.
     (($(echo "${tb[0]} > 30 && ${ta[0]} > 30" | bc))) && break
@@ -141,15 +155,15 @@ row() { # name, slugs seconds ('' unknown), command args...
   local verdicts="$vb / $va"
   [[ $vb == "$va" ]] && verdicts=$va
   [[ $vb != "$va" && $vb != timeout && $va != timeout ]] && verdicts="DIFFERENT: $vb / $va"
-  printf '| %s | %s | %.3f | %.3f | %s | %s | %s |\n' "$name" "${slugs_s:-?}" "$mb" "$ma" \
+  printf '| %s | %s | %.3f | %.3f | %s | %s | %d | %d | %s |\n' "$name" "${slugs_s:-?}" "$mb" "$ma" \
     "$( [[ -n $ab ]] && printf '%.2f' "$ab" || echo -)" \
-    "$( [[ -n $as ]] && printf '%.2f' "$as" || echo -)" "$verdicts"
+    "$( [[ -n $as ]] && printf '%.2f' "$as" || echo -)" $((pb / 1024)) $((pa / 1024)) "$verdicts"
 }
 
 echo "before: $rev ($(git log -1 --format=%cs "$rev")), after: $(git rev-parse --short HEAD)$(git diff --quiet || echo '+changes'), $runs runs each, timeout ${limit}s"
 echo
-echo '| file | slugs s | before s | after s | after/before | after/slugs | verdict |'
-echo '|---|---|---|---|---|---|---|'
+echo '| file | slugs s | before s | after s | after/before | after/slugs | before MiB | after MiB | verdict |'
+echo '|---|---|---|---|---|---|---|---|---|'
 for f in "${files[@]}"; do
   grep -qE "$filter" <<<"$f" || continue
   slugs_s=${known[$f]:-}
@@ -161,7 +175,7 @@ for f in "${files[@]}"; do
       *) ;; # no verdict from slugs: keep verdicts.tsv's time, if any
     esac
   fi
-  row "${f#"$corpus_dir"/}" "$slugs_s" check "$f"
+  row "${f#"$corpus_dir"/}" "$slugs_s" check "${cap[@]}" "$f"
 done
 if ((factory)); then
   work=$(mktemp -d)
