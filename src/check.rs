@@ -159,9 +159,10 @@ fn report(
             .map(|_| vec![PROGRESS_ASSUMPTION.to_string()])
             .unwrap_or_default(),
         abstraction: abstraction_summary(game, symbolic),
-        paper_code_verdict: match paper_code {
-            true => Some(symbolic.paper_code_verdict(&solution.win)?),
-            false => None,
+        paper_code_verdict: if paper_code {
+            Some(symbolic.paper_code_verdict(&solution.win)?)
+        } else {
+            None
         },
         time_ms: started.elapsed().as_secs_f64() * 1000.0,
     };

@@ -24,8 +24,6 @@ pub const MAX_RECURSIVE_VARS: u16 = 4096;
 thread_local! {
     /// The products' work on this thread so far: the recursive steps they memoised.
     static WORK: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
-    /// The largest product result on this thread since [`reset_peak`].
-    static PEAK: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
 }
 
 thread_local! {
@@ -41,16 +39,6 @@ pub fn with_work_cap<T>(work: u64, f: impl FnOnce() -> T) -> T {
     let result = f();
     WORK_CAP.with(|c| c.set(saved));
     result
-}
-
-/// Starts [`peak`] afresh.
-pub fn reset_peak() {
-    PEAK.with(|p| p.set(0));
-}
-
-/// The largest result (in nodes) of a product on this thread since [`reset_peak`].
-pub fn peak() -> usize {
-    PEAK.with(std::cell::Cell::get)
 }
 
 /// The work of every product run on this thread so far, a measure of time that does not
@@ -121,9 +109,7 @@ impl<'a> Product<'a> {
     fn run(mut self) -> Option<Bdd> {
         let root = self.product(self.a.root_pointer(), self.b.root_pointer());
         WORK.with(|w| w.set(w.get() + (self.products.len() + self.unions.len()) as u64));
-        let result = self.finish(root?);
-        PEAK.with(|p| p.set(p.get().max(result.size())));
-        Some(result)
+        Some(self.finish(root?))
     }
 
     /// `∃V. a[f] ∧ b[g]` as a node of the store.

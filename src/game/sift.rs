@@ -43,6 +43,11 @@ const TERMINALS: u32 = 2;
 impl Forest {
     /// The table of `bdds`, all over the same variables, in index order.
     pub fn new(bdds: &[&Bdd]) -> Forest {
+        Self::with_roots(bdds).0
+    }
+
+    /// [`Self::new`], with the node of each BDD's root.
+    fn with_roots(bdds: &[&Bdd]) -> (Forest, Vec<u32>) {
         let num_vars = bdds.first().map_or(0, |b| b.num_vars());
         let terminal = Node {
             var: num_vars,
@@ -59,12 +64,14 @@ impl Forest {
             level_of: (0..num_vars).collect(),
             live: 0,
         };
+        let mut roots = Vec::with_capacity(bdds.len());
         for bdd in bdds {
             let mut memo = vec![u32::MAX; bdd.size()];
             let root = forest.copy(bdd, bdd.root_pointer(), &mut memo);
             forest.nodes[root as usize].refs += 1;
+            roots.push(root);
         }
-        forest
+        (forest, roots)
     }
 
     /// The node of `bdd`'s `pointer`, copied with everything below it.
@@ -361,18 +368,8 @@ mod tests {
                 bdds.push(f);
             }
             let refs: Vec<&Bdd> = bdds.iter().collect();
-            let mut forest = Forest::new(&refs);
+            let (mut forest, roots) = Forest::with_roots(&refs);
             let start = forest.size();
-            let roots: Vec<u32> = {
-                // The roots are the copies' results: copy again through the table's memo.
-                let mut roots = Vec::new();
-                for b in &bdds {
-                    let mut memo = vec![u32::MAX; b.size()];
-                    let r = forest.copy(b, b.root_pointer(), &mut memo);
-                    roots.push(r);
-                }
-                roots
-            };
             let blocks: Vec<Vec<u16>> = (0..n).map(|v| vec![v]).collect();
             sift(&mut forest, blocks, 1.5, usize::MAX);
             assert!(forest.is_ordered());

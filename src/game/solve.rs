@@ -35,8 +35,9 @@ impl SymbolicGame {
     /// initial position (for slugs' rule, no input valuation with a winning output), since
     /// every iterate contains `Win` and so none wins. An iterate that loses only some goes
     /// on from that iterate to `Win` (a post-fixpoint above it: no step is repeated), so the
-    /// count of winning initial positions stays exact. `None` as the winning region when it
-    /// stopped early; the solution is then only good for [`Self::initial_verdict`].
+    /// count of winning initial positions stays exact. Returns whether the solution is
+    /// complete: when it stopped early, its `win` is an iterate above `Win`, good only for
+    /// [`Self::initial_verdict`] (which finds no winning start in it).
     ///
     /// # Errors
     /// The node budget, or cancellation.
@@ -57,15 +58,14 @@ impl SymbolicGame {
 
     /// The work of the first goal's first pass of eq. (5) (`Z` every position), on this
     /// thread, up to the step budget of the game's [`Control`] (a probe's): how an order
-    /// compares with another on the fixpoint itself, not on the size of its relations. With
-    /// the largest set a step built. (The goals' chained passes, which would also sample a
-    /// safety game's later passes, cost cinderella n6c1_14 seconds per candidate.)
+    /// compares with another on the fixpoint itself, not on the size of its relations. (The
+    /// goals' chained passes, which would also sample a safety game's later passes, cost
+    /// cinderella n6c1_14 seconds per candidate.)
     ///
     /// # Errors
     /// The node budget, or the job's cancellation.
-    pub(crate) fn probe(&self, job: &crate::game::ops::Control) -> Result<Probe, GameError> {
+    pub(crate) fn probe(&self, job: &crate::game::ops::Control) -> Result<u64, GameError> {
         let start = crate::game::relprod::work_done();
-        crate::game::relprod::reset_peak();
         let z = self.enc.set.mk_true();
         let z_next = self.enc.prime(&z);
         match self.goal_pass(&self.objective(), 0, &z, &z_next, None, None) {
@@ -73,10 +73,7 @@ impl SymbolicGame {
             Err(GameError::Cancelled) if !job.is_cancelled() => {}
             Err(e) => return Err(e),
         }
-        Ok(Probe {
-            work: crate::game::relprod::work_done() - start,
-            peak: crate::game::relprod::peak(),
-        })
+        Ok(crate::game::relprod::work_done() - start)
     }
 
     /// The system's objective of eq. (5): its goals against the environment's assumptions,
@@ -335,10 +332,7 @@ impl SymbolicGame {
                     None => self.system_step(&ops.or(&base, &stay)?)?,
                 };
                 let t1 = t0.elapsed();
-                let before_inputs = match objective.inputs {
-                    Inputs::Adversarial => self.environment_step(&system)?,
-                    Inputs::Cooperative => self.rho_e_parts.and_exists(&system, ops)?,
-                };
+                let before_inputs = self.input_step(objective.inputs, &system)?;
                 let new_x = ops.and(&before_inputs, z)?;
                 cpre_calls += 1;
                 if trace() {
@@ -420,10 +414,15 @@ impl SymbolicGame {
     /// `CPre(target)` for the adversarial environment, `∃x'. ρe ∧ (system step)` for the
     /// cooperative one.
     fn predecessor(&self, inputs: Inputs, target: &Bdd) -> Result<Bdd, GameError> {
-        let system = self.system_step(target)?;
+        self.input_step(inputs, &self.system_step(target)?)
+    }
+
+    /// The inputs' half of a predecessor step on the system step's result `system`: every
+    /// next input the assumptions allow (`∀x'. ρe → S`), or some (`∃x'. ρe ∧ S`).
+    fn input_step(&self, inputs: Inputs, system: &Bdd) -> Result<Bdd, GameError> {
         match inputs {
-            Inputs::Adversarial => self.environment_step(&system),
-            Inputs::Cooperative => self.rho_e_parts.and_exists(&system, &self.ops),
+            Inputs::Adversarial => self.environment_step(system),
+            Inputs::Cooperative => self.rho_e_parts.and_exists(system, &self.ops),
         }
     }
 
@@ -615,15 +614,6 @@ pub(crate) enum Inputs {
     Adversarial,
     /// The two players together ([`SymbolicGame::cooperative_win`]: `∃x'. ρe ∧ …`).
     Cooperative,
-}
-
-/// What a [`SymbolicGame::probe`] measured.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Probe {
-    /// The relational products' work.
-    pub work: u64,
-    /// The largest result of a product, in nodes.
-    pub peak: usize,
 }
 
 /// Where a fixpoint may start instead of at the top and the bottom

@@ -7,7 +7,6 @@ use crate::game::formula::FormulaCompiler;
 use crate::game::motion;
 use crate::game::ops::Ops;
 use crate::game::partition::Partitioned;
-use crate::game::solve::Probe;
 use crate::ir::logic::{F, Game, InitRule, Owner};
 use biodivine_lib_bdd::{Bdd, BddVariable};
 
@@ -147,7 +146,7 @@ impl SymbolicGame {
             ..ops.clone()
         };
         let mut best = Self::build(game, probing(), smallest)?.with_joint_parts()?;
-        let mut best_probe = best.probe_work(&ops.control)?;
+        let mut best_work = best.probe_work(&ops.control)?;
         for safety in others {
             let candidate =
                 match Self::build(game, probing(), safety).and_then(Self::with_joint_parts) {
@@ -155,13 +154,13 @@ impl SymbolicGame {
                     Err(GameError::NodeBudget { .. }) => continue,
                     Err(e) => return Err(e),
                 };
-            let probe = candidate.probe_work(&ops.control)?;
-            if probe.work < best_probe.work {
-                (best, best_probe) = (candidate, probe);
+            let work = candidate.probe_work(&ops.control)?;
+            if work < best_work {
+                (best, best_work) = (candidate, work);
             }
         }
         if sifts(game)
-            && worth_sifting(&best_probe, small)
+            && worth_sifting(best_work, small)
             && let Some(order) = best.sifted_order()
         {
             let sifted = Safety::compile(game, &order, &ops, None)
@@ -173,15 +172,14 @@ impl SymbolicGame {
                     // obstacles' sifted order probes 2% lighter yet solves 60% slower.
                     // Its probe stops once it cannot win by the margin; after a long probe
                     // the margin is wider, so a losing candidate costs at most half of one.
-                    let (num, den) = match best_probe.work >= SIFT_PROBE_WORK {
+                    let (num, den) = match best_work >= SIFT_PROBE_WORK {
                         true => SIFT_MARGIN_LONG,
                         false => SIFT_MARGIN,
                     };
-                    let cap = best_probe.work / den * num;
+                    let cap = best_work / den * num;
                     let work = crate::game::relprod::with_work_cap(cap, || {
                         candidate.probe_work(&ops.control)
-                    })?
-                    .work;
+                    })?;
                     if work < cap {
                         best = candidate;
                     }
@@ -261,22 +259,19 @@ impl SymbolicGame {
     }
 
     /// [`Self::probe`], a probe past the node budget counting as the most work.
-    fn probe_work(&self, job: &crate::game::ops::Control) -> Result<Probe, GameError> {
-        let probe = match self.probe(job) {
-            Ok(probe) => probe,
-            Err(GameError::NodeBudget { .. }) => Probe {
-                work: u64::MAX,
-                peak: usize::MAX,
-            },
+    fn probe_work(&self, job: &crate::game::ops::Control) -> Result<u64, GameError> {
+        let work = match self.probe(job) {
+            Ok(work) => work,
+            Err(GameError::NodeBudget { .. }) => u64::MAX,
             Err(e) => return Err(e),
         };
         if crate::game::trace() {
             eprintln!(
-                "candidate order: {} relation nodes, probe work {}, largest step {} nodes",
-                self.relation_nodes, probe.work, probe.peak
+                "candidate order: {} relation nodes, probe work {work}",
+                self.relation_nodes
             );
         }
-        Ok(probe)
+        Ok(work)
     }
 
     /// The game in the encoding and relations of `safety`.
@@ -582,7 +577,6 @@ const MAX_PROBED: usize = 4;
 /// The predecessor steps of a probe: enough for the first rings of the first goal.
 const PROBE_STEPS: u64 = 12;
 
-/// The encoding and the compiled safety relations of one variable order.
 /// How far sifting lets the table grow past the best it has seen before it turns back.
 const SIFT_GROWTH: f64 = 1.2;
 
@@ -596,8 +590,8 @@ const SIFT_WORK: usize = 400;
 /// 1.57 s with sifting always on), and a game with one candidate order and large relations
 /// is not even probed (its probe would be about its whole solve: factory 5x4_1_0 0.26 s →
 /// 0.40 s). `SPECMEND_SIFT=1` sifts every probed game (for measurements).
-fn worth_sifting(probe: &Probe, small: bool) -> bool {
-    std::env::var_os("SPECMEND_SIFT").is_some() || small || probe.work >= SIFT_PROBE_WORK
+fn worth_sifting(probe_work: u64, small: bool) -> bool {
+    std::env::var_os("SPECMEND_SIFT").is_some() || small || probe_work >= SIFT_PROBE_WORK
 }
 
 const SIFT_SMALL: usize = 8_000;
@@ -612,14 +606,15 @@ const SIFT_MARGIN: (u64, u64) = (4, 5);
 /// stops at half of its probe instead of four fifths).
 const SIFT_MARGIN_LONG: (u64, u64) = (1, 2);
 
-/// Games large enough for an order found by sifting to be worth a probe: no robot (its
-/// order is fixed), and relations of some size.
+/// Games whose order may be sifted: no robot (its order is fixed), three variables or more
+/// (as for the candidate orders), and not turned off by `SPECMEND_NO_SIFT`.
 fn sifts(game: &Game) -> bool {
     game.motion.is_none()
         && game.variables.len() >= 3
         && std::env::var_os("SPECMEND_NO_SIFT").is_none()
 }
 
+/// The encoding and the compiled safety relations of one variable order.
 struct Safety {
     enc: Encoding,
     rho_e_list: Vec<Bdd>,
