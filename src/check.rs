@@ -124,10 +124,16 @@ fn report(
         (Some(m), crate::ir::logic::InitRule::Slugs) => m.no_command.is_none(),
         _ => false,
     };
-    let (solution, complete) = match need {
-        Solve::VerdictOnly if !paper_code => symbolic.solve_for_verdict()?,
-        _ => (symbolic.solve()?, true),
+    let (reordered, solution, complete) = match need {
+        Solve::VerdictOnly if !paper_code => {
+            symbolic.solve_for_verdict_reordering(game, &Default::default())?
+        }
+        _ => (None, symbolic.solve()?, true),
     };
+    // The solution is in the encoding of the order the fixpoint ended in; the relations
+    // reported are the game's as encoded first.
+    let relation_nodes = symbolic.relation_nodes;
+    let symbolic = reordered.as_ref().unwrap_or(symbolic);
     let solved_at = started.elapsed();
     let verdict = symbolic.initial_verdict(&solution.win)?;
     let vacuous = if verdict.realizable {
@@ -150,7 +156,7 @@ fn report(
         winning_initial: verdict.winning_initial,
         positions: symbolic.count_current(&symbolic.valid),
         winning_region_nodes: complete.then(|| solution.win.size()),
-        relation_nodes: symbolic.relation_nodes,
+        relation_nodes,
         warnings: Vec::new(),
         assumptions: game
             .motion

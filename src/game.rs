@@ -33,6 +33,7 @@ pub mod ops;
 pub mod order;
 pub mod partition;
 mod relprod;
+pub mod reorder;
 mod restrict;
 mod sift;
 pub mod solve;

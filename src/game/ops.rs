@@ -100,7 +100,7 @@ impl Ops {
     }
 
     /// Cancellation, then the memory cap (one atomic load each).
-    fn interrupted(&self) -> Option<GameError> {
+    pub(super) fn interrupted(&self) -> Option<GameError> {
         if self.control.is_cancelled() {
             return Some(GameError::Cancelled);
         }

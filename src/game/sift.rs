@@ -12,7 +12,7 @@
 //! the nodes of `b` no one points at any more are freed. The total stays exact throughout.
 
 use crate::game::relprod::FastMap;
-use biodivine_lib_bdd::{Bdd, BddPointer};
+use biodivine_lib_bdd::{Bdd, BddNode, BddPointer, BddVariable};
 
 /// A node of the table: its variable, children and how many edges and roots point at it.
 #[derive(Clone, Copy)]
@@ -42,12 +42,14 @@ const TERMINALS: u32 = 2;
 
 impl Forest {
     /// The table of `bdds`, all over the same variables, in index order.
+    #[cfg(test)]
     pub fn new(bdds: &[&Bdd]) -> Forest {
         Self::with_roots(bdds).0
     }
 
-    /// [`Self::new`], with the node of each BDD's root.
-    fn with_roots(bdds: &[&Bdd]) -> (Forest, Vec<u32>) {
+    /// [`Self::new`], with the node of each BDD's root (its handle for [`Self::export`]:
+    /// swaps rewrite nodes in place, so a root stays the same node and function).
+    pub fn with_roots(bdds: &[&Bdd]) -> (Forest, Vec<u32>) {
         let num_vars = bdds.first().map_or(0, |b| b.num_vars());
         let terminal = Node {
             var: num_vars,
@@ -100,6 +102,50 @@ impl Forest {
     /// Live inner nodes, shared ones once.
     pub fn size(&self) -> usize {
         self.live
+    }
+
+    /// The function of `root` as a biodivine BDD in the table's current order: the variable
+    /// at level `l` becomes variable `l` (the numbering of a game encoded in that order).
+    pub fn export(&self, root: u32) -> Bdd {
+        let num_vars = self.var_at.len() as u16;
+        let mut out = vec![BddNode::mk_zero(num_vars), BddNode::mk_one(num_vars)];
+        let mut index_of: FastMap<u32, u32> = FastMap::default();
+        index_of.insert(0, 0);
+        index_of.insert(1, 1);
+        // Post-order without recursion: a node is emitted once both children are.
+        let mut stack = vec![root];
+        while let Some(&n) = stack.last() {
+            if index_of.contains_key(&n) {
+                stack.pop();
+                continue;
+            }
+            let Node { var, low, high, .. } = self.nodes[n as usize];
+            match (index_of.get(&low), index_of.get(&high)) {
+                (Some(&l), Some(&h)) => {
+                    let level =
+                        BddVariable::from_index(usize::from(self.level_of[usize::from(var)]));
+                    out.push(BddNode::mk_node(
+                        level,
+                        BddPointer::from_index(l as usize),
+                        BddPointer::from_index(h as usize),
+                    ));
+                    index_of.insert(n, (out.len() - 1) as u32);
+                    stack.pop();
+                }
+                (l, h) => {
+                    if h.is_none() {
+                        stack.push(high);
+                    }
+                    if l.is_none() {
+                        stack.push(low);
+                    }
+                }
+            }
+        }
+        if root == 0 {
+            out.truncate(1);
+        }
+        Bdd::from_nodes(&out).expect("a sifted table read out in post-order is a BDD")
     }
 
     #[cfg(test)]
@@ -246,12 +292,14 @@ impl Forest {
 ///
 /// The sifting stops after `work` times the table's starting size in nodes swapped (the
 /// largest blocks, which go first, are where it gains most): a fixpoint that takes a second
-/// must not wait a second for its order.
+/// must not wait a second for its order. It also stops between two blocks when `stop` says
+/// so (the job's cancellation or memory cap).
 pub fn sift(
     forest: &mut Forest,
     mut blocks: Vec<Vec<u16>>,
     max_growth: f64,
     work: usize,
+    stop: &dyn Fn() -> bool,
 ) -> Vec<Vec<u16>> {
     let budget = forest.size().saturating_mul(work);
     // The largest blocks (by nodes at their levels) first, as Rudell sifts.
@@ -264,7 +312,7 @@ pub fn sift(
     };
     by_size.sort_by_key(|b| std::cmp::Reverse(count(forest, b)));
     for block in by_size {
-        if forest.work > budget {
+        if forest.work > budget || stop() {
             break;
         }
         let Some(mut at) = blocks.iter().position(|b| *b == block) else {
@@ -325,7 +373,7 @@ mod tests {
         let mut forest = Forest::new(&[&f]);
         let start = forest.size();
         let blocks: Vec<Vec<u16>> = (0..8).map(|v| vec![v]).collect();
-        sift(&mut forest, blocks, 2.0, usize::MAX);
+        sift(&mut forest, blocks, 2.0, usize::MAX, &|| false);
         assert!(forest.is_ordered());
         assert!(
             start > 20 && forest.size() == 8,
@@ -371,14 +419,20 @@ mod tests {
             let (mut forest, roots) = Forest::with_roots(&refs);
             let start = forest.size();
             let blocks: Vec<Vec<u16>> = (0..n).map(|v| vec![v]).collect();
-            sift(&mut forest, blocks, 1.5, usize::MAX);
+            sift(&mut forest, blocks, 1.5, usize::MAX, &|| false);
             assert!(forest.is_ordered());
             assert!(forest.size() <= start, "{} > {start}", forest.size());
             for x in 0..(1u32 << n) {
                 let values: Vec<bool> = (0..n).map(|v| x >> v & 1 == 1).collect();
                 let valuation = biodivine_lib_bdd::BddValuation::new(values.clone());
+                // The same valuation read by level, for the exported copies.
+                let by_level: Vec<bool> = (0..n)
+                    .map(|l| values[usize::from(forest.var_at[usize::from(l)])])
+                    .collect();
+                let leveled = biodivine_lib_bdd::BddValuation::new(by_level);
                 for (b, &r) in bdds.iter().zip(&roots) {
                     assert_eq!(b.eval_in(&valuation), forest.eval(r, &values));
+                    assert_eq!(b.eval_in(&valuation), forest.export(r).eval_in(&leveled));
                 }
             }
         }

@@ -78,7 +78,7 @@ impl SymbolicGame {
 
     /// The system's objective of eq. (5): its goals against the environment's assumptions,
     /// the environment choosing the inputs.
-    fn objective(&self) -> Objective {
+    pub(super) fn objective(&self) -> Objective {
         Objective {
             goals: self.sys_live.clone(),
             not_fair: self.env_live.iter().map(Bdd::not).collect(),
@@ -155,6 +155,21 @@ impl SymbolicGame {
         early: bool,
         bounds: Bounds<'_>,
     ) -> Result<(Solution, bool), GameError> {
+        let (solution, end) = self.fixpoint_passes(objective, early, bounds, None)?;
+        Ok((solution, end == End::Stopped))
+    }
+
+    /// [`Self::fixpoint_from`], pausing after the first pass whose `Z` iterate has more
+    /// than `pause_above` nodes ([`End::Paused`], the iterate as `win`): a start for
+    /// [`Self::fixpoint_from`] later (an iterate contains `Win` and is mapped into itself),
+    /// in this order or another ([`crate::game::reorder`]).
+    pub(super) fn fixpoint_passes(
+        &self,
+        objective: &Objective,
+        early: bool,
+        bounds: Bounds<'_>,
+        pause_above: Option<usize>,
+    ) -> Result<(Solution, End), GameError> {
         let ops = &self.ops;
         let mut cpre_calls = 0;
         if trace() {
@@ -198,15 +213,23 @@ impl SymbolicGame {
                 all_rings.push(pass.rings);
                 all_xs.push(pass.xs_of_rings);
             }
-            let stopped = early && !self.initial_verdict(&new_z)?.realizable;
-            if new_z == z || stopped {
+            let end = if early && !self.initial_verdict(&new_z)?.realizable {
+                Some(End::Stopped)
+            } else if new_z == z {
+                Some(End::Converged)
+            } else if pause_above.is_some_and(|nodes| new_z.size() > nodes) {
+                Some(End::Paused)
+            } else {
+                None
+            };
+            if let Some(end) = end {
                 let solution = Solution {
                     win: new_z,
                     rings: all_rings,
                     xs: all_xs,
                     cpre_calls,
                 };
-                return Ok((solution, stopped));
+                return Ok((solution, end));
             }
             z = new_z;
         }
@@ -619,9 +642,20 @@ pub(crate) enum Inputs {
 /// Where a fixpoint may start instead of at the top and the bottom
 /// ([`SymbolicGame::decide_within`]).
 #[derive(Clone, Copy, Default)]
-struct Bounds<'a> {
-    upper: Option<&'a Bdd>,
-    lower: Option<&'a Bdd>,
+pub(super) struct Bounds<'a> {
+    pub(super) upper: Option<&'a Bdd>,
+    pub(super) lower: Option<&'a Bdd>,
+}
+
+/// Why [`SymbolicGame::fixpoint_passes`] returned.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub(super) enum End {
+    /// `Z` is the greatest fixpoint: `win` is `Win`.
+    Converged,
+    /// No initial position is left in the iterate `win` (an early exit).
+    Stopped,
+    /// The iterate `win` outgrew the pause size.
+    Paused,
 }
 
 /// A goal's `X` sets of one `Z` pass, per sub-step, and per `j` the last one (computed

@@ -163,9 +163,7 @@ impl SymbolicGame {
             && worth_sifting(best_work, small)
             && let Some(order) = best.sifted_order()
         {
-            let sifted = Safety::compile(game, &order, &ops, None)
-                .and_then(|safety| Self::build(game, probing(), safety))
-                .and_then(Self::with_joint_parts);
+            let sifted = Self::rebuilt(game, &order, &probing());
             match sifted {
                 Ok(candidate) => {
                     // By a margin: a probe's first steps are a sample, and the moving
@@ -196,6 +194,20 @@ impl SymbolicGame {
     /// positions, starting from its own ([`crate::game::sift`]): each bit with its primed
     /// copy moves as one block. `None` when it is the order the game has.
     fn sifted_order(&self) -> Option<Vec<crate::game::order::Bit>> {
+        let sifted = self.sifted(&[], SIFT_WORK, &|| false)?;
+        (!sifted.unchanged).then_some(sifted.order)
+    }
+
+    /// Block sifting of this game's live BDDs (relations, goals, initial positions,
+    /// `valid`) and `extra`, each bit with its primed copy as one block, for at most `work`
+    /// times the table's size in swapped nodes, stopping between blocks when `stop` says
+    /// so. `None` when the encoding's bits are not in pairs (nothing to sift as blocks).
+    pub(super) fn sifted(
+        &self,
+        extra: &[&Bdd],
+        work: usize,
+        stop: &dyn Fn() -> bool,
+    ) -> Option<Sifted> {
         let mut block_of: Vec<Option<(usize, usize)>> =
             vec![None; usize::from(self.enc.num_vars())];
         let mut blocks: Vec<Vec<u16>> = Vec::new();
@@ -218,11 +230,12 @@ impl SymbolicGame {
             .chain(&self.env_live)
             .chain(&self.sys_live)
             .chain([&self.init, &self.valid])
+            .chain(extra.iter().copied())
             .collect();
         let started = std::time::Instant::now();
-        let mut forest = crate::game::sift::Forest::new(&live);
+        let (mut forest, roots) = crate::game::sift::Forest::with_roots(&live);
         let before = forest.size();
-        let sifted = crate::game::sift::sift(&mut forest, blocks.clone(), SIFT_GROWTH, SIFT_WORK);
+        let sifted = crate::game::sift::sift(&mut forest, blocks.clone(), SIFT_GROWTH, work, stop);
         if crate::game::trace() {
             eprintln!(
                 "sifting: {before} -> {} nodes in {:?}",
@@ -230,13 +243,34 @@ impl SymbolicGame {
                 started.elapsed()
             );
         }
-        if sifted == blocks {
-            return None;
-        }
-        sifted
+        let order = sifted
             .iter()
             .map(|block| block_of[usize::from(block[0])])
-            .collect()
+            .collect::<Option<Vec<_>>>()?;
+        Some(Sifted {
+            unchanged: sifted == blocks,
+            order,
+            before,
+            after: forest.size(),
+            extra: roots[live.len() - extra.len()..]
+                .iter()
+                .map(|&root| forest.export(root))
+                .collect(),
+        })
+    }
+
+    /// `game` encoded in `order` under `ops` (the budget and the job), with the system
+    /// step's relation as [`Self::with_ops`] builds it.
+    ///
+    /// # Errors
+    /// The node budget, or cancellation.
+    pub(super) fn rebuilt(
+        game: &Game,
+        order: &[crate::game::order::Bit],
+        ops: &Ops,
+    ) -> Result<SymbolicGame, GameError> {
+        let safety = Safety::compile(game, order, ops, None)?;
+        Self::build(game, ops.clone(), safety)?.with_joint_parts()
     }
 
     /// This game with its system step's relation [`Self::joint_relation`] when it has no
@@ -608,10 +642,24 @@ const SIFT_MARGIN_LONG: (u64, u64) = (1, 2);
 
 /// Games whose order may be sifted: no robot (its order is fixed), three variables or more
 /// (as for the candidate orders), and not turned off by `SPECMEND_NO_SIFT`.
-fn sifts(game: &Game) -> bool {
+pub(super) fn sifts(game: &Game) -> bool {
     game.motion.is_none()
         && game.variables.len() >= 3
         && std::env::var_os("SPECMEND_NO_SIFT").is_none()
+}
+
+/// What [`SymbolicGame::sifted`] found.
+pub(super) struct Sifted {
+    /// The sifting left the order as it was.
+    pub unchanged: bool,
+    /// The bits in their new order (each with its primed copy right after it).
+    pub order: Vec<crate::game::order::Bit>,
+    /// The table's nodes before and after.
+    pub before: usize,
+    pub after: usize,
+    /// The `extra` BDDs in the new order, numbered as a game encoded in `order` numbers
+    /// its bits (the `l`-th variable of the order is variable `l`).
+    pub extra: Vec<Bdd>,
 }
 
 /// The encoding and the compiled safety relations of one variable order.
