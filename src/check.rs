@@ -12,7 +12,7 @@ use std::time::Instant;
 pub struct CheckReport {
     pub realizable: bool,
     /// Realizable, but the system can make the environment break its assumptions from some
-    /// initial position (SEMANTICS.md "Vacuity"). Always false when unrealizable.
+    /// initial position (docs/SEMANTICS.md §8). Always false when unrealizable.
     pub vacuous: bool,
     /// Number of initial positions (TOML tasks) or allowed initial input valuations (slugs).
     #[serde(serialize_with = "crate::game::count::serialize")]
@@ -261,8 +261,8 @@ pub fn check_file(path: &Path) -> Result<CheckReport, crate::Error> {
     check_source(&read(path)?, path)
 }
 
-/// The explicit counterstrategy of an unrealizable loaded game (SEMANTICS.md "The
-/// environment's side"): the environment's fixpoint, then every reachable state expanded
+/// The explicit counterstrategy of an unrealizable loaded game (docs/SEMANTICS.md
+/// §7): the environment's fixpoint, then every reachable state expanded
 /// ([`crate::strategy::counter::Explorer::expand_all`]).
 ///
 /// # Errors

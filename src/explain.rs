@@ -5,8 +5,8 @@
 use crate::abstraction::grid::cell_centre;
 use crate::spec::Workspace;
 
-/// Euclidean distance in metres between the centres of two grid cells (SEMANTICS.md
-/// "Distances": cell centre × cell size).
+/// Euclidean distance in metres between the centres of two grid cells (docs/SEMANTICS.md
+/// §9: cell centre × cell size).
 pub fn distance_m(ws: &Workspace, a: u32, b: u32) -> f64 {
     let (ax, ay) = cell_centre(ws, a);
     let (bx, by) = cell_centre(ws, b);

@@ -1,5 +1,5 @@
 //! The symbolic game: BDD encoding of a [`crate::ir::logic::Game`], the controllable predecessor,
-//! the GR(1) fixpoint, the initial-position rule and the vacuity check (SEMANTICS.md).
+//! the GR(1) fixpoint, the initial-position rule and the vacuity check (docs/SEMANTICS.md).
 
 /// A failure of the symbolic engine.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]

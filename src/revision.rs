@@ -103,7 +103,7 @@ pub struct Proposal {
     pub region: Option<String>,
     /// The inputs (sensors) the revision restricts, with the value it forbids / requires.
     pub inputs: Vec<(String, bool)>,
-    /// `dist_i` of SEMANTICS.md "Distances", metres.
+    /// `dist_i` of docs/SEMANTICS.md §9, metres.
     pub distance_m: Option<f64>,
     /// Cells (`x5`) of the counterstrategy states the revision mentions.
     pub cells: Vec<String>,

@@ -1,4 +1,4 @@
-//! Import of slugs' `.structuredslugs` and `.slugsin` files (SLUGS_FORMAT.md) into a
+//! Import of slugs' `.structuredslugs` and `.slugsin` files (docs/SLUGS.md) into a
 //! [`crate::ir::logic::Game`] with slugs' own initial-state rule, and of the paper's own input:
 //! `.slugsin` files with motion sections and a DDDMP abstraction ([`parse_with_abstraction`]).
 

@@ -27,7 +27,7 @@ pub type SpecError = crate::diagnostic::SourceError;
 ///
 /// Checks, in order: TOML syntax, the keys and types of every table, the map and regions,
 /// the robot, the names (a name that means two things is an error where it is declared),
-/// then each formula: syntax, names, and what its section may mention (SEMANTICS.md).
+/// then each formula: syntax, names, and what its section may mention (docs/SEMANTICS.md).
 /// Limits: maps of at most [`MAX_CELLS`] cells, formula trees at most [`MAX_FORMULA_DEPTH`]
 /// deep. Never panics; cost is linear in the file's size (times the map size for regions).
 ///

@@ -778,7 +778,7 @@ fn counterstrategies_replay_under_the_referee_semantics() {
     );
 }
 
-/// The paper's Example 1 (EXAMPLE1.md item 1): the engine's counterstrategy for
+/// The paper's Example 1 (docs/EXAMPLE1.md item 1): the engine's counterstrategy for
 /// `specs/paper_example1.toml` replays, and its deadlock is the robot at x5 (where the only
 /// command is S, into r2 = x9) with the environment turning `sen` on.
 #[test]

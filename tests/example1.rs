@@ -1,4 +1,4 @@
-//! The paper's Example 1 end to end (EXAMPLE1.md, points 1–7): the deadlock, Algorithm 2's
+//! The paper's Example 1 end to end (docs/EXAMPLE1.md, points 1–7): the deadlock, Algorithm 2's
 //! committed cells, the safety revisions and their explanation, the livelock that remains, the
 //! single liveness revision, and the realizable, non-vacuous result.
 
@@ -31,8 +31,8 @@ fn cell_names(cells: &[u32]) -> Vec<String> {
     cells.iter().map(|c| format!("x{}", c + 1)).collect()
 }
 
-/// The environment can keep its assumptions from every initial position (SEMANTICS.md
-/// "Vacuity"), whatever the verdict.
+/// The environment can keep its assumptions from every initial position (docs/SEMANTICS.md
+/// §8), whatever the verdict.
 fn env_can_force_everywhere(loaded: &Loaded) -> bool {
     let g = SymbolicGame::new(&loaded.game, DEFAULT_NODE_BUDGET).unwrap();
     let force = g.env_can_force().unwrap();

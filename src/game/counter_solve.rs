@@ -1,5 +1,5 @@
 //! The environment's winning region and the layered sets its counterstrategy is read from (the
-//! paper's Section 5.1, with transition-based goals as SEMANTICS.md "The environment's side").
+//! paper's Section 5.1, with transition-based goals as docs/SEMANTICS.md §7).
 
 use crate::game::GameError;
 use crate::game::symbolic::SymbolicGame;

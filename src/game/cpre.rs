@@ -1,11 +1,11 @@
-//! The two one-step predecessors of the three-move game (SEMANTICS.md "One step").
+//! The two one-step predecessors of the three-move game (docs/SEMANTICS.md §2).
 
 use crate::game::GameError;
 use crate::game::symbolic::SymbolicGame;
 use biodivine_lib_bdd::Bdd;
 
 impl SymbolicGame {
-    /// The system's controllable predecessor (the paper's `Pre`, eq. (3), with availability):
+    /// The system's controllable predecessor (the paper's `Pre`, (CPre) of docs/SEMANTICS.md):
     ///
     /// `CPre(T) = ∀x'. ρe → ∃u'. avail(y,u') ∧ ∀y' ∈ δa(y,u'). ρs ∧ T`
     ///
@@ -51,7 +51,7 @@ impl SymbolicGame {
         self.rho_e_parts.imp_for_all(system, &self.ops)
     }
 
-    /// The environment's predecessor (SEMANTICS.md "The environment's side"):
+    /// The environment's predecessor (docs/SEMANTICS.md §7):
     ///
     /// `Pre^c(T) = ∃x'. ρe ∧ ∀u'. avail(y,u') → ∃y' ∈ δa(y,u'). ¬ρs ∨ T`
     ///

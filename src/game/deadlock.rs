@@ -3,7 +3,7 @@
 //! the environment's attractor to them.
 //!
 //! - `Dead = ¬Win ∧ ∃x'. ρe ∧ ¬∃u'. avail_safe`: the environment has an input after which no
-//!   available command is safe whatever the abstraction does (SEMANTICS.md "deadlock");
+//!   available command is safe whatever the abstraction does (docs/SEMANTICS.md §7);
 //! - `Commit = μC. Dead ∨ (¬Win ∧ Pre^c(C'))`: from here the environment forces a deadlock,
 //!   whatever the robot commands (Algorithm 2's backward search, over all positions rather
 //!   than those of one counterstrategy, so it contains every counterstrategy's `Q_commit`);

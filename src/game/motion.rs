@@ -1,5 +1,5 @@
 //! The abstraction `δa(y, u', y')` and `avail(y, u')` as BDDs, from either form of
-//! [`MoveTable`], and the built-in progress assumption of SEMANTICS.md.
+//! [`MoveTable`], and the built-in progress assumption of docs/SEMANTICS.md §5.
 //!
 //! Explicit tables become BDDs straight from their sorted rows. Factored tables (continuous
 //! models, Definition 2 of the paper) are built per coordinate: one relation
@@ -164,7 +164,7 @@ fn factored(
     Ok((delta, avail))
 }
 
-/// The progress assumption `GF( δa(y,u') ⊆ {y} ∨ y' ≠ y )` of SEMANTICS.md ("Progress"), as a
+/// The progress assumption `GF( δa(y,u') ⊆ {y} ∨ y' ≠ y )` of docs/SEMANTICS.md §5, as a
 /// transition goal over `(y, u', y')`.
 ///
 /// # Errors

@@ -1,6 +1,6 @@
 //! The relational product `∃V. a ∧ b` (and its dual `∀V. a → b = ¬∃V. a ∧ ¬b`) as one
 //! recursive pass with early termination, the operation every predecessor of the game is made
-//! of (eq. (3) of the paper: `∀x'`, `∃u'`, `∀y'`).
+//! of (docs/SEMANTICS.md (CPre): `∀x'`, `∃u'`, `∀y'`).
 //!
 //! biodivine-lib-bdd's `binary_op_with_exists` first builds the whole product `a ∧ b` and
 //! merges the children of each quantified node afterwards. This pass is the classic

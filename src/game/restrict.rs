@@ -95,7 +95,7 @@ impl SymbolicGame {
     }
 
     /// The environment goals that are no formula of the game: the progress assumption of a
-    /// model (SEMANTICS.md "Progress"), or nothing.
+    /// model (docs/SEMANTICS.md §5), or nothing.
     pub fn built_in_env_goals(&self) -> &[Bdd] {
         let rest = &self.env_live[self.env_goal_count..];
         if self.env_goal_count == 0 && rest.len() == 1 && rest[0].is_true() {

@@ -1,5 +1,5 @@
 //! The GR(1) fixpoint, the environment's forcing fixpoint (vacuity) and the initial-position
-//! rules (SEMANTICS.md "Winning", "Vacuity", "Initial positions").
+//! rules (docs/SEMANTICS.md §4, §8, §6).
 
 use crate::game::symbolic::SymbolicGame;
 use crate::game::{GameError, trace};
@@ -20,7 +20,7 @@ pub struct Solution {
 }
 
 impl SymbolicGame {
-    /// `Win = νZ. ∧i μY. ∨j νX. CPre((Js_i ∧ Z') ∨ Y' ∨ (¬Je_j ∧ X'))`, the paper's eq. (5)
+    /// `Win = νZ. ∧i μY. ∨j νX. CPre((Js_i ∧ Z') ∨ Y' ∨ (¬Je_j ∧ X'))`, docs/SEMANTICS.md (Win)
     /// with transition-based goals inside one `CPre` as slugs does.
     ///
     /// # Errors
@@ -56,7 +56,7 @@ impl SymbolicGame {
         Ok((rest, true))
     }
 
-    /// The work of the first goal's first pass of eq. (5) (`Z` every position), on this
+    /// The work of the first goal's first pass of (Win) (`Z` every position), on this
     /// thread, up to the step budget of the game's [`Control`] (a probe's): how an order
     /// compares with another on the fixpoint itself, not on the size of its relations. (The
     /// goals' chained passes, which would also sample a safety game's later passes, cost
@@ -76,7 +76,7 @@ impl SymbolicGame {
         Ok(crate::game::relprod::work_done() - start)
     }
 
-    /// The system's objective of eq. (5): its goals against the environment's assumptions,
+    /// The system's objective of (Win): its goals against the environment's assumptions,
     /// the environment choosing the inputs.
     fn objective(&self) -> Objective {
         Objective {
@@ -135,7 +135,7 @@ impl SymbolicGame {
     }
 
     /// `νZ. ∧i μY. ∨j νX. Pre((G_i ∧ Z') ∨ Y' ∨ (¬A_j ∧ X'))` for `objective`'s goals `G`,
-    /// assumptions `A` and predecessor (eq. (5) for [`Self::solve`]; the cooperative game of
+    /// assumptions `A` and predecessor ((Win) for [`Self::solve`]; the cooperative game of
     /// [`Self::cooperative_win`]). With `early`, it stops (returning `true`) at the first `Z`
     /// iterate under which the initial rule already fails.
     pub(crate) fn fixpoint(
@@ -427,7 +427,7 @@ impl SymbolicGame {
     }
 
     /// Where the environment can force all its liveness assumptions while keeping its safety:
-    /// `νZ. ∧j μY. Pre^c((Je_j ∧ Z') ∨ Y')` (SEMANTICS.md "Vacuity").
+    /// `νZ. ∧j μY. Pre^c((Je_j ∧ Z') ∨ Y')` (docs/SEMANTICS.md §8).
     ///
     /// # Errors
     /// The node budget.
@@ -570,7 +570,7 @@ impl SymbolicGame {
     }
 
     /// The initial positions from which the environment can force its assumptions
-    /// ([`Self::env_can_force`]): what a revision must not take away (SEMANTICS.md "Vacuity").
+    /// ([`Self::env_can_force`]): what a revision must not take away (docs/SEMANTICS.md §8).
     ///
     /// # Errors
     /// The node budget.

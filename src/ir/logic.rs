@@ -1,5 +1,5 @@
 //! The game as plain data, before any BDD: finite-domain variables, who picks them, and the
-//! GR(1) formulas over them (SEMANTICS.md "Variables" and "Winning").
+//! GR(1) formulas over them (docs/SEMANTICS.md §1 and §4).
 //!
 //! Every front end (the TOML task compiler, the slugs importers) produces a [`Game`]; only
 //! `game/` turns it into BDDs. Formulas are DAGs (`Arc` sharing, so a game can move to a worker thread), so slugs' memory buffers
@@ -10,7 +10,7 @@ use std::sync::Arc as Rc;
 /// Index of a variable in [`Game::variables`].
 pub type VarId = usize;
 
-/// Who picks a variable's next value in one step (SEMANTICS.md "One step: three moves").
+/// Who picks a variable's next value in one step (docs/SEMANTICS.md §2).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Owner {
     /// `x`: environment inputs, picked first.
@@ -104,7 +104,7 @@ impl Formula {
     }
 }
 
-/// How the initial positions are quantified (SEMANTICS.md "Initial positions").
+/// How the initial positions are quantified (docs/SEMANTICS.md §6).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum InitRule {
     /// Every position allowed by env init ∧ sys init must be winning, and there must be one
@@ -129,7 +129,7 @@ pub struct Motion {
     pub free_cells: Vec<u32>,
     /// The transition structure.
     pub moves: MoveTable,
-    /// The built-in progress assumption of SEMANTICS.md ("Progress"):
+    /// The built-in progress assumption of docs/SEMANTICS.md §5:
     /// `GF( δa(y,u') ⊆ {y} ∨ y' ≠ y )`, added after the game's own environment liveness.
     pub progress: bool,
 }
@@ -316,7 +316,8 @@ pub struct Origin {
     pub text: String,
 }
 
-/// One of a game's six formula lists (SEMANTICS.md: env / sys × init / safety / liveness).
+/// One of a game's six formula lists (docs/SEMANTICS.md §3: env / sys × init / safety /
+/// liveness).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Section {
     EnvInit,

@@ -1,5 +1,5 @@
 //! Accepted revisions written into the spec text with toml_edit, keeping the user's comments
-//! and layout (SPEC_FORMAT.md "Revisions written back").
+//! and layout (docs/FORMAT.md "Revisions written back").
 
 use crate::revision::Revision;
 use toml_edit::{Array, DocumentMut, Item, Table, Value};

@@ -1,4 +1,4 @@
-//! The vacuity guard for candidate revisions (SEMANTICS.md "Vacuity"): a revision that takes
+//! The vacuity guard for candidate revisions (docs/SEMANTICS.md §8): a revision that takes
 //! away the environment's ability to keep its assumptions from some initial position is
 //! dropped. Candidates extend the round's solved game in place ([`SymbolicGame::extended`]):
 //! the task is not read again and the abstraction not rebuilt.

@@ -3,7 +3,7 @@
 //! by adding it to the round's solved game ([`crate::game::SymbolicGame::extended`]).
 //!
 //! A candidate is dropped when it takes away the environment's ability to keep its
-//! assumptions (SEMANTICS.md "Vacuity"; the paper's "falsifies the left-hand side"): some
+//! assumptions (docs/SEMANTICS.md §8; the paper's "falsifies the left-hand side"): some
 //! initial position from which the environment could force `νZ. ∧j μY. Pre^c(...)` in the
 //! original spec no longer lies in that set in the revised one. This covers an env safety that
 //! leaves the environment no legal move anywhere it can be driven, and a liveness assumption

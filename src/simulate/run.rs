@@ -87,7 +87,7 @@ impl<'w, 'a> Stepper<'w, 'a> {
     }
 
     /// One step with the environment's next inputs; `None` when the environment has no legal
-    /// input (it is stuck: the system wins, SEMANTICS.md "One step").
+    /// input (it is stuck: the system wins, docs/SEMANTICS.md §2).
     ///
     /// After a step that [`Verifier`] faults in the abstraction (a state outside the grid, or
     /// an unpredicted cell) the loop is off the controller's map: [`run`] stops there.

@@ -1,5 +1,5 @@
 //! Formula nodes that know their depth, and unsigned bit vectors of them (LSB first) with
-//! slugs' compiler's exact `+` and its comparisons (SLUGS_FORMAT.md §1.6). Constants are folded
+//! slugs' compiler's exact `+` and its comparisons (docs/SLUGS.md §1.6). Constants are folded
 //! as nodes are built.
 //!
 //! The depth lets the readers refuse formulas so deep that dropping or walking them recursively

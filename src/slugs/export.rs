@@ -25,7 +25,7 @@
 //!   `[SYS_INIT]`: in `[ENV_INIT]` the fork's initial test `∀x. ∃y, u. (θe → θs ∧ Win)` would
 //!   be met by any cell outside it, vacuously; specmend's TOML rule conjoins the two sections
 //!   anyway.
-//! * **Progress.** The fork always adds the progress assumption, which is SEMANTICS.md's
+//! * **Progress.** The fork always adds the progress assumption, which is docs/SEMANTICS.md §5's
 //!   (`motion.rs`, point 4). A task with `progress = true` is exported as it is; one without
 //!   it only when no available move can both stay in its cell and leave it (then the
 //!   assumption holds on every transition: deterministic grids); otherwise it is an error.

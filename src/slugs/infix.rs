@@ -1,4 +1,4 @@
-//! The infix grammar of slugs' compiler (SLUGS_FORMAT.md §1.6), parsed by recursive descent
+//! The infix grammar of slugs' compiler (docs/SLUGS.md §1.6), parsed by recursive descent
 //! and translated to formulas as it goes, with the compiler's precedences and its left-assoc
 //! `->`.
 //!

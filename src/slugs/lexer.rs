@@ -1,4 +1,4 @@
-//! The infix lexer of slugs' compiler (SLUGS_FORMAT.md §1.5): identifiers with their trailing
+//! The infix lexer of slugs' compiler (docs/SLUGS.md §1.5): identifiers with their trailing
 //! `'`, keywords, numerals and single characters; names are resolved here.
 
 use super::integers::Ints;

@@ -1,5 +1,5 @@
 //! Source lines and the sections of a slugs file, with the variables each section may use
-//! (SLUGS_FORMAT.md §1.3).
+//! (docs/SLUGS.md §1.3).
 
 use crate::ir::logic::{self, F, Game, InitRule, Origin, Origins, Owner, Part, Variable};
 

@@ -32,11 +32,12 @@
 //!    older motion extension, `VerifiableRobotics/slugs` `main.cpp` at `0045b7b`, used
 //!    declaration order without the reversal; the paper's fork reverses.)
 //! 3. **One step** (`checkRealizability`): `∀x'. ρe → ∃u'. allowed(y,u') ∧ ∀y'. (δa(y,u',y') →
-//!    ρs ∧ T)` with `allowed = ∃y'. δa`: exactly SEMANTICS.md's three moves with availability,
-//!    which the engine's `CPre` implements.
+//!    ρs ∧ T)` with `allowed = ∃y'. δa`: exactly the three moves with availability of
+//!    docs/SEMANTICS.md §2, which the engine's `CPre` implements.
 //! 4. **Progress** (`addAutomaticallyGeneratedLivenessAssumption`, appended to the environment
 //!    liveness): `GF(¬(∃y''. δa(y,u',y'') ∧ y'' ≠ y) ∨ y' ≠ y)`. On transitions that can happen
-//!    (`u'` available) this is SEMANTICS.md's `GF(δa(y,u') ⊆ {y} ∨ y' ≠ y)`: `progress: true`.
+//!    (`u'` available) this is docs/SEMANTICS.md §5's `GF(δa(y,u') ⊆ {y} ∨ y' ≠ y)`:
+//!    `progress: true`.
 //! 5. **Initial positions** (non-robotics, the only rule the fork supports):
 //!    `initEnv.Implies(winningPositions & initSys).ExistAbstract(PreMotionState)
 //!    .ExistAbstract(PreControllerOutput).UnivAbstract(PreInput)`, i.e.
@@ -63,8 +64,8 @@
 //!    | `[ENV_LIVENESS]` | `x x'` | `y y'` | `u u'` | `o` |
 //!
 //!    † The fork accepts `y'` in `[ENV_TRANS]`, but its fixpoint then leaves `y'` unquantified
-//!    (`safetyEnv` sits outside `∀y'`), and SEMANTICS.md's environment picks `x'` before the
-//!    command and the cell exist; specmend refuses it.
+//!    (`safetyEnv` sits outside `∀y'`), and the environment of docs/SEMANTICS.md §2 picks `x'`
+//!    before the command and the cell exist; specmend refuses it.
 //!
 //! The corpus's `four_regions_with_coarse_abstraction/strategy.txt` and `counterstrategy.txt`
 //! cannot confirm the bit order: they show a nondeterministic move (from `r1`, command `rc3`

@@ -1,5 +1,5 @@
 //! One formula line in slugs' prefix notation, with `$ n …` / `? i` memory buffers
-//! (SLUGS_FORMAT.md §2), read iteratively so long lines cannot overflow the stack; formulas
+//! (docs/SLUGS.md §2), read iteratively so long lines cannot overflow the stack; formulas
 //! deeper than [`MAX_DEPTH`] are refused.
 
 use super::arith::MAX_DEPTH;

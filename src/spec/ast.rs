@@ -151,7 +151,7 @@ pub struct ContinuousRobot {
     pub state_bounds: Vec<Option<(f64, f64)>>,
     /// Region inflation / deflation `ε`, metres.
     pub epsilon: f64,
-    /// The built-in progress assumption (SEMANTICS.md "Progress").
+    /// The built-in progress assumption (docs/SEMANTICS.md §5).
     pub progress: bool,
 }
 

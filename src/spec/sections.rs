@@ -1,4 +1,4 @@
-//! What each section may mention (SEMANTICS.md, "What each section may mention").
+//! What each section may mention (docs/SEMANTICS.md §3).
 
 use super::ast::{Expr, Located, Span, Symbol};
 use super::report::Diagnostic;

@@ -12,7 +12,7 @@
 //!   the others are outcomes the abstraction avoids (it never has to pick them);
 //! - when every available command is unsafe (or none is available) the state is a
 //!   **deadlock**: its input is stored, it has no successors (slugs' `--counterStrategy`
-//!   deadlock form, SLUGS_FORMAT.md §3.3, folded into the state that picks the input).
+//!   deadlock form, docs/SLUGS.md §3.3, folded into the state that picks the input).
 //!
 //! Every play that follows the successors satisfies every environment goal infinitely often
 //! and, from some point on, never fulfils one system goal (or ends in a deadlock).

@@ -1,4 +1,5 @@
-//! The referee's own formulas: AST, evaluator, printer and parser for the SPEC_FORMAT.md syntax.
+//! The referee's own formulas: AST, evaluator, printer and parser for the syntax of
+//! docs/FORMAT.md "Formulas".
 //!
 //! Shares nothing with the engine: the generator builds these trees, prints them into TOML for
 //! the engine, and the solver evaluates the very same trees.
@@ -250,7 +251,7 @@ impl Formula {
         }
     }
 
-    /// Parses SPEC_FORMAT.md syntax; `resolve` maps a name to its atom.
+    /// Parses docs/FORMAT.md "Formulas" syntax; `resolve` maps a name to its atom.
     pub fn parse(text: &str, resolve: &dyn Fn(&str) -> Option<Atom>) -> Result<Formula, String> {
         let tokens = lex(text)?;
         let mut p = Parser {

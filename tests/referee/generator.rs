@@ -78,7 +78,7 @@ pub struct Style {
     pub omit_empty: bool,
 }
 
-/// A grid task (SPEC_FORMAT.md), the referee's own representation.
+/// A grid task (docs/FORMAT.md), the referee's own representation.
 #[derive(Clone, Debug)]
 pub struct Task {
     pub name: String,
@@ -186,7 +186,7 @@ impl Task {
         Formula::parse(text, &|n| self.resolve(n)).unwrap_or_else(|e| panic!("{text}: {e}"))
     }
 
-    /// Panics unless every formula obeys SEMANTICS.md's section rules, so the solver never
+    /// Panics unless every formula obeys docs/SEMANTICS.md §3's section rules, so the solver never
     /// evaluates a name that is not defined where it is read.
     pub fn validate(&self) {
         let no_primes = |f: &Formula| !f.any_name(&|_, p| p);
@@ -238,7 +238,7 @@ impl Task {
         }
     }
 
-    /// The spec file text (SPEC_FORMAT.md).
+    /// The spec file text (docs/FORMAT.md).
     pub fn to_toml(&self) -> String {
         let mut out = String::new();
         let _ = writeln!(out, "name = \"{}\"", self.name);

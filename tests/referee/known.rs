@@ -44,7 +44,7 @@ fn known(
     }
 }
 
-/// The grid of the paper's Example 1 with its arrow field (EXAMPLE1.md).
+/// The grid of the paper's Example 1 with its arrow field (docs/EXAMPLE1.md).
 pub fn paper_grid() -> Task {
     let mut t = Task::new(
         &["....", "....", "B...", "B..."],

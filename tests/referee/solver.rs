@@ -1,5 +1,5 @@
 //! The referee's explicit-state GR(1) solver: positions enumerated one by one, moves listed
-//! explicitly, and the two fixpoints of SEMANTICS.md ("Winning", "Vacuity") iterated over
+//! explicitly, and the two fixpoints of docs/SEMANTICS.md (§4, §8) iterated over
 //! plain boolean vectors. Deliberately naive: it shares no code or idea of encoding with the
 //! BDD engine.
 

@@ -23,8 +23,8 @@
 //!     on B steps the same way, and hold on no A step.
 //!
 //!   So from an A position the environment wins in two slugs steps exactly where it wins
-//!   the task's step (`CPre`, SEMANTICS.md). The start positions' inputs and cell are slugs
-//!   inputs, constrained in `[ENV_INIT]` by both init sections and the free cells, and the
+//!   the task's step (`CPre`, docs/SEMANTICS.md §2). The start positions' inputs and cell are
+//!   slugs inputs, constrained in `[ENV_INIT]` by both init sections and the free cells, and the
 //!   outputs are fixed in `[SYS_INIT]`: slugs' own initial rule (`∀ inputs. θe → ∃ outputs.
 //!   θs ∧ Win`) is then specmend's robotics rule (every start position must win), except
 //!   that slugs does not ask for one start position to exist (a note says so when none
@@ -439,8 +439,8 @@ fn available(motion: &Motion) -> F {
     any(cases, false)
 }
 
-/// `δa(y, u') ⊆ {y}`: the command cannot leave the cell (the progress assumption, SEMANTICS.md,
-/// is `δa(y, u') ⊆ {y} ∨ y' ≠ y`).
+/// `δa(y, u') ⊆ {y}`: the command cannot leave the cell (the progress assumption,
+/// docs/SEMANTICS.md §5, is `δa(y, u') ⊆ {y} ∨ y' ≠ y`).
 fn stuck(motion: &Motion) -> F {
     let mut stuck = Vec::new();
     for &c in &motion.free_cells {

@@ -1,4 +1,4 @@
-//! Game formulas as slugs prefix lines (SLUGS_FORMAT.md §2), over the exported bits.
+//! Game formulas as slugs prefix lines (docs/SLUGS.md §2), over the exported bits.
 //!
 //! The formula keeps its own shape (`!`, `&`, `|`, `^`; `a <-> b` is `! ^ a b`); a leaf
 //! `cell ∈ S` or `command ∈ S` becomes the BDD of `S` over that variable's bits (most

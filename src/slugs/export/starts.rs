@@ -1,7 +1,7 @@
 //! Where the two initial rules can part: the start positions of a robot game counted per
 //! input valuation, by evaluating its init formulas on every input valuation and free cell.
 //!
-//! specmend's TOML rule (SEMANTICS.md "Initial positions", [`InitRule::Robotics`]) needs
+//! specmend's TOML rule (docs/SEMANTICS.md §6, [`InitRule::Robotics`]) needs
 //! every start position `(x, none, y)` allowed by env init ∧ sys init to win, and one to
 //! exist; the fork's (`motion.rs`, point 5) needs, for every input valuation its
 //! `[ENV_INIT]` allows, some winning start. They agree exactly when each input valuation
