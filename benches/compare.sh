@@ -4,7 +4,7 @@
 # on the machine falls on both sides alike.
 #
 # Usage: benches/compare.sh [options]
-#   --base REV       the earlier commit (default 4a1281f, the start of the speed issue)
+#   --base REV       the earlier commit (default 4a1281f, before the speed work on the corpus)
 #   --filter REGEX   only files whose path matches (grep -E)
 #   --timeout S      seconds per run (default 200, slugs' own cut-off in verdicts.tsv)
 #   --runs N         runs per file and side; the median is reported (default 3)
@@ -56,7 +56,9 @@ before="$tree/target/release/specmend"
 cargo build --release --quiet
 after=target/release/specmend
 
-corpus_dir=../shared/corpus/slugs
+# The corpus is not part of the project: $SPECMEND_CORPUS names the folder holding slugs/
+# (default ../shared/corpus beside the project, as tests/external/mod.rs).
+corpus_dir=${SPECMEND_CORPUS:-../shared/corpus}/slugs
 declare -A known
 if [[ -f $corpus_dir/verdicts.tsv ]]; then
   while IFS=$'\t' read -r file _ seconds; do known[$corpus_dir/$file]=$seconds; done \

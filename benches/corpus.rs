@@ -13,7 +13,12 @@ fn main() {
 
 /// Generated files with slugs' time, from `verdicts.tsv`.
 fn files() -> Vec<(String, f64)> {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus/slugs");
+    // The corpus is not part of the project: `SPECMEND_CORPUS` names the folder holding
+    // `slugs/`, by default `../shared/corpus` beside the project (as `tests/external/mod.rs`).
+    let root = std::env::var_os("SPECMEND_CORPUS")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus"))
+        .join("slugs");
     let table = std::fs::read_to_string(root.join("verdicts.tsv")).unwrap_or_default();
     let all = std::env::var("SPECMEND_BENCH_ALL").is_ok();
     table

@@ -6,7 +6,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 limit=${1:-200}
 cargo build --release --quiet
-corpus=../shared/corpus/slugs
+# The corpus is not part of the project: $SPECMEND_CORPUS names the folder holding slugs/
+# (default ../shared/corpus beside the project, as tests/external/mod.rs).
+corpus=${SPECMEND_CORPUS:-../shared/corpus}/slugs
 printf '| file | expected | slugs s | specmend verdict | specmend median s | peak MiB |\n|---|---|---|---|---|---|\n'
 tail -n +2 "$corpus/verdicts.tsv" | grep '^generated/' | while IFS=$'\t' read -r file expected slugs; do
   times=(); verdict=""; peak=0

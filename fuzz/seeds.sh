@@ -70,9 +70,6 @@ if [[ -d $corpus_root ]]; then
 else
   echo "fuzz/seeds.sh: no external corpus at $corpus_root (set SPECMEND_CORPUS); in-repo seeds only" >&2
 fi
-if [[ -d ../shared/specs ]]; then
-  for f in ../shared/specs/*.toml; do [[ -f $f ]] && add_file toml_task "$f" T; done
-fi
 
 # DDDMP written by specmend itself: the grid tasks of specs/ exported for the paper's fork.
 exported=0
