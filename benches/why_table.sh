@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The table of issue 21: `why` against one `check`, on every spec of specs/ and every file of
+# What a diagnosis costs: `why` against one `check`, on every spec of specs/ and every file of
 # slugs' corpus that slugs decides (verdicts.tsv, and the compiled `.slugsin` beside each
 # generated `.structuredslugs`). Per file: the median wall time of RUNS release runs of each
 # (milliseconds, reading and encoding included), their ratio, why's verdict and solves.

@@ -549,7 +549,8 @@ fn revise_of_a_realizable_task_writes_nothing() {
 }
 
 /// A full standard output (`>/dev/full`) is an error exit with the reason, never a panic,
-/// for every subcommand that prints a report (issue 13).
+/// for every subcommand that prints a report (a failed write of the report is reported like
+/// any other error).
 #[test]
 fn a_full_stdout_is_an_error_not_a_panic() {
     let Ok(full) = std::fs::OpenOptions::new().write(true).open("/dev/full") else {
@@ -584,7 +585,7 @@ fn a_full_stdout_is_an_error_not_a_panic() {
 
 /// A slugs variable may be any token without whitespace (slugs reads `a=b` as a name); such
 /// names never reach the BDD library, which refuses `=`, `<`, `|`, `(`, `!` and the like: the
-/// file is checked, no panic (issue 13).
+/// file is checked, no panic (names are resolved before any BDD call).
 #[test]
 fn slugs_names_the_bdd_library_refuses_are_read() {
     let dir = std::env::temp_dir().join(format!("specmend-names-{}", std::process::id()));
@@ -641,8 +642,8 @@ fn example_in(what: &str) -> (std::path::PathBuf, std::path::PathBuf, String) {
     (dir, spec, original)
 }
 
-/// `revise -o` and `check --controller` never replace a file unasked (issue 13): an existing
-/// OUT is refused and left as it was, `--force` replaces it, a symbolic link is never
+/// `revise -o` and `check --controller` never replace a file unasked (no run loses a file): an
+/// existing OUT is refused and left as it was, `--force` replaces it, a symbolic link is never
 /// written through, and `-o` naming the input is `--in-place` (the revised text replaces it).
 #[test]
 fn outputs_never_replace_a_file_unasked() {
@@ -710,9 +711,9 @@ fn outputs_never_replace_a_file_unasked() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// A write that cannot be made says why (issue 13): a read-only spec is not revised in
-/// place, a folder that is not writable gets no output, and both are left as they were. The
-/// permission bits are what counts, so this holds when the tests run as root too.
+/// A write that cannot be made says why (a refused write is never silent): a read-only spec is not
+/// revised in place, a folder that is not writable gets no output, and both are left as they were.
+/// The permission bits are what counts, so this holds when the tests run as root too.
 #[test]
 fn read_only_files_and_folders_are_refused_with_the_reason() {
     use std::os::unix::fs::PermissionsExt;
@@ -745,7 +746,8 @@ fn read_only_files_and_folders_are_refused_with_the_reason() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// A file that is no task is refused quickly and plainly (issue 13): `/dev/zero` is cut at
+/// A file that is no task is refused quickly and plainly (bounded time and memory on any
+/// input): `/dev/zero` is cut at
 /// the size limit instead of eating memory, random bytes are "not UTF-8", as a spec and as a
 /// theme.
 #[test]
@@ -773,7 +775,8 @@ fn endless_or_binary_files_are_refused_plainly() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// A flat `|` of 400 cells is no nesting (issue 22, item 5): the task checks, and the
+/// A flat `|` of 400 cells is no nesting (the nesting limit counts a flat run of one operator
+/// as the logarithm of its length): the task checks, and the
 /// goal it names is the whole row band, so the robot reaches it (realizable).
 #[test]
 fn a_goal_written_as_a_long_flat_or_is_read() {

@@ -53,7 +53,7 @@ fn the_starter_task_is_written_and_checks_realizable() {
     );
 
     let text = std::fs::read_to_string(dir.join("my_task.toml")).unwrap();
-    // The teaching points of the issue: a region, an obstacle, a sensor input, a goal.
+    // What the starter task must teach: a region, an obstacle, a sensor input, a goal.
     for part in [
         "regions = {",
         "#",

@@ -1,4 +1,4 @@
-//! Issue 13, "Bounded resources": inputs that used to hang, abort or eat gigabytes (a huge
+//! Bounded resources: inputs that used to hang, abort or eat gigabytes (a huge
 //! `slip`, a tiny `mu`, a huge `tau`, a 1000×1000 map, 10⁶ `moves` or liveness entries, 200
 //! slugs integers) end in a clean result of the real binary: exit 2 with a located error that
 //! names the key, or a verdict. Each run has a watchdog (a hang fails the test); nothing here

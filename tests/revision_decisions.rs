@@ -1,4 +1,4 @@
-//! The user's decisions in Algorithm 1 (issue 12, points 6, 7 and 14): a rejected proposal is
+//! The user's decisions in Algorithm 1, kept as a person expects them: a rejected proposal is
 //! never proposed again and the round goes on to its next candidates; redundant formulas are
 //! merged; the revised file's header states its new verdict; `revise` answers in a terminal
 //! (through `script`, which gives it one), also with `--json`.

@@ -213,7 +213,7 @@ fn accepting_every_revision_is_confirmed_by_the_referee() {
         counts.get("succeeded").copied().unwrap_or(0) > 0,
         "the loop never succeeded"
     );
-    // Issue 21: where a cooperating environment would let the robot win, revising makes at
+    // What `revise` promises: where a cooperating environment would let the robot win, it makes at
     // least 85% realizable and not vacuous (each success confirmed by the referee above).
     assert!(
         succeeded * 100 >= environment * 85,

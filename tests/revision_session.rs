@@ -1,10 +1,9 @@
-//! The session owns the decisions and the text (issue 21, points 1 and 4): a proposal is
-//! offered only when it changes the game it targets, and the round says truly why mined
-//! assumptions follow; formulas the final task does not need are left out of the file;
-//! weakening is a session decision that never ends in a still-unrealizable file; `revise
-//! FILE` writes `FILE.revised.EXT` beside it, never over a file; and what `revise -o`
-//! writes is byte for byte the session's text. Every written file is solved again from
-//! disk.
+//! The session owns the decisions and the text, for the command line and the UI alike: a proposal
+//! is offered only when it changes the game it targets, and the round says truly why mined
+//! assumptions follow; formulas the final task does not need are left out of the file; weakening is
+//! a session decision that never ends in a still-unrealizable file; `revise FILE` writes
+//! `FILE.revised.EXT` beside it, never over a file; and what `revise -o` writes is byte for byte
+//! the session's text. Every written file is solved again from disk.
 
 use specmend::revision::effect::{self, Effect};
 use specmend::revision::{Cause, Proposal, Revision, RevisionKind};
@@ -12,7 +11,7 @@ use specmend::session::{Heading, Limits, Session, words};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// The issue's task: the robot cannot wait at x9 (its only move there is E, into the door
+/// A reported task: the robot cannot wait at x9 (its only move there is E, into the door
 /// at x10), and the environment may close the door when it is there.
 const DOOR_DEADLOCK: &str = r#"name = "door-deadlock"
 [workspace]
@@ -37,7 +36,7 @@ safety = ["door_closed' -> !door'"]
 liveness = ["home", "kitchen"]
 "#;
 
-/// What the issue saw offered after the deadlock revision was rejected.
+/// What was offered for it, before this was fixed, after the deadlock revision was rejected.
 const X9_WAITING: &str = "!((x9 & E) | (x9 & N) | (x9 & S)) | (x9 & N & !door_closed') | \
      (x9 & S & !door_closed') | (x9 & E & !door_closed')";
 
@@ -111,14 +110,14 @@ fn in_terminal(args: &str, answers: &str, dir: &Path) -> Option<String> {
     Some(String::from_utf8_lossy(&out.stdout).replace('\r', ""))
 }
 
-/// The issue's x9 example. Accepting the waiting assumption it saw changes nothing: the
+/// The x9 example. Accepting the waiting assumption once offered changes nothing: the
 /// winning region stays, and the counterstrategy still ends in the same deadlock at x9. So,
 /// once the deadlock revision is rejected, no livelock revision is offered; the next
 /// proposal is a mined assumption, under a heading that says why, and accepting it makes the
 /// task realizable (confirmed from disk), without the useless formula in the file.
 #[test]
 fn the_waiting_revision_at_x9_is_not_offered_since_it_changes_nothing() {
-    // What the issue's proposal does, judged by a solve.
+    // What that proposal does, judged by a solve.
     let mut s = open(DOOR_DEADLOCK, "door_dead.toml");
     let first = s.round(&|_| {}).unwrap();
     assert!(!first.report.realizable);

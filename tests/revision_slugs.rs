@@ -176,7 +176,7 @@ fn at_least_half_of_the_environment_blamed_corpus_files_are_fixed() {
             assert!(r.added.is_empty(), "{file}: {r:?}");
         }
     }
-    // The two the issue names: one recurring input literal each.
+    // Two files whose mined revision is known in advance: one recurring input literal each.
     for name in [
         "examples/baby_network.slugsin",
         "examples/unrealizable_waiter.txt",

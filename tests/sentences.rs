@@ -1,5 +1,6 @@
 //! Every sentence a user reads is written in one place: the front ends lay out what the
-//! library says instead of each saying it again (issue 21). This reads every string literal
+//! library says instead of each saying it again (so no two front ends word one fact
+//! differently). This reads every string literal
 //! of `src/` (comments and test modules aside) and finds the runs of words between format
 //! placeholders; a run of four words or more that appears in two places is a sentence written
 //! twice, which drifts apart the first time one copy is mended and the other is not.

@@ -257,8 +257,8 @@ fn goal_task_text_summary_and_every_step_csv() {
     assert!(rows[351].starts_with("0.350,1,"), "{}", rows[351]);
 }
 
-/// The outputs are never replaced unasked (issue 13): an existing CSV or SVG is refused
-/// before the run, naming it, and left as it was; `--force` replaces it whole.
+/// The outputs are never replaced unasked (a run never loses a file): an existing CSV or SVG is
+/// refused before the run, naming it, and left as it was; `--force` replaces it whole.
 #[test]
 fn existing_outputs_are_kept_unless_forced() {
     let dir = scratch("outputs");

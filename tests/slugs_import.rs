@@ -697,10 +697,10 @@ fn deep_nesting_does_not_overflow() {
     assert!(structured(&long_sum).is_ok());
 }
 
-/// A `$` buffer whose entries refer to earlier ones twice each (`& ? k ? k`) is a formula
-/// graph of 41 nodes whose tree has 2^40 leaves (issue 22, item 2): every pass walks the
-/// graph, not the tree, so the file is decided at once. Its transition rule is `a & b` in
-/// the current state, which the environment breaks by starting with `a` false: unrealizable.
+/// A `$` buffer whose entries refer to earlier ones twice each (`& ? k ? k`) is a formula graph of
+/// 41 nodes whose tree has 2^40 leaves (shared entries must not be expanded): every pass walks the
+/// graph, not the tree, so the file is decided at once. Its transition rule is `a & b` in the
+/// current state, which the environment breaks by starting with `a` false: unrealizable.
 #[test]
 fn a_buffer_that_shares_its_entries_is_read_as_a_graph() {
     let mut entries = vec!["& a b".to_string()];

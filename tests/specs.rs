@@ -38,11 +38,11 @@ fn every_spec_gets_the_verdict_its_comment_states() {
     );
 }
 
-/// A continuous model lowers `<->` with both sides in both polarities (a region is inflated
-/// where it occurs negatively, deflated where positively); a chain of them is lowered once
-/// per subformula, not once per path (issue 22, item 2: 2^24 copies before). 24 nested
-/// `door_open <-> (door_open <-> …)` over an input (no polarity) is `true`, so the task keeps
-/// its verdict.
+/// A continuous model lowers `<->` with both sides in both polarities (a region is inflated where
+/// it occurs negatively, deflated where positively); a chain of them is lowered once per
+/// subformula, not once per path (a shared subformula is one node of a graph, not copied: 2^24
+/// copies before). 24 nested `door_open <-> (door_open <-> …)` over an input (no polarity) is
+/// `true`, so the task keeps its verdict.
 #[test]
 fn a_chain_of_iffs_in_a_continuous_model_is_lowered_once_per_subformula() {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("specs/door_double_integrator.toml");

@@ -5,8 +5,8 @@
 //! verdicts that agree with their folder (`realizable` / `unrealizable`, Spectra's own
 //! answers) are counted and bounded.
 
-// Only `path`: the Spectra folder is skipped when absent, on CI too (the issue asks for a
-// green run with and without it).
+// Only `path`: the Spectra folder is skipped when absent, on CI too (a run must be green with
+// and without it).
 #[allow(dead_code)]
 mod external;
 

@@ -392,8 +392,8 @@ fn edits_on_disk_are_watched_and_re_synthesized() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
-/// Reading the watched file is not a change: the UI's own reads after a change must not ask
-/// for another read (issue 13: a 50 MB file was read again and again, and its state never
+/// Reading the watched file is not a change: the UI's own reads after a change must not ask for
+/// another read (before this was fixed, a 50 MB file was read again and again, and its state never
 /// reached the screen; a small one was re-read about thirty times a second, for ever).
 #[test]
 fn reading_the_watched_file_is_not_a_change() {
@@ -416,7 +416,7 @@ fn reading_the_watched_file_is_not_a_change() {
 
 /// A spec that is a symbolic link to a file in another directory is followed there: an edit
 /// of the target, saved in place or by an editor's rename, reaches the app through the real
-/// watcher (issue 13; before, only the link's own directory was watched and edits were
+/// watcher (before this was fixed, only the link's own directory was watched and edits were
 /// never seen).
 #[test]
 fn a_linked_spec_is_watched_in_its_targets_directory() {
@@ -448,7 +448,7 @@ fn a_linked_spec_is_watched_in_its_targets_directory() {
 }
 
 /// A named pipe or a directory put where the spec was is said, not read: reading a pipe
-/// would block the UI until some program wrote to it (issue 13).
+/// would block the UI until some program wrote to it, and the UI must never hang on its file.
 #[test]
 fn a_pipe_or_a_directory_in_the_specs_place_is_said_not_read() {
     let (dir, file, source) = paper_example_on_disk("fifo");
@@ -569,9 +569,10 @@ fn styled(buffer: &Buffer) -> String {
     out
 }
 
-/// Continuous models: on the unrealizable double-integrator door an execution walked on demand, the robot drawn as an arrow along its velocity at the
-/// map square holding its cell's centre; playing from a step and letting the abstraction
-/// take another successor moves the robot to another cell of the same command.
+/// Continuous models: on the unrealizable double-integrator door an execution walked on demand, the
+/// robot drawn as an arrow along its velocity at the map square holding its cell's centre; playing
+/// from a step and letting the abstraction take another successor moves the robot to another cell
+/// of the same command.
 #[test]
 fn continuous_models_show_an_execution_with_the_heading() {
     let mut app = opened("door_double_integrator.toml", "dark");
@@ -1972,7 +1973,7 @@ fn every_panel_shows_its_whole_text_at_80_by_24_and_200_by_50() {
 }
 
 /// A save of random bytes over the watched file says the file cannot be read (it is not
-/// UTF-8), not that it is gone; the last good result stays (issue 13).
+/// UTF-8), not that it is gone; the last good result stays (a bad save loses nothing shown).
 #[test]
 fn random_bytes_over_the_file_are_not_called_gone() {
     let (dir, file, source) = paper_example_on_disk("random-bytes");
@@ -1992,8 +1993,8 @@ fn random_bytes_over_the_file_are_not_called_gone() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// Every view draws at any size down to one cell without a panic (issue 13: a terminal
-/// resized to 1×1 and back): the main view, the help, the selection, play, the messages and
+/// Every view draws at any size down to one cell without a panic (a terminal resized to
+/// 1×1 and back once ended the UI): the main view, the help, the selection, play, the messages and
 /// a zoomed-out map, and draws the same whole frame afterwards.
 #[test]
 fn every_view_draws_down_to_one_cell() {

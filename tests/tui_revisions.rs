@@ -1,4 +1,4 @@
-//! The revisions list as a person judges it (issue 12, points 6 and 8): `x` rejects the
+//! The revisions list as a person reviewing proposals needs it: `x` rejects the
 //! selected proposal and the list shows accepted, rejected and open entries apart without
 //! colour; after an accept the selection moves to the new round's first open proposal; the
 //! round counter counts results of a new accepted set, not toggles or cancels.

@@ -220,7 +220,7 @@ fn cursor_shown(t: &Terminal) -> bool {
 }
 
 /// SIGTERM, SIGHUP and SIGINT each end the UI with the terminal restored: the shell's
-/// screen back, mouse reporting off, the cursor shown (issue 13: it stayed hidden).
+/// screen back, mouse reporting off, the cursor shown (it once stayed hidden).
 #[test]
 fn sigterm_sighup_and_sigint_restore_the_terminal() {
     let bin = env!("CARGO_BIN_EXE_specmend");
@@ -403,7 +403,7 @@ fn the_theme_follows_the_terminal_and_the_last_choice() {
 
 /// SIGTSTP gives the terminal back (the shell's screen, mouse reporting off, the cursor
 /// shown) before the process stops; SIGCONT takes it again and redraws the whole UI.
-/// SIGTERM afterwards leaves the cursor visible (issue 13).
+/// SIGTERM afterwards leaves the cursor visible, as after any other ending.
 #[test]
 fn suspend_and_resume_give_the_terminal_back_and_take_it_again() {
     let bin = env!("CARGO_BIN_EXE_specmend");
@@ -450,7 +450,7 @@ fn suspend_and_resume_give_the_terminal_back_and_take_it_again() {
 
 /// A panic in the worker (a bug, injected here) is shown in the UI as an internal error; the
 /// terminal stays the UI's (not half restored under a running UI), and `q` then quits
-/// cleanly (issue 13).
+/// cleanly (a bug in the worker never takes the terminal down with it).
 #[test]
 fn a_panic_in_the_worker_is_shown_in_the_ui() {
     let bin = env!("CARGO_BIN_EXE_specmend");
@@ -484,11 +484,12 @@ fn words(screen: &str) -> String {
     screen.split_whitespace().collect::<Vec<_>>().join(" ")
 }
 
-/// The watched file survives anything (issue 13), with the real binary, the real watcher
-/// and a real terminal: deleted, its folder removed and re-created, replaced by a directory, by a dangling symbolic link, by
-/// 50 MB of bytes that are not UTF-8, by a 50 MB task, made unreadable, saved 100 times in
-/// one second. After each the UI answers a key (the help opens and closes), says what
-/// happened, keeps the last good verdict on screen, and recovers when a good file returns.
+/// The watched file survives anything (the UI outlives whatever happens to its file), with the real
+/// binary, the real watcher and a real terminal: deleted, its folder removed and re-created,
+/// replaced by a directory, by a dangling symbolic link, by 50 MB of bytes that are not UTF-8, by a
+/// 50 MB task, made unreadable, saved 100 times in one second. After each the UI answers a key (the
+/// help opens and closes), says what happened, keeps the last good verdict on screen, and recovers
+/// when a good file returns.
 #[test]
 fn the_watched_file_survives_anything() {
     let bin = env!("CARGO_BIN_EXE_specmend");
@@ -659,7 +660,7 @@ fn save_metadata_event(file: &std::path::Path) {
     let _ = Command::new("touch").arg("-c").arg(file).status();
 }
 
-/// A terminal resized to 1×1 and back does not end the UI (issue 13): it draws what fits
+/// A terminal resized to 1×1 and back does not end the UI (it once did): it draws what fits
 /// and the whole frame again at the old size.
 #[test]
 fn a_one_by_one_terminal_and_back() {

@@ -1,4 +1,5 @@
-//! A write killed at every one of its steps leaves the user's file whole (issue 13): the
+//! A write killed at every one of its steps leaves the user's file whole (no crash may lose the
+//! user's work): the
 //! process is aborted there (`SPECMEND_FAULT=save-kill-<step>`, as a SIGKILL or a power cut
 //! would end it: no destructor runs, nothing more is written), and the file then holds either
 //! the old text or the new one, byte for byte, never a cut one.
@@ -152,8 +153,8 @@ fn a_sigkill_at_any_moment_of_an_in_place_revision_leaves_the_spec_whole() {
 }
 
 /// A disk that fills halfway through the text (ENOSPC, injected): `revise --in-place`
-/// exits 2 saying so, and the spec is whole with no temporary file left (issue 13: the spec
-/// was cut to its first 4096 bytes).
+/// exits 2 saying so, and the spec is whole with no temporary file left (before this was
+/// fixed, the spec was cut to its first 4096 bytes).
 #[test]
 fn a_full_disk_leaves_the_spec_whole_and_says_so() {
     let dir = folder("full");

@@ -1,7 +1,7 @@
-//! A write keeps what the file was (issue 22): a device or FIFO is refused even with
-//! `--force` and stays what it was, a hard-linked file is refused rather than split from its
-//! other names, a replaced file keeps its owner and mode (and its temporary copy is never
-//! more readable than it), and a name of up to 255 bytes can be written. Driven through the
+//! A write keeps what the file was (its kind, its links, its owner and mode): a device or FIFO is
+//! refused even with `--force` and stays what it was, a hard-linked file is refused rather than
+//! split from its other names, a replaced file keeps its owner and mode (and its temporary copy is
+//! never more readable than it), and a name of up to 255 bytes can be written. Driven through the
 //! real binary, as the user meets it.
 
 use specmend::save::Step;

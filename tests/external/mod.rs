@@ -33,8 +33,8 @@ pub fn absent(sub: &str) -> bool {
 }
 
 /// Every `.spectra` file of the corpus's Spectra folders but the pattern libraries
-/// (`patterns/`), sorted; `None` (said on stderr) when the folder is absent, on CI too: the
-/// issue asks for a green run with and without it.
+/// (`patterns/`), sorted; `None` (said on stderr) when the folder is absent, on CI too: a run
+/// must be green with and without it.
 #[allow(dead_code)] // used by the Spectra tests only
 pub fn spectra_files() -> Option<Vec<PathBuf>> {
     let root = path("spectra");
