@@ -1,6 +1,8 @@
-//! slugs' own verdicts on its corpus (`verdicts.tsv` of the external corpus, found by `tests/external/mod.rs`): every known
-//! verdict must agree. Files whose verdict slugs did not find (`unknown`) are solved by the
-//! benchmark (`benches/corpus_table.sh`), not here.
+//! slugs' own verdicts on its corpus (`verdicts.tsv` of the external corpus, found by
+//! `tests/external/mod.rs`): every known verdict must agree. Files whose verdict slugs did not
+//! find (`unknown`) are solved by the benchmark (`benches/corpus_table.sh`), not here. The
+//! sample of the corpus in `tests/corpus-sample/slugs/` (with its own lines of slugs'
+//! `verdicts.tsv`) is checked always, the full corpus when it is present.
 //!
 //! The files specmend needs over 20 s for (release build, this 2-core machine) are in
 //! [`SLOW`] and run with `cargo test --release --test corpus -- --ignored`, so the default
@@ -8,15 +10,16 @@
 
 mod external;
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 fn corpus() -> PathBuf {
     external::path("slugs")
 }
 
-/// `(file, expected realizable, slugs seconds)` for every known verdict.
-fn known() -> Vec<(String, bool, f64)> {
-    let table = std::fs::read_to_string(corpus().join("verdicts.tsv")).expect("verdicts.tsv");
+/// `(file, expected realizable, slugs seconds)` for every known verdict of the corpus (or
+/// sample) at `root`.
+fn known(root: &Path) -> Vec<(String, bool, f64)> {
+    let table = std::fs::read_to_string(root.join("verdicts.tsv")).expect("verdicts.tsv");
     table
         .lines()
         .skip(1)
@@ -48,14 +51,15 @@ const SLOW: &[&str] = &[
     "generated/moving_obstacle_48x48_19glitches.structuredslugs",
 ];
 
-fn agree(filter: impl Fn(&str, f64) -> bool) {
+/// Checks every known verdict of the corpus at `root` that `filter` keeps; returns how many.
+fn agree_in(root: &Path, filter: impl Fn(&str, f64) -> bool) -> usize {
     let mut checked = 0;
     let mut wrong = Vec::new();
-    for (file, expected, seconds) in known() {
+    for (file, expected, seconds) in known(root) {
         if !filter(&file, seconds) {
             continue;
         }
-        let report = specmend::check::check_file(&corpus().join(&file))
+        let report = specmend::check::check_file(&root.join(&file))
             .unwrap_or_else(|e| panic!("{file}: {e}"));
         checked += 1;
         if report.realizable != expected {
@@ -67,6 +71,18 @@ fn agree(filter: impl Fn(&str, f64) -> bool) {
     }
     assert!(checked > 0, "no corpus file was checked");
     assert!(wrong.is_empty(), "verdicts disagree:\n{}", wrong.join("\n"));
+    checked
+}
+
+fn agree(filter: impl Fn(&str, f64) -> bool) {
+    agree_in(&corpus(), filter);
+}
+
+/// The sample's six verdicts, against slugs' own (its `verdicts.tsv` lines), in every clone.
+#[test]
+fn verdicts_agree_on_the_sample() {
+    let checked = agree_in(&external::sample("slugs"), |_, _| true);
+    assert_eq!(checked, 6, "the sample lists six verdicts");
 }
 
 #[test]

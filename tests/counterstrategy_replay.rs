@@ -954,13 +954,11 @@ fn play_mutations_are_detected() {
 
 /// slugs' unrealizable examples (slugs' initial rule, no abstraction): the environment's region
 /// is the complement of `Win`, and the counterstrategy extracts within the budgets. There is
-/// no referee for slugs files; the structure is checked on the plain data.
+/// no referee for slugs files; the structure is checked on the plain data. Without the full
+/// corpus, the files of its sample (`tests/corpus-sample/slugs/`) are checked and the others
+/// said skipped.
 #[test]
 fn slugs_counterstrategies_extract() {
-    if external::absent("slugs") {
-        return;
-    }
-    let corpus = external::path("slugs");
     let files = [
         "examples/baby_network.slugsin",
         "examples/example_outermost_fixed_point_unrealizability.slugsin",
@@ -972,8 +970,12 @@ fn slugs_counterstrategies_extract() {
         "generated/moving_obstacle_8x8_1glitches.structuredslugs",
         "generated/cinderella_stepmother_n5c2_6_by_4.structuredslugs",
     ];
+    let mut checked = 0;
     for file in files {
-        let path = corpus.join(file);
+        let Some(path) = external::file("slugs", file) else {
+            continue;
+        };
+        checked += 1;
         let text = std::fs::read_to_string(&path).expect("corpus file");
         let loaded = specmend::check::load(&text, &path).expect("loads");
         assert_eq!(duality_holds(&loaded), Ok(true), "{file}");
@@ -994,4 +996,5 @@ fn slugs_counterstrategies_extract() {
             cs.states.iter().filter(|s| s.cut).count()
         );
     }
+    assert!(checked >= 4, "only {checked} files checked");
 }

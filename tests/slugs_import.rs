@@ -152,14 +152,13 @@ fn every_corpus_file_parses() {
     assert!(failures.is_empty(), "{}", failures.join("\n\n"));
 }
 
-#[test]
-fn generated_structured_files_match_slugs_compiled_slugsin() {
-    if external::absent("slugs") {
-        return;
-    }
+/// Compares our compilation of every `.structuredslugs` in `generated` with the `.slugsin`
+/// slugs' compiler made beside it, on random valuations; returns how many files were compared
+/// and how often a formula was false and true.
+fn match_compiled(generated: &Path) -> (usize, [usize; 2]) {
     let mut checked = 0;
     let mut outcomes = [0usize; 2];
-    let mut names: Vec<PathBuf> = std::fs::read_dir(corpus("generated"))
+    let mut names: Vec<PathBuf> = std::fs::read_dir(generated)
         .expect("generated/")
         .map(|e| e.expect("entry").path())
         .filter(|p| p.extension().is_some_and(|e| e == "structuredslugs"))
@@ -194,12 +193,58 @@ fn generated_structured_files_match_slugs_compiled_slugsin() {
         }
         checked += 1;
     }
+    (checked, outcomes)
+}
+
+#[test]
+fn generated_structured_files_match_slugs_compiled_slugsin() {
+    if external::absent("slugs") {
+        return;
+    }
+    let (checked, outcomes) = match_compiled(&corpus("generated"));
     assert!(checked >= 40, "only {checked} generated files");
     // The valuations exercise both outcomes, so agreeing is not trivial.
     assert!(
         outcomes[0] > 10_000 && outcomes[1] > 10_000,
         "outcomes {outcomes:?}"
     );
+}
+
+/// The sample's generated file against the `.slugsin` slugs' compiler made of it, in every
+/// clone.
+#[test]
+fn the_sample_generated_file_matches_slugs_compiled_slugsin() {
+    let (checked, outcomes) = match_compiled(&external::sample("slugs").join("generated"));
+    assert_eq!(checked, 1, "the sample holds one generated pair");
+    assert!(
+        outcomes[0] > 100 && outcomes[1] > 100,
+        "outcomes {outcomes:?}"
+    );
+}
+
+/// Every file of the sample parses, in every clone: both dialects and slugs' `.txt` examples.
+#[test]
+fn every_sample_file_parses() {
+    let root = external::sample("slugs");
+    let mut files = Vec::new();
+    let mut stack = vec![root.clone()];
+    while let Some(dir) = stack.pop() {
+        for entry in std::fs::read_dir(&dir).expect("the sample").flatten() {
+            let p = entry.path();
+            if p.is_dir() {
+                stack.push(p);
+            } else if Dialect::from_path(&p).is_some() && !p.ends_with("LICENSE.txt") {
+                files.push(p);
+            }
+        }
+    }
+    files.sort();
+    assert_eq!(files.len(), 7, "{files:?}");
+    let failures: Vec<String> = files
+        .iter()
+        .filter_map(|f| parse_file(f).err().map(|e| format!("{}: {e}", f.display())))
+        .collect();
+    assert!(failures.is_empty(), "{}", failures.join("\n\n"));
 }
 
 const FORMAT_EXAMPLE: &str = "[INPUT]
@@ -583,16 +628,15 @@ fn both_dialects(source: &str) {
 
 #[test]
 fn truncated_files_do_not_panic() {
-    if external::absent("slugs") {
-        return;
-    }
+    // Every file is in the sample too, so this runs in every clone.
     for file in [
         "examples/specification_debugging_examples/multi_robot_scenario.structuredslugs",
         "generated/moving_obstacle_8x8_1glitches.structuredslugs",
         "generated/moving_obstacle_8x8_1glitches.slugsin",
         "examples/baby_network.slugsin",
     ] {
-        let source = std::fs::read_to_string(corpus(file)).expect("corpus file");
+        let path = external::file("slugs", file).expect("a file of the sample");
+        let source = std::fs::read_to_string(path).expect("corpus file");
         let cuts: Vec<usize> = (0..=400).map(|k| source.len() * k / 400).collect();
         for cut in cuts {
             let cut = (0..=cut)

@@ -5,8 +5,8 @@
 //! verdicts that agree with their folder (`realizable` / `unrealizable`, Spectra's own
 //! answers) are counted and bounded.
 
-// Only `path`: the Spectra folder is skipped when absent, on CI too (a run must be green with
-// and without it).
+// The Spectra folder is skipped when absent, on CI too (a run must be green with and without
+// it); its sample in `tests/corpus-sample/spectra/` is checked always.
 #[allow(dead_code)]
 mod external;
 
@@ -251,6 +251,22 @@ fn bad_spectra_is_a_located_error() {
             shown.contains(&format!("bad{i}.spectra:{line}:")) && shown.contains(words),
             "case {i}: {shown}"
         );
+    }
+}
+
+/// The sample of the Spectra benchmarks (`tests/corpus-sample/spectra/`), in every clone: each
+/// file reads (two through the Dwyer pattern library they import) and gets the verdict its
+/// folder names, Spectra's own.
+#[test]
+fn the_spectra_sample_agrees_with_its_folders() {
+    let files = external::spectra_files_under(&external::sample("spectra"));
+    assert_eq!(files.len(), 4, "{files:?}");
+    for file in &files {
+        let name = file.display().to_string();
+        let want = !name.contains("unrealizable");
+        assert!(want || name.contains("/unrealizable/"), "{name}");
+        let (realizable, _) = verdict(file);
+        assert_eq!(realizable, want, "{name}: Spectra says realizable={want}");
     }
 }
 
