@@ -1,14 +1,9 @@
 //! The real binary: verdicts, exit codes, JSON, errors on stderr.
 
-use std::process::Command;
+mod common;
 
-fn specmend(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_specmend"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("run specmend")
-}
+use common::specmend;
+use std::process::Command;
 
 #[test]
 fn paper_example_is_unrealizable_with_exit_1() {

@@ -1,16 +1,10 @@
 //! `specmend new FILE`: a commented starter task that checks realizable, written once and
 //! never over an existing file.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-fn specmend(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_specmend"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("run specmend")
-}
+use common::specmend_in as specmend;
+use std::path::{Path, PathBuf};
 
 /// An empty folder of this test's own.
 fn folder(name: &str) -> PathBuf {

@@ -3,19 +3,12 @@
 //! --weaken`, on the project's own spec and small slugs files written here (each one's
 //! answer derived by hand in its comment).
 
+mod common;
 mod external;
 
+use common::specmend;
 use serde_json::Value;
 use std::path::PathBuf;
-use std::process::Command;
-
-fn specmend(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_specmend"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("run specmend")
-}
 
 fn json(out: &std::process::Output) -> serde_json::Value {
     serde_json::from_slice(&out.stdout)
@@ -121,11 +114,10 @@ fn confirm_deletions(name: &str, text: &str, v: &Value, extra: &[&str]) -> usize
     lines.len()
 }
 
+/// A file of slugs' corpus, or of its sample when the full corpus is absent (`None`, said on
+/// stderr, when neither holds it).
 fn corpus_file(path: &str) -> Option<PathBuf> {
-    if external::absent("slugs") {
-        return None;
-    }
-    Some(external::path("slugs").join(path))
+    external::file("slugs", path)
 }
 
 /// A waiter that must deliver infinitely often but promises never to deliver: no help

@@ -16,7 +16,10 @@
 //! --ignored`. The DDDMP writer is checked against the paper's own files: rebuilt node by
 //! node, they are written back byte for byte.
 
+mod common;
 mod external;
+
+use common::specmend;
 
 use specmend::check::{DEFAULT_NODE_BUDGET, Loaded, check_game, load};
 use specmend::ir::logic::{Game, InitRule, MoveTable, Owner};
@@ -26,7 +29,6 @@ use specmend::slugs::parse_with_abstraction_and_warnings;
 use specmend::spec::Robot;
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
-use std::process::Command;
 use std::time::Instant;
 
 /// Continuous tasks whose round trip needs a release build (see the module docs).
@@ -420,14 +422,6 @@ fn the_paper_files_are_rebuilt_and_written_back_byte_for_byte() {
         }
     }
     assert!(files >= 3, "the corpus has its abstraction files");
-}
-
-fn specmend(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_specmend"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("run specmend")
 }
 
 #[test]

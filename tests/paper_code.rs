@@ -10,6 +10,7 @@
 //!   written here on the parsed nodes, and facts derived by hand from the files;
 //! * the import's errors, and `specmend check --abstraction` through the binary.
 
+mod common;
 mod external;
 
 use biodivine_lib_bdd::BddVariable;
@@ -19,7 +20,6 @@ use specmend::ir::logic::{Game, MoveTable};
 use specmend::slugs::dddmp::{self, DddmpBdd, Node};
 use specmend::slugs::{self, SlugsError};
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 fn corpus(relative: &str) -> PathBuf {
     external::path("paper-code").join(relative)
@@ -510,10 +510,7 @@ fn a_short_abstraction_is_a_warning() {
 // --- Through the binary ----------------------------------------------------------------------
 
 fn specmend(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_specmend"))
-        .args(args)
-        .output()
-        .expect("run specmend");
+    let out = common::specmend(args);
     (
         out.status.code().unwrap_or(-1),
         String::from_utf8_lossy(&out.stdout).into_owned(),

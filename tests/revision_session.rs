@@ -5,6 +5,9 @@
 //! `FILE.revised.EXT` beside it, never over a file; and what `revise -o` writes is byte for byte
 //! the session's text. Every written file is solved again from disk.
 
+mod common;
+
+use common::specmend_in as specmend;
 use specmend::revision::effect::{self, Effect};
 use specmend::revision::{Cause, Proposal, Revision, RevisionKind};
 use specmend::session::{Heading, Limits, Session, words};
@@ -43,14 +46,6 @@ const X9_WAITING: &str = "!((x9 & E) | (x9 & N) | (x9 & S)) | (x9 & N & !door_cl
 /// A waiter that must deliver and must not, and must serve and must not: the robot is to
 /// blame twice over, and only dropping a guarantee of each pair fixes it.
 const TWO_CONFLICTS: &str = "[INPUT]\norder\n\n[OUTPUT]\ndeliver\nserve\n\n[SYS_TRANS]\n! deliver'\n! serve'\n\n[SYS_LIVENESS]\ndeliver\nserve\n";
-
-fn specmend(args: &[&str], dir: &Path) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_specmend"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("run specmend")
-}
 
 /// A fresh folder of this test's own.
 fn scratch(name: &str) -> PathBuf {

@@ -6,6 +6,9 @@
 //! η` and room to turn. These 4 m × 4 m tasks at `η = (0.1, 0.1, 0.15)` solve in about 2 s in
 //! a debug build; smaller rooms or coarser grids are unrealizable.
 
+mod common;
+
+use common::specmend;
 use specmend::simulate::env::Environment;
 use specmend::simulate::inputs::Script;
 use specmend::simulate::prng::SplitMix64;
@@ -14,7 +17,6 @@ use specmend::simulate::svg::POINTS_PER_STEP;
 use specmend::simulate::verify::Verifier;
 use specmend::simulate::{self, Options, Prepared, World, start};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 /// Start in the middle, visit the goal; a pillar in one corner; no inputs.
 const GOAL: &str = r#"
@@ -119,13 +121,6 @@ fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
     let path = dir.join(name);
     std::fs::write(&path, text).unwrap();
     path
-}
-
-fn specmend(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_specmend"))
-        .args(args)
-        .output()
-        .unwrap()
 }
 
 fn text(bytes: &[u8]) -> String {

@@ -4,6 +4,9 @@
 //! never more readable than it), and a name of up to 255 bytes can be written. Driven through the
 //! real binary, as the user meets it.
 
+mod common;
+
+use common::specmend;
 use specmend::save::Step;
 use std::os::unix::fs::{FileTypeExt, MetadataExt};
 use std::os::unix::process::ExitStatusExt;
@@ -27,15 +30,6 @@ fn example() -> String {
 
 fn s(path: &Path) -> &str {
     path.to_str().unwrap()
-}
-
-/// `specmend ARGS` with no fault injected.
-fn specmend(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_specmend"))
-        .args(args)
-        .env_remove("SPECMEND_FAULT")
-        .output()
-        .expect("specmend runs")
 }
 
 /// Whether this process may give files to other users (the tests run as root here; elsewhere
