@@ -1,6 +1,8 @@
-//! What the headless UI tests share (`tests/tui.rs`, `tui_revisions.rs`,
-//! `tui_controller.rs`): a spec of `specs/`, an app with its first analysis done as the
-//! worker would do it, a frame drawn into ratatui's TestBackend and its text.
+//! What the headless UI tests share (`tests/tui_*.rs`): a spec of `specs/`, an app with its
+//! first analysis done as the worker would do it, keys carried out as the runtime would, a
+//! frame drawn into ratatui's TestBackend and its text, compared with committed snapshots
+//! (`tests/snapshots/`; CI fails on a missing one), and the task variants several of them
+//! edit.
 // Each test crate uses its own part of this module.
 #![allow(dead_code)]
 
@@ -99,4 +101,50 @@ pub fn text(buffer: &Buffer) -> String {
         out.push('\n');
     }
     out
+}
+
+pub fn press(app: &mut App, key: Key) {
+    let effect = app.key(key);
+    carry_out(app, effect);
+}
+
+/// Carries out an effect as the runtime would, synchronously: a job, or the play mode's
+/// expansions (what the expander thread does), whose answer may ask for more.
+pub fn carry_out(app: &mut App, effect: Effect) {
+    match effect {
+        Effect::Synthesize => settle(app),
+        Effect::Expand(states) => {
+            let counter = app.analysis.as_ref().unwrap().counter.clone().unwrap();
+            let update = specmend::tui::worker::expand(&counter, &states);
+            let next = app.finished(0, update);
+            carry_out(app, next);
+        }
+        Effect::Quit
+        | Effect::Write
+        | Effect::WriteAlternative
+        | Effect::WriteAndQuit
+        | Effect::Edit { .. }
+        | Effect::Cancel
+        | Effect::None => {}
+    }
+}
+
+/// `text` with `from` replaced by `to` (which must be in it).
+pub fn replaced(text: &str, from: &str, to: &str) -> String {
+    assert!(text.contains(from), "`{from}` is in the text");
+    text.replace(from, to)
+}
+
+/// The door grid with `from` replaced by `to` in its text.
+pub fn door_grid_with(from: &str, to: &str) -> String {
+    replaced(&spec("door_grid.toml").0, from, to)
+}
+
+/// The robot is to blame: the door grid's robot may never enter the door, which is on the
+/// only way to room B. `specmend why` says so with the core `!door'` and `B`.
+pub fn door_grid_robot_to_blame() -> String {
+    door_grid_with(
+        r#"safety = ["!door_open' -> !door'"]"#,
+        r#"safety = ["!door'"]"#,
+    )
 }
