@@ -63,6 +63,7 @@ fn named_folder_exists() {
 
 /// Whether the test should stop here because the corpus folder `sub` is absent (it says
 /// so on stderr). When `SPECMEND_CORPUS` names no folder at all, that is a failure.
+#[allow(dead_code)] // the tests that read single files use `file`
 pub fn absent(sub: &str) -> bool {
     let dir = path(sub);
     if dir.is_dir() {
