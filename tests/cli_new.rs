@@ -1,16 +1,10 @@
 //! `specmend new FILE`: a commented starter task that checks realizable, written once and
 //! never over an existing file.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-fn specmend(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_specmend"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("run specmend")
-}
+use common::specmend_in as specmend;
+use std::path::{Path, PathBuf};
 
 /// An empty folder of this test's own.
 fn folder(name: &str) -> PathBuf {
@@ -53,7 +47,7 @@ fn the_starter_task_is_written_and_checks_realizable() {
     );
 
     let text = std::fs::read_to_string(dir.join("my_task.toml")).unwrap();
-    // The teaching points of the issue: a region, an obstacle, a sensor input, a goal.
+    // What the starter task must teach: a region, an obstacle, a sensor input, a goal.
     for part in [
         "regions = {",
         "#",

@@ -1,9 +1,12 @@
-//! A write keeps what the file was (issue 22): a device or FIFO is refused even with
-//! `--force` and stays what it was, a hard-linked file is refused rather than split from its
-//! other names, a replaced file keeps its owner and mode (and its temporary copy is never
-//! more readable than it), and a name of up to 255 bytes can be written. Driven through the
+//! A write keeps what the file was (its kind, its links, its owner and mode): a device or FIFO is
+//! refused even with `--force` and stays what it was, a hard-linked file is refused rather than
+//! split from its other names, a replaced file keeps its owner and mode (and its temporary copy is
+//! never more readable than it), and a name of up to 255 bytes can be written. Driven through the
 //! real binary, as the user meets it.
 
+mod common;
+
+use common::specmend;
 use specmend::save::Step;
 use std::os::unix::fs::{FileTypeExt, MetadataExt};
 use std::os::unix::process::ExitStatusExt;
@@ -27,15 +30,6 @@ fn example() -> String {
 
 fn s(path: &Path) -> &str {
     path.to_str().unwrap()
-}
-
-/// `specmend ARGS` with no fault injected.
-fn specmend(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_specmend"))
-        .args(args)
-        .env_remove("SPECMEND_FAULT")
-        .output()
-        .expect("specmend runs")
 }
 
 /// Whether this process may give files to other users (the tests run as root here; elsewhere
