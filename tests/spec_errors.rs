@@ -561,6 +561,18 @@ fn section_rules() {
         0,
         &["env safety may prime only inputs; `x4` is a cell"],
     );
+    // A distance to a region is where the robot is, not an input (it used to pass this
+    // check and stop the engine with a panic).
+    let src = example_with(
+        "safety = [\"r2 -> !sen'\"]",
+        "safety = [\"near(r2, 1.0)' -> sen'\"]",
+    );
+    assert_error(
+        &src,
+        "near(r2",
+        0,
+        &["env safety may prime only inputs", "is a distance to a region"],
+    );
     let src = example_with("safety = [\"r2 -> !sen'\"]", "safety = [\"S' -> sen'\"]");
     assert_error(&src, "S'", 0, &["`S` is a command"]);
     // sys safety and liveness may prime anything.

@@ -1,4 +1,4 @@
-//! Reordering between the passes of a verdict's fixpoint (eq. (5)): the variable order is
+//! Reordering between the passes of a verdict's fixpoint (docs/SEMANTICS.md (Win)): the variable order is
 //! chosen before the first step ([`SymbolicGame::with_ops`]), for the relations; the `Z`
 //! iterates that grow out of it may want another. When `Z` has outgrown a size, the
 //! game's live BDDs and `Z` are sifted together ([`crate::game::sift`]: each bit with its

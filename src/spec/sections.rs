@@ -84,9 +84,12 @@ pub(crate) fn check(
             for (symbol, span, next) in names {
                 primed |= next;
                 match symbol {
-                    Some(s @ (Symbol::Region(_) | Symbol::Command(_) | Symbol::Cell(_)))
-                        if next =>
-                    {
+                    Some(
+                        s @ (Symbol::Region(_)
+                        | Symbol::Command(_)
+                        | Symbol::Cell(_)
+                        | Symbol::Near { .. }),
+                    ) if next => {
                         return Err(Diagnostic::new(
                             span,
                             format!(
