@@ -39,16 +39,12 @@ fn known(root: &Path) -> Vec<(String, bool, f64)> {
         .collect()
 }
 
-/// Known-verdict files that take specmend over 20 s in a release build.
+/// Known-verdict files that take specmend over 20 s in a release build. (The moving
+/// obstacles up to 48×48 and cinderella n6c1_14 left the list when `check` began to reorder
+/// between passes: 0.2–3 s now, so slugs' verdicts check the reordering on every run.)
 const SLOW: &[&str] = &[
     "examples/EvasionOnGrid/basicEvasion.structuredslugs",
-    "generated/cinderella_stepmother_n6c1_14_by_5.structuredslugs",
     "generated/factory_assembly_5x6_2_0errors.structuredslugs",
-    "generated/moving_obstacle_24x24_7glitches.structuredslugs",
-    "generated/moving_obstacle_24x24_8glitches.structuredslugs",
-    "generated/moving_obstacle_32x32_11glitches.structuredslugs",
-    "generated/moving_obstacle_32x32_12glitches.structuredslugs",
-    "generated/moving_obstacle_48x48_19glitches.structuredslugs",
 ];
 
 /// Checks every known verdict of the corpus at `root` that `filter` keeps; returns how many.
