@@ -571,7 +571,10 @@ fn section_rules() {
         &src,
         "near(r2",
         0,
-        &["env safety may prime only inputs", "is a distance to a region"],
+        &[
+            "env safety may prime only inputs",
+            "is a distance to a region",
+        ],
     );
     let src = example_with("safety = [\"r2 -> !sen'\"]", "safety = [\"S' -> sen'\"]");
     assert_error(&src, "S'", 0, &["`S` is a command"]);
