@@ -126,7 +126,7 @@ fn report(
     };
     let (reordered, solution, complete) = match need {
         Solve::VerdictOnly if !paper_code => {
-            symbolic.solve_for_verdict_reordering(game, &Default::default())?
+            symbolic.solve_for_verdict(game, &Default::default())?
         }
         _ => (None, symbolic.solve()?, true),
     };

@@ -34,7 +34,7 @@ fn reordering_every_pass_agrees_with_the_referee() {
         let back = specmend::load::load(&exported.text, Path::new("generated.slugsin")).unwrap();
         let game = SymbolicGame::new(&back.game, 2_000_000).unwrap();
         let (in_order, solution, _) = game
-            .solve_for_verdict_reordering(&back.game, &ReorderPolicy::every_pass())
+            .solve_for_verdict(&back.game, &ReorderPolicy::every_pass())
             .unwrap();
         reordered += usize::from(in_order.is_some());
         let solved_in = in_order.as_ref().unwrap_or(&game);

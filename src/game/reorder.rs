@@ -1,5 +1,5 @@
-//! Reordering between the passes of a verdict's fixpoint (docs/SEMANTICS.md (Win)): the variable order is
-//! chosen before the first step ([`SymbolicGame::with_ops`]), for the relations; the `Z`
+//! Reordering between the passes of a verdict's fixpoint (docs/SEMANTICS.md (Win)): the
+//! variable order is chosen before the first step ([`SymbolicGame::with_ops`]), for the relations; the `Z`
 //! iterates that grow out of it may want another. When `Z` has outgrown a size, the
 //! game's live BDDs and `Z` are sifted together ([`crate::game::sift`]: each bit with its
 //! primed copy as one block), the game is encoded again in the sifted order, `Z` is carried
@@ -16,7 +16,7 @@ use crate::game::symbolic::{SymbolicGame, sifts};
 use crate::ir::logic::Game;
 use biodivine_lib_bdd::Bdd;
 
-/// When a verdict's fixpoint sifts its order again ([`SymbolicGame::solve_for_verdict_reordering`]).
+/// When a verdict's fixpoint sifts its order again ([`SymbolicGame::solve_for_verdict`]).
 #[derive(Clone, Copy, Debug)]
 pub struct ReorderPolicy {
     /// The first try waits for `Z` to have more nodes than this (and than the relations):
@@ -60,31 +60,38 @@ impl ReorderPolicy {
 const REORDER_WORK: usize = 400;
 
 impl SymbolicGame {
-    /// [`SymbolicGame::solve_for_verdict`] with the order sifted again while `Z` grows, for
-    /// the game `game` this one encodes (as [`SymbolicGame::with_ops`] built it: an
-    /// extended game's revisions are not in `game`). Returns the game in whose encoding the
-    /// solution is (`None`: this one), the solution, and whether it is complete.
+    /// The fixpoint of [`SymbolicGame::solve`] for a verdict alone, with the order sifted
+    /// again while `Z` grows, for the game `game` this one encodes (as
+    /// [`SymbolicGame::with_ops`] built it: an extended game's revisions are not in `game`).
+    ///
+    /// It stops at the first `Z` iterate that holds no initial position (for slugs' rule,
+    /// no input valuation with a winning output), since every iterate contains `Win` and so
+    /// none wins. An iterate that loses only some goes on from that iterate to `Win` (a
+    /// post-fixpoint above it: no step is repeated), so the count of winning initial
+    /// positions stays exact. Returns the game in whose encoding the solution is (`None`:
+    /// this one), the solution, and whether it is complete: when it stopped early, its
+    /// `win` is an iterate above `Win`, good only for [`SymbolicGame::initial_verdict`]
+    /// (which finds no winning start in it). Robot tasks, and any game with
+    /// `SPECMEND_NO_REORDER` or `SPECMEND_NO_SIFT` set, keep their order.
     ///
     /// # Errors
     /// The node budget, or cancellation.
-    pub fn solve_for_verdict_reordering(
+    pub fn solve_for_verdict(
         &self,
         game: &Game,
         policy: &ReorderPolicy,
     ) -> Result<(Option<SymbolicGame>, Solution, bool), GameError> {
-        let off = std::env::var_os("SPECMEND_NO_REORDER").is_some();
-        if off || !sifts(game) || self.motion.is_some() {
-            let (solution, complete) = self.solve_for_verdict()?;
-            return Ok((None, solution, complete));
-        }
+        let reorders = sifts(game) && std::env::var_os("SPECMEND_NO_REORDER").is_none();
         let mut reordered: Option<SymbolicGame> = None;
         let mut upper: Option<Bdd> = None;
         let mut early = true;
         let mut cpre_calls = 0;
-        let mut pause_above = match policy.first {
+        // `every_pass` (a first of 0) tries at once; otherwise the relations' size is a
+        // floor too (a sifting costs about the table it sifts).
+        let mut pause_above = reorders.then(|| match policy.first {
             0 => 0,
             first => first.max(self.relation_nodes),
-        };
+        });
         loop {
             let at = reordered.as_ref().unwrap_or(self);
             let bounds = Bounds {
@@ -92,13 +99,12 @@ impl SymbolicGame {
                 lower: None,
             };
             let (mut solution, end) =
-                at.fixpoint_passes(&at.objective(), early, bounds, Some(pause_above))?;
+                at.fixpoint_passes(&at.objective(), early, bounds, pause_above)?;
             cpre_calls += solution.cpre_calls;
             solution.cpre_calls = cpre_calls;
             match end {
                 End::Converged => return Ok((reordered, solution, true)),
-                // As in `solve_for_verdict`: no start left ends it, some left go on to
-                // `Win` so the counts stay exact.
+                // No start left ends it; some left go on to `Win`, so the counts stay exact.
                 End::Stopped => {
                     if at.initial_verdict(&solution.win)?.winning_initial == 0.0 {
                         return Ok((reordered, solution, false));
@@ -110,12 +116,12 @@ impl SymbolicGame {
                     let z = solution.win;
                     match at.reordered(game, &z, policy)? {
                         Some((game_in_order, z_in_order)) => {
-                            pause_above = z_in_order.size().saturating_mul(policy.growth);
+                            pause_above = Some(z_in_order.size().saturating_mul(policy.growth));
                             upper = Some(z_in_order);
                             reordered = Some(game_in_order);
                         }
                         None => {
-                            pause_above = z.size().saturating_mul(policy.growth);
+                            pause_above = Some(z.size().saturating_mul(policy.growth));
                             upper = Some(z);
                         }
                     }

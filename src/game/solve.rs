@@ -30,32 +30,6 @@ impl SymbolicGame {
             .map(|(solution, _)| solution)
     }
 
-    /// [`Self::solve`] for a verdict alone, with the early exit of [`Self::decide`] where it
-    /// loses nothing a verdict reports: it stops at the first `Z` iterate that holds no
-    /// initial position (for slugs' rule, no input valuation with a winning output), since
-    /// every iterate contains `Win` and so none wins. An iterate that loses only some goes
-    /// on from that iterate to `Win` (a post-fixpoint above it: no step is repeated), so the
-    /// count of winning initial positions stays exact. Returns whether the solution is
-    /// complete: when it stopped early, its `win` is an iterate above `Win`, good only for
-    /// [`Self::initial_verdict`] (which finds no winning start in it).
-    ///
-    /// # Errors
-    /// The node budget, or cancellation.
-    pub fn solve_for_verdict(&self) -> Result<(Solution, bool), GameError> {
-        let objective = self.objective();
-        let (solution, stopped) = self.fixpoint(&objective, true)?;
-        if !stopped || self.initial_verdict(&solution.win)?.winning_initial == 0.0 {
-            return Ok((solution, !stopped));
-        }
-        let bounds = Bounds {
-            upper: Some(&solution.win),
-            lower: None,
-        };
-        let (mut rest, _) = self.fixpoint_from(&objective, false, bounds)?;
-        rest.cpre_calls += solution.cpre_calls;
-        Ok((rest, true))
-    }
-
     /// The work of the first goal's first pass of (Win) (`Z` every position), on this
     /// thread, up to the step budget of the game's [`Control`] (a probe's): how an order
     /// compares with another on the fixpoint itself, not on the size of its relations. (The
